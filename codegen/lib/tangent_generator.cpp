@@ -1,0 +1,1286 @@
+//===- tangent_generator.cpp - Multi-directional tangent routines ---------===//
+#include "tangent_generator.h"
+
+#include <algorithm>
+#include <regex>
+#include <set>
+
+#include "clang/AST/Expr.h"
+#include "clang/AST/ExprCXX.h"
+#include "clang/AST/RecursiveASTVisitor.h"
+#include "clang/AST/StmtCXX.h"
+#include "clang/Basic/SourceManager.h"
+#include "clang/Lex/Lexer.h"
+#include "derivative_rules.h"
+#include "llvm/Support/raw_ostream.h"
+
+namespace frontier::ad {
+
+using namespace clang;
+
+void Reporter::error(SourceLocation loc, const std::string& message) {
+  const unsigned id = diags_.getCustomDiagID(DiagnosticsEngine::Error, "%0");
+  diags_.Report(loc, id) << message;
+  failed_ = true;
+}
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------------------
+// Tangents as linear combinations.
+//
+// The tangent of an expression is kept as Σ coef_j · source_j, where each source is the tangent element of
+// an active variable in the current direction (`xd[nd]`, `ad[i * nbdirs + nd]`) and each coefficient is a
+// partial derivative. A statement `y = e` then becomes one loop `yd[nd] = Σ coef_j · source_j`.
+
+struct Coef {
+  Code value = Code::atom("1");
+  bool negative = false;
+  bool one = true;
+
+  Code signed_code() const {
+    if (one) return negative ? Code{"-1.0", kUnary} : Code::atom("1.0");
+    return negative ? negate(value) : value;
+  }
+};
+
+struct Term {
+  Coef coef;
+  std::string source;
+};
+
+struct Diff {
+  Code primal;
+  std::vector<Term> terms;
+  bool active() const { return !terms.empty(); }
+};
+
+Coef scaled(const Coef& c, const Code& factor, bool factor_negative = false) {
+  Coef r;
+  r.negative = c.negative != factor_negative;
+  r.one = false;
+  r.value = c.one ? factor : binary(factor, "*", c.value, kMultiplicative);
+  return r;
+}
+
+Coef divided(const Coef& c, const Code& d) {
+  Coef r;
+  r.negative = c.negative;
+  r.one = false;
+  r.value = binary(c.one ? Code::atom("1") : c.value, "/", d, kMultiplicative);
+  return r;
+}
+
+Coef summed(const Coef& a, const Coef& b) {
+  Coef r;
+  r.one = false;
+  const Code av = a.one ? Code::atom("1") : a.value;
+  const Code bv = b.one ? Code::atom("1") : b.value;
+  if (a.negative == b.negative) {
+    r.negative = a.negative;
+    r.value = binary(av, "+", bv, kAdditive);
+  } else if (a.negative) {
+    r.value = binary(bv, "-", av, kAdditive);
+  } else {
+    r.value = binary(av, "-", bv, kAdditive);
+  }
+  return r;
+}
+
+void add_term(std::vector<Term>& into, const Term& t) {
+  for (Term& existing : into) {
+    if (existing.source == t.source) {
+      existing.coef = summed(existing.coef, t.coef);
+      return;
+    }
+  }
+  into.push_back(t);
+}
+
+std::vector<Term> merged(std::vector<Term> a, const std::vector<Term>& b) {
+  for (const Term& t : b) add_term(a, t);
+  return a;
+}
+
+std::vector<Term> negated(std::vector<Term> terms) {
+  for (Term& t : terms) t.coef.negative = !t.coef.negative;
+  return terms;
+}
+
+std::vector<Term> scaled(std::vector<Term> terms, const Code& factor, bool negative = false) {
+  for (Term& t : terms) t.coef = scaled(t.coef, factor, negative);
+  return terms;
+}
+
+std::vector<Term> divided(std::vector<Term> terms, const Code& d) {
+  for (Term& t : terms) t.coef = divided(t.coef, d);
+  return terms;
+}
+
+// A name, a non-negative literal, or an element with a simple index: cheap to write twice.
+bool is_cheap(const Code& c) {
+  const std::string& s = c.text;
+  if (s.empty() || c.prec != kPrimary) return false;
+  int depth = 0;
+  for (char ch : s) {
+    if (ch == '[') ++depth;
+    else if (ch == ']') --depth;
+    else if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.') continue;
+    else if (depth > 0 && (ch == ' ' || ch == '*' || ch == '+')) continue;
+    else return false;
+  }
+  return true;
+}
+
+const char* kMathConstants[] = {"M_PI",   "M_PI_2", "M_PI_4", "M_1_PI",  "M_2_PI",    "M_2_SQRTPI",
+                                "M_E",    "M_LN2",  "M_LN10", "M_LOG2E", "M_LOG10E", "M_SQRT2",
+                                "M_SQRT1_2"};
+
+std::string replace_floating_types(const std::string& s, const std::string& t) {
+  static const std::regex floating(R"(\b(long double|double|float)\b)");
+  return std::regex_replace(s, floating, t);
+}
+
+std::string cpp_name(const NamedDecl* d) { return d->getNameAsString(); }
+
+// Collects every identifier a function declares or names, so that generated names never collide.
+class NameCollector : public RecursiveASTVisitor<NameCollector> {
+ public:
+  std::set<std::string>* names;
+  bool VisitNamedDecl(NamedDecl* d) {
+    if (d->getIdentifier()) names->insert(d->getNameAsString());
+    return true;
+  }
+  bool VisitDeclRefExpr(DeclRefExpr* e) {
+    if (e->getDecl()->getIdentifier()) names->insert(e->getDecl()->getNameAsString());
+    return true;
+  }
+};
+
+// True when `body` assigns, increments or decrements `var`.
+bool is_assigned(const Stmt* body, const VarDecl* var) {
+  struct Finder : RecursiveASTVisitor<Finder> {
+    const VarDecl* var;
+    bool found = false;
+    bool VisitBinaryOperator(BinaryOperator* op) {
+      if (op->isAssignmentOp() && base_variable(op->getLHS()) == var) found = true;
+      return true;
+    }
+    bool VisitUnaryOperator(UnaryOperator* op) {
+      if (op->isIncrementDecrementOp() && base_variable(op->getSubExpr()) == var) found = true;
+      return true;
+    }
+  } finder;
+  finder.var = var;
+  finder.TraverseStmt(const_cast<Stmt*>(body));
+  return finder.found;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// One generated routine.
+
+class FunctionEmitter {
+ public:
+  FunctionEmitter(TangentGenerator& gen, const FunctionDecl* fn, const ActivityPattern& pattern,
+                  std::string name)
+      : gen_(gen),
+        ctx_(gen.context()),
+        fn_(fn),
+        pattern_(pattern),
+        name_(std::move(name)),
+        activity_(fn, gen.scalar_type_predicate()),
+        policy_(ctx_.getLangOpts()) {
+    policy_.SuppressTagKeyword = true;
+    activity_.compute(pattern_);
+  }
+
+  std::string emit();
+
+ private:
+  // Diagnostics.
+  void error(SourceLocation loc, const std::string& message) { gen_.reporter().error(loc, message); }
+  Code bad(const Stmt* s, const std::string& message) {
+    error(s->getBeginLoc(), message);
+    return Code::atom("0");
+  }
+
+  // Names.
+  std::string fresh(const std::string& base) {
+    if (used_names_.insert(base).second) return base;
+    for (int k = 0;; ++k) {
+      std::string candidate = base + std::to_string(k);
+      if (used_names_.insert(candidate).second) return candidate;
+    }
+  }
+  std::string tangent_of(const VarDecl* v) const { return tangent_names_.at(v); }
+  bool is_active(const VarDecl* v) const { return tangent_names_.count(v) != 0; }
+  bool is_local_tangent(const VarDecl* v) const { return local_tangents_.count(v) != 0; }
+
+  // Types.
+  std::string scalar_type_name(QualType t) const {
+    if (t->isRealFloatingType() && gen_.is_scalar_type(t)) return t_;
+    return t.getUnqualifiedType().getAsString(policy_);
+  }
+  std::string declarator(const VarDecl* v, bool t_typed) const;
+
+  // Expressions.
+  Code print(const Expr* e);
+  Diff diff(const Expr* e);
+  Diff diff_call(const CallExpr* call);
+  Diff user_call(const CallExpr* call, bool as_statement, std::string* statement);
+  Code intrinsic_call_text(const std::string& name, const std::vector<Code>& args) const;
+  bool refers_to_active(const Expr* e) const;
+  Code literal(const Expr* e) const;
+  Code hoist(const Code& c, QualType type);
+  Code hoist_t(const Code& c) { return hoist(c, QualType()); }
+  std::string source(const VarDecl* v, const Code* index) const;
+  std::string tangent_pointer(const VarDecl* v, const Code* index) const;
+  std::string tangent_sum(std::vector<Term>& terms);
+  const FunctionDecl* intrinsic_callee(const CallExpr* call, std::string* name) const;
+
+  // Statements.
+  void emit_line(const std::string& s) { out_ += s + "\n"; }
+  void flush_pending() {
+    for (const std::string& s : pending_) emit_line(s);
+    pending_.clear();
+  }
+  void statement(const Stmt* s);
+  void local(const VarDecl* v);
+  void assignment(const BinaryOperator* op);
+  void tangent_loop(const std::string& target, const char* op, std::vector<Term> terms);
+  std::string loop_header_part(const Stmt* s);
+
+  TangentGenerator& gen_;
+  ASTContext& ctx_;
+  const FunctionDecl* fn_;
+  ActivityPattern pattern_;
+  std::string name_;
+  FunctionActivity activity_;
+  PrintingPolicy policy_;
+
+  std::set<std::string> used_names_;
+  std::map<const VarDecl*, std::string> tangent_names_;
+  std::set<const VarDecl*> local_tangents_;  // LocalTangent objects rather than pointers
+  std::string t_, nbdirs_, nd_, retd_;
+  std::vector<std::string> pending_;
+  std::string out_;
+};
+
+std::string FunctionEmitter::declarator(const VarDecl* v, bool t_typed) const {
+  std::string s;
+  llvm::raw_string_ostream os(s);
+  QualType type = isa<ParmVarDecl>(v) ? cast<ParmVarDecl>(v)->getOriginalType() : v->getType();
+  type.print(os, policy_, v->getName());
+  os.flush();
+  if (t_typed) s = replace_floating_types(s, t_);
+  return s;
+}
+
+Code FunctionEmitter::literal(const Expr* e) const {
+  const SourceManager& sm = ctx_.getSourceManager();
+  SourceLocation loc = e->getBeginLoc();
+  if (loc.isMacroID()) {
+    const StringRef macro = Lexer::getImmediateMacroName(loc, sm, ctx_.getLangOpts());
+    for (const char* c : kMathConstants) {
+      if (macro == c) return Code::atom(c);
+    }
+    loc = sm.getSpellingLoc(loc);
+  }
+  const CharSourceRange range = CharSourceRange::getTokenRange(loc, loc);
+  return Code::atom(Lexer::getSourceText(range, sm, ctx_.getLangOpts()).str());
+}
+
+bool FunctionEmitter::refers_to_active(const Expr* e) const {
+  if (!e) return false;
+  if (const auto* ref = dyn_cast<DeclRefExpr>(e)) {
+    if (const auto* v = dyn_cast<VarDecl>(ref->getDecl())) return is_active(v);
+    return false;
+  }
+  for (const Stmt* child : e->children()) {
+    if (const auto* ce = dyn_cast_or_null<Expr>(child)) {
+      if (refers_to_active(ce)) return true;
+    }
+  }
+  return false;
+}
+
+Code FunctionEmitter::hoist(const Code& c, QualType type) {
+  if (is_cheap(c)) return c;
+  const std::string name = fresh("tmp");
+  const std::string type_name = c.is_t || type.isNull() ? t_ : scalar_type_name(type);
+  pending_.push_back("const " + type_name + " " + name + " = " + c.text + ";");
+  return Code::atom(name, c.is_t || type.isNull());
+}
+
+std::string FunctionEmitter::source(const VarDecl* v, const Code* index) const {
+  const std::string base = tangent_of(v);
+  if (!index || index->text == "0") return base + "[" + nd_ + "]";
+  return base + "[" + index->at(kMultiplicative) + " * " + nbdirs_ + " + " + nd_ + "]";
+}
+
+std::string FunctionEmitter::tangent_pointer(const VarDecl* v, const Code* index) const {
+  std::string base = tangent_of(v);
+  if (is_local_tangent(v)) base += ".data()";
+  if (!index || index->text == "0") return base;
+  return base + " + " + index->at(kMultiplicative) + " * " + nbdirs_;
+}
+
+const FunctionDecl* FunctionEmitter::intrinsic_callee(const CallExpr* call, std::string* name) const {
+  const FunctionDecl* fn = call->getDirectCallee();
+  if (!fn || user_callee(call)) return nullptr;
+  const DeclContext* dc = fn->getDeclContext()->getRedeclContext();
+  if (!(dc->isTranslationUnit() || fn->isInStdNamespace())) return nullptr;
+  if (!fn->getIdentifier()) return nullptr;
+  bool floating_args = call->getNumArgs() > 0;
+  for (const Expr* arg : call->arguments()) {
+    floating_args = floating_args && arg->getType()->isArithmeticType();
+  }
+  bool any_floating = false;
+  for (const Expr* arg : call->arguments()) any_floating = any_floating || arg->getType()->isRealFloatingType();
+  if (!floating_args || !any_floating) return nullptr;
+  if (!find_derivative_rule(fn->getName().str(), static_cast<int>(call->getNumArgs()))) return nullptr;
+  *name = fn->getName().str();
+  return fn;
+}
+
+Code FunctionEmitter::intrinsic_call_text(const std::string& name, const std::vector<Code>& args) const {
+  std::string text = name + "(";
+  bool is_t = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    text += (i ? ", " : "") + args[i].text;
+    is_t = is_t || args[i].is_t;
+  }
+  return Code{text + ")", kPrimary, is_t};
+}
+
+// Prints an expression as primal code, without tangents and without temporaries.
+Code FunctionEmitter::print(const Expr* e) {
+  if (const auto* p = dyn_cast<ParenExpr>(e)) return print(p->getSubExpr());
+  if (const auto* m = dyn_cast<MaterializeTemporaryExpr>(e)) return print(m->getSubExpr());
+  if (const auto* c = dyn_cast<ExprWithCleanups>(e)) return print(c->getSubExpr());
+  if (const auto* d = dyn_cast<CXXDefaultArgExpr>(e)) return print(d->getExpr());
+  if (const auto* cast = dyn_cast<ImplicitCastExpr>(e)) {
+    Code sub = print(cast->getSubExpr());
+    if ((cast->getCastKind() == CK_FloatingToIntegral || cast->getCastKind() == CK_FloatingToBoolean) &&
+        sub.is_t) {
+      return Code::atom("static_cast<" + scalar_type_name(cast->getType()) + ">(" + sub.text + ")");
+    }
+    return sub;
+  }
+  if (const auto* cast = dyn_cast<ExplicitCastExpr>(e)) {
+    const QualType to = cast->getTypeAsWritten();
+    Code sub = print(cast->getSubExpr());
+    if (to->isRealFloatingType()) {
+      if (sub.is_t) return sub;  // a conversion between floating types: the identity on T
+      return Code::atom("static_cast<" + scalar_type_name(to) + ">(" + sub.text + ")",
+                        gen_.is_scalar_type(to));
+    }
+    if (to->isIntegralOrEnumerationType() || to->isBooleanType()) {
+      return Code::atom("static_cast<" + to.getUnqualifiedType().getAsString(policy_) + ">(" + sub.text + ")");
+    }
+    if (to->isVoidType()) return Code{"(void)" + sub.at(kUnary), kUnary};
+    return bad(e, "cast to '" + to.getAsString(policy_) + "' is not supported by frontier-ad");
+  }
+  if (const auto* ref = dyn_cast<DeclRefExpr>(e)) {
+    if (const auto* v = dyn_cast<VarDecl>(ref->getDecl())) {
+      if (v->hasGlobalStorage() && !v->isStaticLocal()) {
+        return Code::atom(gen_.require_global(v, e->getBeginLoc()));
+      }
+      return Code::atom(cpp_name(v), activity_.is_t_typed(v));
+    }
+    if (const auto* ec = dyn_cast<EnumConstantDecl>(ref->getDecl())) {
+      return Code::atom(llvm::toString(ec->getInitVal(), 10));
+    }
+    return bad(e, "reference to '" + ref->getDecl()->getNameAsString() + "' is not supported by frontier-ad");
+  }
+  if (isa<IntegerLiteral>(e) || isa<FloatingLiteral>(e)) return literal(e);
+  if (const auto* b = dyn_cast<CXXBoolLiteralExpr>(e)) return Code::atom(b->getValue() ? "true" : "false");
+  if (const auto* un = dyn_cast<UnaryOperator>(e)) {
+    const Code sub = print(un->getSubExpr());
+    switch (un->getOpcode()) {
+      case UO_Minus: return negate(sub);
+      case UO_Plus: return Code{"+" + sub.at(kUnary), kUnary, sub.is_t};
+      case UO_LNot: return Code{"!" + sub.at(kUnary), kUnary};
+      case UO_Deref: return Code{"*" + sub.at(kUnary), kUnary, sub.is_t};
+      case UO_PreInc: return Code{"++" + sub.at(kUnary), kUnary, sub.is_t};
+      case UO_PreDec: return Code{"--" + sub.at(kUnary), kUnary, sub.is_t};
+      case UO_PostInc: return Code{sub.at(kPrimary) + "++", kPrimary, sub.is_t};
+      case UO_PostDec: return Code{sub.at(kPrimary) + "--", kPrimary, sub.is_t};
+      default: return bad(e, "operator '" + UnaryOperator::getOpcodeStr(un->getOpcode()).str() +
+                                 "' is not supported by frontier-ad");
+    }
+  }
+  if (const auto* bin = dyn_cast<BinaryOperator>(e)) {
+    const BinaryOperatorKind op = bin->getOpcode();
+    if (op == BO_Comma) return bad(e, "the comma operator is not supported by frontier-ad");
+    if (bin->isAssignmentOp()) {
+      const VarDecl* target = base_variable(bin->getLHS());
+      if (target && is_active(target)) {
+        return bad(e, "assignment to the active variable '" + cpp_name(target) +
+                          "' inside an expression is not supported by frontier-ad; make it a statement");
+      }
+    }
+    int prec = kConditional;
+    switch (op) {
+      case BO_Mul: case BO_Div: case BO_Rem: prec = kMultiplicative; break;
+      case BO_Add: case BO_Sub: prec = kAdditive; break;
+      case BO_LT: case BO_GT: case BO_LE: case BO_GE: prec = kRelational; break;
+      case BO_EQ: case BO_NE: prec = kEquality; break;
+      case BO_LAnd: prec = kLogicalAnd; break;
+      case BO_LOr: prec = kLogicalOr; break;
+      case BO_Assign: case BO_MulAssign: case BO_DivAssign: case BO_RemAssign: case BO_AddAssign:
+      case BO_SubAssign: prec = kConditional; break;
+      default:
+        return bad(e, "operator '" + BinaryOperator::getOpcodeStr(op).str() + "' is not supported by frontier-ad");
+    }
+    const Code l = print(bin->getLHS());
+    const Code r = print(bin->getRHS());
+    const std::string ops = BinaryOperator::getOpcodeStr(op).str();
+    if (prec == kConditional) {  // assignments are right-associative
+      return Code{l.at(kUnary) + " " + ops + " " + r.at(kConditional), kConditional, l.is_t};
+    }
+    Code c = binary(l, ops.c_str(), r, prec);
+    if (prec != kMultiplicative && prec != kAdditive) c.is_t = false;  // comparisons are bool
+    return c;
+  }
+  if (const auto* cond = dyn_cast<ConditionalOperator>(e)) {
+    const Code c = print(cond->getCond());
+    const Code a = print(cond->getTrueExpr());
+    const Code b = print(cond->getFalseExpr());
+    return Code{c.at(kLogicalOr) + " ? " + a.at(kConditional) + " : " + b.at(kConditional), kConditional,
+                a.is_t || b.is_t};
+  }
+  if (const auto* sub = dyn_cast<ArraySubscriptExpr>(e)) {
+    const Expr* base = sub->getBase()->IgnoreParenImpCasts();
+    if (!isa<DeclRefExpr>(base)) {
+      return bad(e, isa<ArraySubscriptExpr>(base)
+                        ? "multi-dimensional arrays are not supported by frontier-ad; use a flat array"
+                        : "subscript of an expression that is not a variable is not supported by frontier-ad");
+    }
+    const Code b = print(base);
+    const Code i = print(sub->getIdx());
+    return Code{b.text + "[" + i.text + "]", kPrimary, b.is_t};
+  }
+  if (const auto* init = dyn_cast<InitListExpr>(e)) {
+    std::string text = "{";
+    for (unsigned i = 0; i < init->getNumInits(); ++i) {
+      if (isa<ImplicitValueInitExpr>(init->getInit(i))) break;
+      text += (i ? ", " : "") + print(init->getInit(i)).text;
+    }
+    return Code::atom(text + "}");
+  }
+  if (const auto* call = dyn_cast<CallExpr>(e)) {
+    if (isa<CXXMemberCallExpr>(call)) return bad(e, "member function calls are not supported by frontier-ad");
+    if (isa<CXXOperatorCallExpr>(call)) return bad(e, "overloaded operators are not supported by frontier-ad");
+    std::vector<Code> args;
+    for (const Expr* a : call->arguments()) args.push_back(print(a));
+    std::string intrinsic;
+    if (intrinsic_callee(call, &intrinsic)) return intrinsic_call_text(intrinsic, args);
+    if (const FunctionDecl* callee = user_callee(call)) {
+      for (unsigned i = 0; i < callee->getNumParams() && i < call->getNumArgs(); ++i) {
+        const VarDecl* out = is_output_parameter(callee->getParamDecl(i)) ? base_variable(call->getArg(i)) : nullptr;
+        if (out && is_active(out)) {
+          return bad(e, "this call of '" + cpp_name(callee) + "' changes the active variable '" + cpp_name(out) +
+                            "' where frontier-ad cannot follow its tangent; call it as a statement");
+        }
+      }
+      const std::string name = gen_.require_primal(callee);
+      std::string text = name + "<" + t_ + ">(";
+      for (std::size_t i = 0; i < args.size(); ++i) text += (i ? ", " : "") + args[i].text;
+      return Code{text + ")", kPrimary, callee->getReturnType()->isRealFloatingType()};
+    }
+    const FunctionDecl* direct = call->getDirectCallee();
+    if (!direct) return bad(e, "indirect calls (through a function pointer or object) are not supported by frontier-ad");
+    bool t_args = false;
+    for (const Code& a : args) t_args = t_args || a.is_t;
+    if (t_args || call->getType()->isRealFloatingType()) {
+      bool any_t = t_args;
+      if (any_t || refers_to_active(e)) {
+        return bad(e, "call to '" + direct->getQualifiedNameAsString() +
+                          "', which has no body in this translation unit and no derivative rule");
+      }
+    }
+    // A passive call of a function outside the translation unit (std::abs on integers, ...): as written.
+    std::string text = direct->getQualifiedNameAsString() + "(";
+    for (std::size_t i = 0; i < args.size(); ++i) text += (i ? ", " : "") + args[i].text;
+    return Code::atom(text + ")");
+  }
+  if (isa<ImplicitValueInitExpr>(e)) return Code::atom("0");
+  return bad(e, std::string("expression '") + e->getStmtClassName() + "' is not supported by frontier-ad");
+}
+
+// The primal value and the tangent of an expression; may add temporaries to `pending_`.
+Diff FunctionEmitter::diff(const Expr* e) {
+  if (!refers_to_active(e)) return Diff{print(e), {}};
+  if (const auto* p = dyn_cast<ParenExpr>(e)) return diff(p->getSubExpr());
+  if (const auto* m = dyn_cast<MaterializeTemporaryExpr>(e)) return diff(m->getSubExpr());
+  if (const auto* c = dyn_cast<ExprWithCleanups>(e)) return diff(c->getSubExpr());
+  if (const auto* cast = dyn_cast<CastExpr>(e)) {
+    if (!e->getType()->isRealFloatingType()) return Diff{print(e), {}};
+    Diff sub = diff(cast->getSubExpr());
+    if (!cast->getSubExpr()->getType()->isRealFloatingType()) return Diff{print(e), {}};
+    return sub;  // floating to floating: the identity on T
+  }
+  if (!has_floating_values(e->getType())) return Diff{print(e), {}};
+  if (const auto* ref = dyn_cast<DeclRefExpr>(e)) {
+    const auto* v = cast<VarDecl>(ref->getDecl());
+    Diff d{print(e), {}};
+    if (is_active(v)) d.terms.push_back(Term{Coef{}, source(v, nullptr)});
+    return d;
+  }
+  if (const auto* sub = dyn_cast<ArraySubscriptExpr>(e)) {
+    Diff d{print(e), {}};
+    if (const VarDecl* v = base_variable(e); v && is_active(v)) {
+      const Code index = print(sub->getIdx());
+      d.terms.push_back(Term{Coef{}, source(v, &index)});
+    }
+    return d;
+  }
+  if (const auto* un = dyn_cast<UnaryOperator>(e)) {
+    switch (un->getOpcode()) {
+      case UO_Minus: {
+        Diff d = diff(un->getSubExpr());
+        return Diff{negate(d.primal), negated(d.terms)};
+      }
+      case UO_Plus: return diff(un->getSubExpr());
+      case UO_Deref: {
+        Diff d{print(e), {}};
+        if (const VarDecl* v = base_variable(e); v && is_active(v)) d.terms.push_back(Term{Coef{}, source(v, nullptr)});
+        return d;
+      }
+      default:
+        return Diff{bad(e, "operator '" + UnaryOperator::getOpcodeStr(un->getOpcode()).str() +
+                               "' on an active value inside an expression is not supported by frontier-ad"),
+                    {}};
+    }
+  }
+  if (const auto* bin = dyn_cast<BinaryOperator>(e)) {
+    const BinaryOperatorKind op = bin->getOpcode();
+    if (op != BO_Add && op != BO_Sub && op != BO_Mul && op != BO_Div) return Diff{print(e), {}};
+    Diff a = diff(bin->getLHS());
+    Diff b = diff(bin->getRHS());
+    switch (op) {
+      case BO_Add: return Diff{binary(a.primal, "+", b.primal, kAdditive), merged(a.terms, b.terms)};
+      case BO_Sub: return Diff{binary(a.primal, "-", b.primal, kAdditive), merged(a.terms, negated(b.terms))};
+      case BO_Mul: {
+        if (a.active() && b.active()) {
+          a.primal = hoist(a.primal, bin->getLHS()->getType());
+          b.primal = hoist(b.primal, bin->getRHS()->getType());
+        }
+        return Diff{binary(a.primal, "*", b.primal, kMultiplicative),
+                    merged(scaled(a.terms, b.primal), scaled(b.terms, a.primal))};
+      }
+      default: {  // BO_Div: (a / b)' = a' / b - (a / b) · b' / b
+        if (!b.active()) return Diff{binary(a.primal, "/", b.primal, kMultiplicative), divided(a.terms, b.primal)};
+        b.primal = hoist(b.primal, bin->getRHS()->getType());
+        const Code q = hoist_t(binary(a.primal, "/", b.primal, kMultiplicative));
+        return Diff{q, merged(divided(a.terms, b.primal),
+                              scaled(b.terms, binary(q, "/", b.primal, kMultiplicative), true))};
+      }
+    }
+  }
+  if (const auto* cond = dyn_cast<ConditionalOperator>(e)) {
+    Code c = print(cond->getCond());
+    Diff a = diff(cond->getTrueExpr());
+    Diff b = diff(cond->getFalseExpr());
+    c = hoist(c, cond->getCond()->getType());
+    Diff d{Code{c.at(kLogicalOr) + " ? " + a.primal.at(kConditional) + " : " + b.primal.at(kConditional),
+                kConditional, a.primal.is_t || b.primal.is_t},
+           {}};
+    std::vector<std::string> sources;
+    for (const Term& t : a.terms) sources.push_back(t.source);
+    for (const Term& t : b.terms) {
+      if (std::find(sources.begin(), sources.end(), t.source) == sources.end()) sources.push_back(t.source);
+    }
+    for (const std::string& s : sources) {
+      Code ca = Code::atom("0.0");
+      Code cb = Code::atom("0.0");
+      for (const Term& t : a.terms) {
+        if (t.source == s) ca = t.coef.signed_code();
+      }
+      for (const Term& t : b.terms) {
+        if (t.source == s) cb = t.coef.signed_code();
+      }
+      Coef coef;
+      coef.one = false;
+      coef.value = Code{c.at(kLogicalOr) + " ? " + ca.at(kConditional) + " : " + cb.at(kConditional), kConditional,
+                        ca.is_t || cb.is_t};
+      d.terms.push_back(Term{coef, s});
+    }
+    return d;
+  }
+  if (const auto* call = dyn_cast<CallExpr>(e)) return diff_call(call);
+  return Diff{print(e), {}};
+}
+
+Diff FunctionEmitter::diff_call(const CallExpr* call) {
+  std::string name;
+  if (intrinsic_callee(call, &name)) {
+    const DerivativeRule* rule = find_derivative_rule(name, static_cast<int>(call->getNumArgs()));
+    std::vector<Diff> args;
+    std::vector<Code> arg_codes;
+    for (unsigned i = 0; i < call->getNumArgs(); ++i) {
+      args.push_back(diff(call->getArg(i)));
+      args.back().primal = hoist(args.back().primal, call->getArg(i)->getType());
+      arg_codes.push_back(args.back().primal);
+    }
+    Code result = intrinsic_call_text(name, arg_codes);
+    if (rule->uses_result()) result = hoist_t(result);
+    Diff d{result, {}};
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      if (!args[i].active()) continue;
+      const PartialRule& partial = rule->partials[i];
+      d.terms = merged(d.terms, scaled(args[i].terms, instantiate_partial(partial, arg_codes, result), partial.negative));
+    }
+    return d;
+  }
+  if (user_callee(call)) return user_call(call, false, nullptr);
+  return Diff{print(call), {}};
+}
+
+// A call of a routine of the translation unit with active arguments: the call of its tangent routine. With
+// `as_statement` the call text goes to `statement`; otherwise the call is hoisted into a temporary and the
+// result's tangent into a LocalTangent.
+Diff FunctionEmitter::user_call(const CallExpr* call, bool as_statement, std::string* statement) {
+  const FunctionDecl* callee = user_callee(call);
+  if (call->getNumArgs() != callee->getNumParams()) {
+    return Diff{bad(call, "calls with default or variadic arguments are not supported by frontier-ad"), {}};
+  }
+  ActivityPattern pattern;
+  pattern.params.assign(callee->getNumParams(), false);
+  std::vector<std::string> args;
+  std::vector<std::string> tangents;
+  for (unsigned i = 0; i < callee->getNumParams(); ++i) {
+    const ParmVarDecl* param = callee->getParamDecl(i);
+    const Expr* arg = call->getArg(i);
+    const QualType type = param->getOriginalType();
+    std::string tangent;
+    if (!has_floating_values(type)) {
+      args.push_back(print(arg).text);
+    } else if (type->isPointerType() || type->isArrayType() ||
+               (type->isReferenceType() && is_output_parameter(param))) {
+      const VarDecl* v = base_variable(arg);
+      const Expr* bare = arg->IgnoreParenImpCasts();
+      if (!v || !(isa<DeclRefExpr>(bare) || (type->isReferenceType() && isa<ArraySubscriptExpr>(bare)))) {
+        return Diff{bad(arg, "pass a variable to the pointer, array or reference parameter '" + cpp_name(param) +
+                                 "' of '" + cpp_name(callee) + "'; frontier-ad does not support other expressions there"),
+                    {}};
+      }
+      args.push_back(print(arg).text);
+      if (is_active(v)) {
+        if (const auto* sub = dyn_cast<ArraySubscriptExpr>(bare)) {
+          const Code index = print(sub->getIdx());
+          tangent = tangent_pointer(v, &index);
+        } else {
+          tangent = tangent_pointer(v, nullptr);
+        }
+      }
+    } else {  // by value, or by const reference
+      Diff d = diff(arg);
+      if (!d.active()) {
+        args.push_back(d.primal.text);
+      } else {
+        const VarDecl* v = base_variable(arg);
+        const Expr* bare = arg->IgnoreParenImpCasts();
+        if (v && is_active(v) && (isa<DeclRefExpr>(bare) || isa<ArraySubscriptExpr>(bare))) {
+          args.push_back(d.primal.text);
+          if (const auto* sub = dyn_cast<ArraySubscriptExpr>(bare)) {
+            const Code index = print(sub->getIdx());
+            tangent = tangent_pointer(v, &index);
+          } else {
+            tangent = tangent_pointer(v, nullptr);
+          }
+        } else {
+          const Code value = hoist_t(d.primal);
+          const std::string td = fresh(value.text + "d");
+          pending_.push_back("frontier::LocalTangent<" + t_ + "> " + td + "(" + nbdirs_ + ");");
+          const std::string sum = tangent_sum(d.terms);
+          flush_pending();
+          emit_line("for (int " + nd_ + " = 0; " + nd_ + " < " + nbdirs_ + "; ++" + nd_ + ") " + td + "[" + nd_ +
+                    "] = " + sum + ";");
+          args.push_back(value.text);
+          tangent = td + ".data()";
+        }
+      }
+    }
+    if (!tangent.empty()) {
+      pattern.params[i] = true;
+      tangents.push_back(tangent);
+    } else {
+      tangents.emplace_back();
+    }
+  }
+  const bool returns_value = callee->getReturnType()->isRealFloatingType();
+  pattern.result = returns_value && pattern.any() && !as_statement;
+  const std::string routine = gen_.require(callee, pattern, call->getBeginLoc());
+  std::string text = routine + "<" + t_ + ">(";
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    text += (i ? ", " : "") + args[i];
+    if (!tangents[i].empty()) text += ", " + tangents[i];
+  }
+  std::string result_tangent;
+  if (pattern.result) {
+    result_tangent = fresh("tmp");
+    pending_.push_back("frontier::LocalTangent<" + t_ + "> " + result_tangent + "d(" + nbdirs_ + ");");
+    used_names_.insert(result_tangent + "d");
+    text += ", " + result_tangent + "d.data()";
+  }
+  if (pattern.any()) text += std::string(args.empty() ? "" : ", ") + nbdirs_;
+  text += ")";
+  if (as_statement) {
+    *statement = text;
+    return Diff{};
+  }
+  if (!returns_value) return Diff{bad(call, "a call of a void function cannot be used as a value"), {}};
+  if (!pattern.result) return Diff{Code{text, kPrimary, true}, {}};
+  pending_.push_back("const " + t_ + " " + result_tangent + " = " + text + ";");
+  Diff d{Code::atom(result_tangent, true), {}};
+  d.terms.push_back(Term{Coef{}, result_tangent + "d[" + nd_ + "]"});
+  return d;
+}
+
+// Σ coef · source for the current direction; coefficients that are not cheap become temporaries, computed
+// once before the loop over directions.
+std::string FunctionEmitter::tangent_sum(std::vector<Term>& terms) {
+  if (terms.empty()) return "0";
+  std::string text;
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    Coef& c = terms[i].coef;
+    if (!c.one) c.value = hoist_t(c.value);
+    std::string product = c.one ? terms[i].source : c.value.at(kMultiplicative) + " * " + terms[i].source;
+    if (i == 0) {
+      text = c.negative ? "-" + product : product;
+    } else {
+      text += (c.negative ? " - " : " + ") + product;
+    }
+  }
+  return text;
+}
+
+void FunctionEmitter::tangent_loop(const std::string& target, const char* op, std::vector<Term> terms) {
+  const std::string sum = tangent_sum(terms);
+  flush_pending();
+  emit_line("for (int " + nd_ + " = 0; " + nd_ + " < " + nbdirs_ + "; ++" + nd_ + ") " + target + " " + op + " " +
+            sum + ";");
+}
+
+void FunctionEmitter::assignment(const BinaryOperator* op) {
+  const Expr* lhs = op->getLHS()->IgnoreParens();
+  const VarDecl* var = base_variable(lhs);
+  if (!var || !(isa<DeclRefExpr>(lhs) || isa<ArraySubscriptExpr>(lhs) || isa<UnaryOperator>(lhs))) {
+    bad(lhs, "assignment to this expression is not supported by frontier-ad; assign a variable or an array element");
+    return;
+  }
+  const std::string ops = BinaryOperator::getOpcodeStr(op->getOpcode()).str();
+  if (!is_active(var)) {  // passive, or varied without influence on any output: no tangent needed
+    const Code l = print(lhs);
+    const Code r = print(op->getRHS());
+    flush_pending();
+    emit_line(l.text + " " + ops + " " + r.text + ";");
+    return;
+  }
+  Code index;
+  const Code* index_ptr = nullptr;
+  if (const auto* sub = dyn_cast<ArraySubscriptExpr>(lhs)) {
+    index = print(sub->getIdx());
+    index_ptr = &index;
+  }
+  const std::string target = source(var, index_ptr);
+  const Code l = print(lhs);
+  Diff r = diff(op->getRHS());
+  switch (op->getOpcode()) {
+    case BO_Assign: tangent_loop(target, "=", r.terms); break;
+    case BO_AddAssign:
+      if (r.active()) tangent_loop(target, "+=", r.terms);
+      break;
+    case BO_SubAssign:
+      if (r.active()) tangent_loop(target, "-=", r.terms);
+      break;
+    case BO_MulAssign: {  // (l · r)' = r · l' + l · r'
+      if (r.active()) r.primal = hoist(r.primal, op->getRHS()->getType());
+      std::vector<Term> self{Term{Coef{}, target}};
+      tangent_loop(target, "=", merged(scaled(self, r.primal), scaled(r.terms, l)));
+      break;
+    }
+    case BO_DivAssign: {  // (l / r)' = l' / r - (l / r) · r' / r
+      std::vector<Term> self{Term{Coef{}, target}};
+      if (!r.active()) {
+        tangent_loop(target, "=", divided(self, r.primal));
+        break;
+      }
+      r.primal = hoist(r.primal, op->getRHS()->getType());
+      const Code q = hoist_t(binary(l, "/", r.primal, kMultiplicative));
+      tangent_loop(target, "=",
+                   merged(divided(self, r.primal), scaled(r.terms, binary(q, "/", r.primal, kMultiplicative), true)));
+      flush_pending();
+      emit_line(l.text + " = " + q.text + ";");
+      return;
+    }
+    default:
+      bad(op, "operator '" + ops + "' on an active variable is not supported by frontier-ad");
+      return;
+  }
+  flush_pending();
+  emit_line(l.text + " " + ops + " " + r.primal.text + ";");
+}
+
+void FunctionEmitter::local(const VarDecl* v) {
+  QualType type = v->getType();
+  if (type->isReferenceType()) {
+    error(v->getLocation(), "local reference '" + cpp_name(v) + "' is not supported by frontier-ad");
+    return;
+  }
+  if (v->isStaticLocal() && !type.isConstQualified()) {
+    error(v->getLocation(), "static local variable '" + cpp_name(v) + "' is not supported by frontier-ad");
+    return;
+  }
+  QualType element = type;
+  unsigned long long size = 0;
+  if (const auto* array = dyn_cast_or_null<ConstantArrayType>(ctx_.getAsArrayType(type))) {
+    element = array->getElementType();
+    size = array->getSize().getZExtValue();
+    if (ctx_.getAsArrayType(element)) {
+      error(v->getLocation(), "multi-dimensional arrays are not supported by frontier-ad; use a flat array");
+      return;
+    }
+  } else if (type->isArrayType()) {
+    error(v->getLocation(), "array '" + cpp_name(v) + "' must have a constant size");
+    return;
+  }
+  if (!element->isArithmeticType()) {
+    error(v->getLocation(), "local variable '" + cpp_name(v) + "' of type '" + type.getAsString(policy_) +
+                                "' is not supported by frontier-ad");
+    return;
+  }
+  const bool t_typed = activity_.is_t_typed(v);
+  std::string decl = declarator(v, t_typed);
+  if (v->isConstexpr()) {  // constexpr already implies const; a T value cannot be constexpr
+    decl = std::regex_replace(decl, std::regex("^const "), "");
+    decl = (t_typed ? "const " : "constexpr ") + decl;
+  }
+  if (v->isStaticLocal()) decl = "static " + decl;
+  const bool active = is_active(v);
+  if (active) {
+    const std::string count = size ? std::to_string(size) + " * " + nbdirs_ : nbdirs_;
+    emit_line("frontier::LocalTangent<" + t_ + "> " + tangent_of(v) + "(" + count + ");");
+  }
+  const Expr* init = v->getInit();
+  if (!init) {
+    flush_pending();
+    emit_line(decl + ";");
+    return;
+  }
+  if (const auto* list = dyn_cast<InitListExpr>(init->IgnoreImplicit()); list && size) {
+    std::vector<std::string> elements;
+    std::vector<std::pair<std::string, std::vector<Term>>> loops;
+    for (unsigned i = 0; i < list->getNumInits(); ++i) {
+      if (isa<ImplicitValueInitExpr>(list->getInit(i))) break;
+      Diff d = active ? diff(list->getInit(i)) : Diff{print(list->getInit(i)), {}};
+      elements.push_back(d.primal.text);
+      const Code index = Code::atom(std::to_string(i));
+      if (d.active()) loops.emplace_back(source(v, &index), d.terms);
+    }
+    for (auto& [target, terms] : loops) tangent_loop(target, "=", terms);
+    std::string text = decl + " = {";
+    for (std::size_t i = 0; i < elements.size(); ++i) text += (i ? ", " : "") + elements[i];
+    flush_pending();
+    emit_line(text + "};");
+    return;
+  }
+  const Expr* value = init;
+  if (const auto* list = dyn_cast<InitListExpr>(init->IgnoreImplicit()); list && list->getNumInits() == 1) {
+    value = list->getInit(0);
+  }
+  if (active) {
+    Diff d = diff(value);
+    if (d.active()) tangent_loop(source(v, nullptr), "=", d.terms);
+    flush_pending();
+    emit_line(decl + " = " + d.primal.text + ";");
+  } else {
+    const Code c = print(value);
+    flush_pending();
+    emit_line(decl + " = " + c.text + ";");
+  }
+}
+
+// The init or increment of a for loop, which must not need tangent code.
+std::string FunctionEmitter::loop_header_part(const Stmt* s) {
+  if (!s) return "";
+  if (const auto* decls = dyn_cast<DeclStmt>(s)) {
+    std::string text;
+    for (const Decl* d : decls->decls()) {
+      const auto* v = dyn_cast<VarDecl>(d);
+      if (!v || is_active(v)) {
+        error(d->getLocation(), "an active variable cannot be declared in a for-loop header; declare it before the loop");
+        return "";
+      }
+      std::string part = text.empty() ? declarator(v, activity_.is_t_typed(v)) : cpp_name(v);
+      if (v->getInit()) part += " = " + print(v->getInit()).text;
+      text += (text.empty() ? "" : ", ") + part;
+    }
+    return text;
+  }
+  if (const auto* e = dyn_cast<Expr>(s)) return print(e).text;
+  error(s->getBeginLoc(), "unsupported for-loop header");
+  return "";
+}
+
+void FunctionEmitter::statement(const Stmt* s) {
+  if (!s) return;
+  if (const auto* block = dyn_cast<CompoundStmt>(s)) {
+    emit_line("{");
+    for (const Stmt* child : block->body()) statement(child);
+    emit_line("}");
+    return;
+  }
+  if (const auto* decls = dyn_cast<DeclStmt>(s)) {
+    for (const Decl* d : decls->decls()) {
+      if (const auto* v = dyn_cast<VarDecl>(d)) {
+        local(v);
+      } else {
+        error(d->getLocation(), "this declaration is not supported inside a function by frontier-ad");
+      }
+    }
+    return;
+  }
+  if (const auto* ret = dyn_cast<ReturnStmt>(s)) {
+    const Expr* value = ret->getRetValue();
+    if (!value) {
+      emit_line("return;");
+      return;
+    }
+    if (pattern_.result) {
+      Diff d = diff(value);
+      tangent_loop(retd_ + "[" + nd_ + "]", "=", d.terms);
+      flush_pending();
+      emit_line("return " + d.primal.text + ";");
+    } else {
+      const Code c = print(value);
+      emit_line("return " + c.text + ";");
+    }
+    return;
+  }
+  if (const auto* branch = dyn_cast<IfStmt>(s)) {
+    if (branch->getInit() || branch->getConditionVariable()) {
+      error(s->getBeginLoc(), "if with an initialiser or a condition variable is not supported by frontier-ad");
+      return;
+    }
+    emit_line("if (" + print(branch->getCond()).text + ")");
+    if (!isa<CompoundStmt>(branch->getThen())) emit_line("{");
+    statement(branch->getThen());
+    if (!isa<CompoundStmt>(branch->getThen())) emit_line("}");
+    if (const Stmt* otherwise = branch->getElse()) {
+      emit_line("else");
+      const bool wrap = !isa<CompoundStmt>(otherwise) && !isa<IfStmt>(otherwise);
+      if (wrap) emit_line("{");
+      statement(otherwise);
+      if (wrap) emit_line("}");
+    }
+    return;
+  }
+  if (const auto* loop = dyn_cast<ForStmt>(s)) {
+    if (loop->getConditionVariable()) {
+      error(s->getBeginLoc(), "a for loop with a condition variable is not supported by frontier-ad");
+      return;
+    }
+    const std::string init = loop_header_part(loop->getInit());
+    const std::string cond = loop->getCond() ? print(loop->getCond()).text : "";
+    const std::string inc = loop_header_part(loop->getInc());
+    emit_line("for (" + init + "; " + cond + "; " + inc + ")");
+    if (!isa<CompoundStmt>(loop->getBody())) emit_line("{");
+    statement(loop->getBody());
+    if (!isa<CompoundStmt>(loop->getBody())) emit_line("}");
+    return;
+  }
+  if (const auto* loop = dyn_cast<WhileStmt>(s)) {
+    if (loop->getConditionVariable()) {
+      error(s->getBeginLoc(), "a while loop with a condition variable is not supported by frontier-ad");
+      return;
+    }
+    emit_line("while (" + print(loop->getCond()).text + ")");
+    if (!isa<CompoundStmt>(loop->getBody())) emit_line("{");
+    statement(loop->getBody());
+    if (!isa<CompoundStmt>(loop->getBody())) emit_line("}");
+    return;
+  }
+  if (const auto* loop = dyn_cast<DoStmt>(s)) {
+    emit_line("do");
+    if (!isa<CompoundStmt>(loop->getBody())) emit_line("{");
+    statement(loop->getBody());
+    if (!isa<CompoundStmt>(loop->getBody())) emit_line("}");
+    emit_line("while (" + print(loop->getCond()).text + ");");
+    return;
+  }
+  if (isa<BreakStmt>(s)) return emit_line("break;");
+  if (isa<ContinueStmt>(s)) return emit_line("continue;");
+  if (isa<NullStmt>(s)) return;
+  if (isa<GotoStmt>(s) || isa<IndirectGotoStmt>(s)) {
+    error(s->getBeginLoc(), "goto is not supported by frontier-ad");
+    return;
+  }
+  if (isa<LabelStmt>(s)) {
+    error(s->getBeginLoc(), "labels (goto targets) are not supported by frontier-ad");
+    return;
+  }
+  if (isa<SwitchStmt>(s)) {
+    error(s->getBeginLoc(), "switch is not supported by frontier-ad; use if/else");
+    return;
+  }
+  if (isa<CXXForRangeStmt>(s)) {
+    error(s->getBeginLoc(), "range-based for loops are not supported by frontier-ad; use an index loop");
+    return;
+  }
+  if (isa<CXXTryStmt>(s) || isa<CXXThrowExpr>(s)) {
+    error(s->getBeginLoc(), "exceptions are not supported by frontier-ad");
+    return;
+  }
+  if (const auto* e = dyn_cast<Expr>(s)) {
+    const Expr* bare = e->IgnoreParens();
+    if (const auto* cleanups = dyn_cast<ExprWithCleanups>(bare)) bare = cleanups->getSubExpr();
+    if (const auto* bin = dyn_cast<BinaryOperator>(bare); bin && bin->isAssignmentOp()) return assignment(bin);
+    if (const auto* call = dyn_cast<CallExpr>(bare); call && user_callee(call) && refers_to_active(call)) {
+      std::string text;
+      user_call(call, true, &text);
+      flush_pending();
+      emit_line(text + ";");
+      return;
+    }
+    const Code c = print(bare);
+    flush_pending();
+    emit_line(c.text + ";");
+    return;
+  }
+  error(s->getBeginLoc(), std::string("statement '") + s->getStmtClassName() + "' is not supported by frontier-ad");
+}
+
+std::string FunctionEmitter::emit() {
+  // Reserve every name the function uses, then name the generated entities.
+  NameCollector names;
+  names.names = &used_names_;
+  names.TraverseDecl(const_cast<FunctionDecl*>(fn_));
+  t_ = fresh("T");
+  const bool with_tangents = pattern_.any();
+  if (with_tangents) {
+    nbdirs_ = fresh("nbdirs");
+    nd_ = fresh("nd");
+  }
+  if (pattern_.result) retd_ = fresh(cpp_name(fn_) + "_retd");
+
+  std::vector<std::string> prologue;
+  std::vector<std::string> params;
+  for (unsigned i = 0; i < fn_->getNumParams(); ++i) {
+    const ParmVarDecl* p = fn_->getParamDecl(i);
+    const bool floating = has_floating_values(p->getOriginalType());
+    params.push_back(declarator(p, floating));
+    if (!pattern_.params[i]) {
+      if (activity_.is_active(p)) {  // a by-value parameter assigned an active value
+        tangent_names_[p] = fresh(cpp_name(p) + "d");
+        local_tangents_.insert(p);
+        prologue.push_back("frontier::LocalTangent<" + t_ + "> " + tangent_names_[p] + "(" + nbdirs_ + ");");
+      }
+      continue;
+    }
+    if (p->getName().empty()) {
+      error(p->getLocation(), "a parameter that has a tangent must have a name");
+      continue;
+    }
+    const std::string td = fresh(cpp_name(p) + "d");
+    const bool output = is_output_parameter(p);
+    params.push_back((output ? "" : "const ") + t_ + "* " + td);
+    tangent_names_[p] = td;
+    const QualType type = p->getOriginalType();
+    const bool by_value = !type->isPointerType() && !type->isArrayType() && !type->isReferenceType();
+    if (by_value && is_assigned(fn_->getBody(), p)) {
+      // The body may assign the parameter: work on a copy of its tangent.
+      const std::string copy = fresh(td);
+      prologue.push_back("frontier::LocalTangent<" + t_ + "> " + copy + "(" + nbdirs_ + ");");
+      prologue.push_back("for (int " + nd_ + " = 0; " + nd_ + " < " + nbdirs_ + "; ++" + nd_ + ") " + copy + "[" +
+                         nd_ + "] = " + td + "[" + nd_ + "];");
+      tangent_names_[p] = copy;
+      local_tangents_.insert(p);
+    }
+  }
+  if (pattern_.result) params.push_back(t_ + "* " + retd_);
+  if (with_tangents) params.push_back("int " + nbdirs_);
+
+  // Locals in declaration order.
+  struct Locals : RecursiveASTVisitor<Locals> {
+    std::vector<const VarDecl*> vars;
+    bool VisitVarDecl(VarDecl* v) {
+      if (!isa<ParmVarDecl>(v)) vars.push_back(v);
+      return true;
+    }
+  } locals;
+  locals.TraverseStmt(fn_->getBody());
+  for (const VarDecl* v : locals.vars) {
+    if (activity_.is_active(v)) {
+      tangent_names_[v] = fresh(cpp_name(v) + "d");
+      local_tangents_.insert(v);
+    }
+  }
+  for (unsigned i = 0; i < fn_->getNumParams(); ++i) {
+    const ParmVarDecl* p = fn_->getParamDecl(i);
+    if (!pattern_.params[i] && activity_.is_active(p) && !local_tangents_.count(p)) {
+      error(p->getLocation(), "internal error: parameter '" + cpp_name(p) + "' is active but has no tangent");
+    }
+  }
+
+  for (const std::string& line : prologue) emit_line(line);
+  if (const auto* body = dyn_cast<CompoundStmt>(fn_->getBody())) {
+    for (const Stmt* s : body->body()) statement(s);
+  }
+  const std::string body = out_;
+
+  // Mark tangent arguments the body does not read, so that the routine compiles without warnings.
+  std::string unused;
+  auto mentions = [&](const std::string& name) {
+    return std::regex_search(body, std::regex("\\b" + name + "\\b"));
+  };
+  for (unsigned i = 0; i < fn_->getNumParams(); ++i) {
+    const ParmVarDecl* p = fn_->getParamDecl(i);
+    if (pattern_.params[i] && tangent_names_.count(p) && !local_tangents_.count(p) && !mentions(tangent_names_[p])) {
+      unused += "(void)" + tangent_names_[p] + ";\n";
+    }
+  }
+  if (with_tangents && !mentions(nbdirs_)) unused += "(void)" + nbdirs_ + ";\n";
+  std::string usings;
+  for (const std::string& f : intrinsic_names()) {
+    if (std::regex_search(body, std::regex("(^|[^A-Za-z0-9_:.])" + f + "\\("))) usings += "using std::" + f + ";\n";
+  }
+
+  const QualType ret = fn_->getReturnType();
+  const std::string ret_type = ret->isRealFloatingType() ? t_ : ret.getAsString(policy_);
+  std::string text = "template <class " + t_ + ">\n" + ret_type + " " + name_ + "(";
+  for (std::size_t i = 0; i < params.size(); ++i) text += (i ? ", " : "") + params[i];
+  text += ") {\n" + usings + unused + body + "}\n";
+  return text;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------------------
+
+TangentGenerator::TangentGenerator(ASTContext& ctx, Reporter& reporter, bool (*scalar_type)(QualType))
+    : ctx_(ctx), reporter_(reporter), is_scalar_type_(scalar_type) {
+  for (const Decl* d : ctx.getTranslationUnitDecl()->decls()) {
+    if (const auto* nd = dyn_cast<NamedDecl>(d); nd && nd->getIdentifier()) {
+      taken_function_names_.push_back(nd->getNameAsString());
+    }
+  }
+}
+
+std::string TangentGenerator::fresh_function_name(const std::string& base) {
+  auto taken = [&](const std::string& n) {
+    return std::find(taken_function_names_.begin(), taken_function_names_.end(), n) != taken_function_names_.end();
+  };
+  // Only the user's names are avoided: routines generated for different functions may share a name, as
+  // C++ overloads, when those functions do (the augmented residual and the residual it calls).
+  std::string name = base;
+  for (int k = 0; taken(name); ++k) name = base + "_" + std::to_string(k);
+  return name;
+}
+
+std::string TangentGenerator::require_tangent(const FunctionDecl* fn, const std::vector<bool>& wrt) {
+  FunctionActivity activity(fn, is_scalar_type_);
+  const std::set<const VarDecl*> varied = activity.varied(wrt);
+  ActivityPattern pattern;
+  pattern.params = wrt;
+  for (unsigned i = 0; i < fn->getNumParams(); ++i) {
+    if (is_output_parameter(fn->getParamDecl(i)) && varied.count(fn->getParamDecl(i))) pattern.params[i] = true;
+  }
+  pattern.result = fn->getReturnType()->isRealFloatingType() && activity.result_varied(wrt);
+  return require(fn, pattern, fn->getLocation());
+}
+
+std::string TangentGenerator::require_primal(const FunctionDecl* fn) {
+  ActivityPattern none;
+  none.params.assign(fn->getNumParams(), false);
+  return require(fn, none, fn->getLocation());
+}
+
+std::string TangentGenerator::require(const FunctionDecl* fn, const ActivityPattern& pattern, SourceLocation use) {
+  const Key key{fn, pattern};
+  if (in_progress_[fn] > 0) {
+    reporter_.error(use, "recursive call of '" + fn->getNameAsString() + "' is not supported by frontier-ad");
+    return fn->getNameAsString();
+  }
+  if (auto it = names_.find(key); it != names_.end()) return it->second;
+  std::string name;
+  if (!pattern.any()) {
+    name = fn->getNameAsString();
+  } else {
+    const int variant = variants_[fn]++;
+    name = fresh_function_name(fn->getNameAsString() + "_d" + (variant ? std::to_string(variant) : ""));
+  }
+  names_[key] = name;
+  ++in_progress_[fn];
+  FunctionEmitter emitter(*this, fn, pattern, name);
+  std::string text = emitter.emit();
+  --in_progress_[fn];
+  routines_.push_back(Routine{fn, pattern.any(), std::move(text)});
+  return name;
+}
+
+std::string TangentGenerator::require_global(const VarDecl* var, SourceLocation use) {
+  if (auto it = globals_.find(var); it != globals_.end()) return it->second;
+  const std::string name = var->getNameAsString();
+  globals_[var] = name;
+  const QualType type = var->getType();
+  if (!type.isConstQualified() || !var->getInit()) {
+    reporter_.error(use, "global variable '" + name +
+                             "' is not a constant; frontier-ad supports only const and constexpr globals");
+    return name;
+  }
+  if (var->getDeclContext()->getRedeclContext()->isRecord()) {
+    reporter_.error(use, "static data member '" + name + "' is not supported by frontier-ad");
+    return name;
+  }
+  // Print the initialiser through a routine-less emitter would need a function; constants are passive and
+  // built from literals and other constants, which the source text already shows as the user wrote them.
+  const SourceManager& sm = ctx_.getSourceManager();
+  const Expr* init = var->getInit();
+  std::string init_text =
+      Lexer::getSourceText(sm.getExpansionRange(init->getSourceRange()), sm,
+                           ctx_.getLangOpts())
+          .str();
+  // Constants the initialiser names come first.
+  struct Refs : RecursiveASTVisitor<Refs> {
+    std::vector<const VarDecl*> vars;
+    bool VisitDeclRefExpr(DeclRefExpr* e) {
+      if (const auto* v = dyn_cast<VarDecl>(e->getDecl()); v && v->hasGlobalStorage()) vars.push_back(v);
+      return true;
+    }
+  } refs;
+  refs.TraverseStmt(const_cast<Expr*>(init));
+  for (const VarDecl* v : refs.vars) require_global(v, use);
+  PrintingPolicy policy(ctx_.getLangOpts());
+  std::string decl;
+  llvm::raw_string_ostream os(decl);
+  type.getUnqualifiedType().print(os, policy, name);
+  os.flush();
+  global_code_.push_back((var->isConstexpr() ? "constexpr " : "const ") + decl + " = " + init_text + ";\n");
+  return name;
+}
+
+std::string TangentGenerator::code() const {
+  std::string text;
+  for (const std::string& g : global_code_) text += g;
+  if (!global_code_.empty()) text += "\n";
+  for (std::size_t i = 0; i < routines_.size(); ++i) {
+    if (i) text += "\n";
+    const Routine& routine = routines_[i];
+    if (auto it = annotations_.find({routine.fn, routine.tangent}); it != annotations_.end()) {
+      std::string::size_type start = 0;
+      while (start < it->second.size()) {
+        const std::string::size_type end = it->second.find('\n', start);
+        text += "// " + it->second.substr(start, end - start) + "\n";
+        if (end == std::string::npos) break;
+        start = end + 1;
+      }
+    }
+    text += routine.text;
+  }
+  return text;
+}
+
+}  // namespace frontier::ad

@@ -1,0 +1,1 @@
+# Mechanisms: one .cpp each (see README).

@@ -1,0 +1,1 @@
+frontier_add_test(local_tangent_test SOURCES local_tangent_test.cpp LIBRARIES frontier::runtime)
