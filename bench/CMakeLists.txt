@@ -1,1 +1,9 @@
+# Google Benchmark programs; the figures and the commands that produce them are in docs/BENCHMARKS.md.
+find_package(benchmark REQUIRED)
 
+add_executable(codegen_bench codegen_bench.cpp)
+target_link_libraries(codegen_bench PRIVATE benchmark::benchmark frontier::mechanisms frontier_ad_lib
+                                            frontier::compile_options)
+target_compile_definitions(codegen_bench PRIVATE
+  FRONTIER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FRONTIER_CLANG_RESOURCE_DIR="${FRONTIER_CLANG_RESOURCE_DIR}")

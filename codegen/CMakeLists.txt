@@ -5,7 +5,7 @@ if(NOT LLVM_PACKAGE_VERSION VERSION_GREATER_EQUAL 14)
 endif()
 
 # The parser needs Clang's resource directory (its own <stddef.h>, ...) to parse <cmath> from anywhere.
-set(FRONTIER_CLANG_RESOURCE_DIR "${LLVM_LIBRARY_DIR}/clang/${LLVM_PACKAGE_VERSION}")
+set(FRONTIER_CLANG_RESOURCE_DIR "${LLVM_LIBRARY_DIR}/clang/${LLVM_PACKAGE_VERSION}" CACHE INTERNAL "")
 if(NOT EXISTS "${FRONTIER_CLANG_RESOURCE_DIR}/include/stddef.h")
   message(FATAL_ERROR "Clang's resource directory was not found at ${FRONTIER_CLANG_RESOURCE_DIR}; "
                       "install libclang-common-14-dev (scripts/install-deps does)")
