@@ -1,0 +1,6 @@
+void f(double x, double& y) {
+  y = x;
+  goto done;
+done:
+  y = 2 * y;
+}

@@ -1,0 +1,2 @@
+#include <cmath>
+void f(double x, double& y) { y = std::erf(x); }

@@ -1,0 +1,1 @@
+void f(double x, int n, double& y) { y = n * x; }
