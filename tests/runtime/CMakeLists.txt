@@ -1,1 +1,2 @@
 frontier_add_test(local_tangent_test SOURCES local_tangent_test.cpp LIBRARIES frontier::runtime)
+frontier_add_test(taylor_test SOURCES taylor_test.cpp LIBRARIES frontier::runtime)
