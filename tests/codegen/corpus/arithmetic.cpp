@@ -1,0 +1,105 @@
+// Corpus input for frontier-ad: arithmetic operators, assignments, constants, casts and passive variables.
+//
+// Every function here is differentiated at build time (see CMakeLists.txt) and checked against finite
+// differences and dual numbers by corpus_arithmetic_test.cpp, which also includes this file twice: once as
+// written and once with `double` mapped to a dual-number type. So the code must stay valid for both.
+#include <cmath>
+
+constexpr double kGravity = 9.81;
+const double kHalf = 0.5;
+
+double sum_and_difference(double x, double y) { return x + y - 2.0 * x; }
+
+double product_of_three(double x, double y) { return x * y * x; }
+
+double quotient(double x, double y) { return (x + 1.0) / (y * y + 1.0); }
+
+double quotient_of_products(double x, double y) { return (x * y) / (x - y * y); }
+
+double unary_signs(double x) { return -x * -(x + 1.0) + (+x); }
+
+double compound_add_sub(double x, double y) {
+  double s = x;
+  s += y * y;
+  s -= x * y;
+  s += 2.0;
+  return s;
+}
+
+double compound_mul_div(double x, double y) {
+  double s = x + 1.0;
+  s *= y;
+  s /= x * x + 2.0;
+  s *= 3.0;
+  s /= 2.0;
+  return s;
+}
+
+double self_assignment(double x) {
+  double s = x;
+  s = s * s + s;
+  s = s / (1.0 + s * s);
+  s = s - s * x;
+  return s;
+}
+
+double conditional_expression(double x, double y) { return x > y ? x * y : x - y; }
+
+double nested_conditional(double x) { return x < -0.5 ? x * x : (x < 0.5 ? 2.0 * x : x * x * x); }
+
+double literal_and_constexpr(double x) {
+  constexpr double k = 2.5;
+  const double c = 0.5;
+  return k * x + c * x * x + M_PI * x + 1e-1 * x;
+}
+
+double global_constants(double x, double y) { return kGravity * x * y + kHalf * y; }
+
+double integer_parameter(double x, int n) {
+  const int half = n / 2;
+  return n * x + x / n + half * x * x;
+}
+
+double explicit_casts(double x) {
+  const int n = static_cast<int>(3.9);
+  const double s = static_cast<double>(n) * x;
+  return s + double(n) * x * x + static_cast<double>(x);
+}
+
+double increments(double x) {
+  double s = x * x;
+  s++;
+  ++s;
+  s--;
+  int k = 0;
+  ++k;
+  k++;
+  return s * k;
+}
+
+double boolean_flag(double x, double y) {
+  const bool bigger = x > y;
+  double r = x * 2.0;
+  if (bigger && !(y > 10.0)) r = y * y;
+  return r;
+}
+
+double long_expression(double x, double y, double z) {
+  return (x * y - z) * (x + y * z) / (1.0 + x * x) - (z - x) * (y - 1.0) * 0.25 + x / y / z;
+}
+
+// Generated names (tmp, nd, nbdirs, xd) must not collide with the user's.
+double name_collisions(double x, double xd, double tmp, double nd) {
+  const double nbdirs = x * xd + tmp;
+  return nbdirs * nd + x * x;
+}
+
+// Only x is an independent: y contributes to the value but not to the tangent.
+double independent_subset(double x, double y) { return x * y + y * y; }
+
+double passive_locals(double x) {
+  double scale = 3.0;
+  scale = scale * 2.0;
+  double offset = scale - 1.0;
+  return scale * x + offset;
+}
