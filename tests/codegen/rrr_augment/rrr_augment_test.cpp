@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "frontier/taylor.hpp"
 #include "rrr.hpp"  // generated at build time from mechanisms/rrr.cpp
 
 namespace original {
@@ -132,6 +133,79 @@ TEST_F(RrrAugment, StartPointOfThePaperSolvesTheBoundarySystem) {
   EXPECT_NEAR(rw[1], 0, kRoundoff);
   for (double r : rwtxid) EXPECT_NEAR(r, 0, kRoundoff);
   EXPECT_NEAR(nxi, 0, kRoundoff);
+}
+
+// The third route: the Taylor runtime records the generated primal residual, and its first-order sweep is
+// the Jacobian; it must equal the generated tangent RWd.
+TEST_F(RrrAugment, TaylorRuntimeJacobianEqualsGeneratedTangent) {
+  using frontier::Tape;
+  using frontier::Taylor;
+  for (int trial = 0; trial < 20; ++trial) {
+    const double u[2] = {uniform(-7, 7), uniform(-7, 7)};
+    const double v[3] = {uniform(-4, 4), uniform(-4, 4), uniform(-4, 4)};
+    const double xi[2] = {uniform(-1, 1), uniform(-1, 1)};
+    Tape tape;
+    {
+      Tape::Recording recording(tape);
+      Taylor tu[2], tv[3], trw[2];
+      for (int i = 0; i < 2; ++i) tu[i] = u[i];  // constants: only v is an input
+      for (int i = 0; i < 3; ++i) tv[i] = tape.input(v[i]);
+      gen::ResidualW(tu, tv, trw);
+      for (const Taylor& r : trw) tape.output(r);
+    }
+    const double vd[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    double rw[2], rwd[6], rwtxi, rwtxid[3], nxi;
+    gen::ResidualW_d(u, v, vd, xi, rw, rwd, rwtxi, rwtxid, nxi, 3);
+    for (int j = 0; j < 3; ++j) {
+      double dv[3] = {0, 0, 0}, dr[2];
+      dv[j] = 1;
+      tape.linear(dv, dr);
+      for (int i = 0; i < 2; ++i) EXPECT_NEAR(dr[i], rwd[i * 3 + j], kRoundoff * 10) << i << "," << j;
+    }
+  }
+}
+
+// The continuation differentiates the boundary residual (RW, RWtXid, nXi) once more, with respect to all of
+// U = (u, v, xi), by running the generated tangent on Taylor values. Checked against central differences of
+// the generated tangent evaluated in double.
+template <class Scalar>
+void boundary_residual(const Scalar* U, Scalar* R) {  // U = (u, v, xi): 7 unknowns; R: 6 equations
+  const Scalar vd[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  Scalar rw[2], rwd[6], rwtxi, rwtxid[3], nxi;
+  gen::ResidualW_d(U, U + 2, vd, U + 5, rw, rwd, rwtxi, rwtxid, nxi, 3);
+  R[0] = rw[0], R[1] = rw[1], R[2] = rwtxid[0], R[3] = rwtxid[1], R[4] = rwtxid[2], R[5] = nxi;
+}
+
+TEST_F(RrrAugment, BoundarySystemJacobianOnTaylorMatchesFiniteDifferences) {
+  using frontier::Tape;
+  using frontier::Taylor;
+  constexpr double kStep = 1e-6, kFiniteDifferenceTolerance = 1e-7;  // O(h² |R'''|) + O(eps |R| / h)
+  for (int trial = 0; trial < 10; ++trial) {
+    double U[7];
+    for (double& x : U) x = uniform(-2, 2);
+    Tape tape;
+    {
+      Tape::Recording recording(tape);
+      Taylor tU[7], tR[6];
+      for (int i = 0; i < 7; ++i) tU[i] = tape.input(U[i]);
+      boundary_residual(tU, tR);
+      for (const Taylor& r : tR) tape.output(r);
+    }
+    for (int j = 0; j < 7; ++j) {
+      double dU[7] = {0, 0, 0, 0, 0, 0, 0}, dR[6];
+      dU[j] = 1;
+      tape.linear(dU, dR);
+      double Up[7], Um[7], Rp[6], Rm[6];
+      for (int i = 0; i < 7; ++i) Up[i] = Um[i] = U[i];
+      Up[j] += kStep;
+      Um[j] -= kStep;
+      boundary_residual(Up, Rp);
+      boundary_residual(Um, Rm);
+      for (int i = 0; i < 6; ++i) {
+        EXPECT_NEAR(dR[i], (Rp[i] - Rm[i]) / (2 * kStep), kFiniteDifferenceTolerance) << i << "," << j;
+      }
+    }
+  }
 }
 
 }  // namespace
