@@ -1138,6 +1138,8 @@ std::string FunctionEmitter::emit() {
   };
   for (unsigned i = 0; i < fn_->getNumParams(); ++i) {
     const ParmVarDecl* p = fn_->getParamDecl(i);
+    // A parameter the body ignores (the user may have marked it [[maybe_unused]], which is not printed).
+    if (!p->getName().empty() && !mentions(cpp_name(p))) unused += "(void)" + cpp_name(p) + ";\n";
     if (pattern_.params[i] && tangent_names_.count(p) && !local_tangents_.count(p) && !mentions(tangent_names_[p])) {
       unused += "(void)" + tangent_names_[p] + ";\n";
     }

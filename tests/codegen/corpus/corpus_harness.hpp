@@ -212,4 +212,15 @@ template <class Eval, class Tangent>
   return ::testing::AssertionFailure() << failure_count << " mismatches:" << failures.str();
 }
 
+// tangent_agrees on each of several domains (each on one side of a kink or a branch).
+template <class Eval, class Tangent>
+::testing::AssertionResult tangent_agrees_on_each(const std::vector<std::vector<Interval>>& domains, int outputs,
+                                                  Eval eval, Tangent tangent) {
+  for (std::size_t i = 0; i < domains.size(); ++i) {
+    ::testing::AssertionResult r = tangent_agrees(domains[i], outputs, eval, tangent);
+    if (!r) return r << "\n  (on domain " << i << ")";
+  }
+  return ::testing::AssertionSuccess();
+}
+
 }  // namespace corpus

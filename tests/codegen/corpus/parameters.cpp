@@ -44,7 +44,7 @@ double value_and_output(double x, double* y) {
   return sin(x);
 }
 
-double unused_independent(double x, double y) { return x * 2.0 + 0.0 * 1.0; }
+double unused_independent(double x, [[maybe_unused]] double y) { return x * 2.0; }
 
 void partially_constant_output(double x, double y[2]) {
   y[0] = x * x;
