@@ -1,5 +1,10 @@
-# The runtime: header-only support that generated code and the continuation engine build on.
-add_library(frontier_runtime INTERFACE)
+# The runtime: Taylor series on a tape, ANM patches and branches; the headers that generated code uses.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_library(frontier_runtime STATIC
+  src/patch.cpp
+  src/branch.cpp)
 add_library(frontier::runtime ALIAS frontier_runtime)
-target_include_directories(frontier_runtime INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_features(frontier_runtime INTERFACE cxx_std_17)
+target_include_directories(frontier_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(frontier_runtime PUBLIC cxx_std_17)
+target_link_libraries(frontier_runtime PUBLIC Eigen3::Eigen PRIVATE frontier::compile_options)

@@ -25,7 +25,8 @@
 //   w = u^r   : w_k = (1/(k u_0)) Σ_{j=1..k} (r j - (k - j)) u_j w_{k-j}          (real r, u_0 != 0)
 //   s = sin u, c = cos u   : s_k = (1/k) Σ j u_j c_{k-j},  c_k = -(1/k) Σ j u_j s_{k-j}
 //   s = sinh u, c = cosh u : s_k = (1/k) Σ j u_j c_{k-j},  c_k =  (1/k) Σ j u_j s_{k-j}
-//   w' = u' / q (atan: q = 1 + u², asin: q = √(1 - u²)) : w_k = (u_k - (1/k) Σ_{j=1..k-1} j w_j q_{k-j}) / q_0
+//   w' = u' / q (atan: q = 1 + u², asin: q = √(1 - u²)) : w_k = (u_k - (1/k) Σ_{j=1..k-1} j w_j q_{k-j}) /
+//   q_0
 // and tan = sin/cos, tanh = sinh/cosh, acos = π/2 - asin, atan2 through atan of the better-conditioned
 // ratio, hypot = √(a² + b²), cbrt and pow with a real exponent through u^r, pow with an integer exponent by
 // repeated multiplication (exact at u_0 = 0).
@@ -85,8 +86,24 @@ class Taylor {
 class Tape {
  public:
   enum class Op : unsigned char {
-    kInput, kAdd, kSub, kMul, kDiv, kAddConst, kMulConst, kConstSub, kConstDiv, kSqrt, kExp, kLog, kPowReal,
-    kSin, kCos, kSinh, kCosh, kIntegral
+    kInput,
+    kAdd,
+    kSub,
+    kMul,
+    kDiv,
+    kAddConst,
+    kMulConst,
+    kConstSub,
+    kConstDiv,
+    kSqrt,
+    kExp,
+    kLog,
+    kPowReal,
+    kSin,
+    kCos,
+    kSinh,
+    kCosh,
+    kIntegral
   };
 
   /// Starts recording on this tape in the current thread (tapes nest: the previous one is restored).
@@ -124,12 +141,15 @@ class Tape {
   void prepare(int order) {
     order_ = order;
     coef_.assign(nodes_.size() * static_cast<std::size_t>(order + 1), 0.0);
-    for (std::size_t i = 0; i < nodes_.size(); ++i) coef_[i * static_cast<std::size_t>(order + 1)] = nodes_[i].value;
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+      coef_[i * static_cast<std::size_t>(order + 1)] = nodes_[i].value;
   }
   int order() const { return order_; }
 
   double& input_coefficient(int input, int k) { return at(inputs_[static_cast<std::size_t>(input)], k); }
-  double output_coefficient(int output, int k) const { return at(outputs_[static_cast<std::size_t>(output)], k); }
+  double output_coefficient(int output, int k) const {
+    return at(outputs_[static_cast<std::size_t>(output)], k);
+  }
 
   /// Order-k coefficients of every node from the lower ones and the inputs' order-k coefficients.
   void sweep(int k);
@@ -210,7 +230,8 @@ inline Taylor operator-(const Taylor& a) {
 inline Taylor operator+(const Taylor& a) { return a; }
 inline Taylor operator-(const Taylor& a, const Taylor& b) {
   if (detail::both_constant(a, b)) return a.value() - b.value();
-  if (b.is_constant()) return Tape::active().record(Tape::Op::kAddConst, a, -b.value(), a.value() - b.value());
+  if (b.is_constant())
+    return Tape::active().record(Tape::Op::kAddConst, a, -b.value(), a.value() - b.value());
   if (a.is_constant()) return Tape::active().record(Tape::Op::kConstSub, b, a.value(), a.value() - b.value());
   return Tape::active().record(Tape::Op::kSub, a, b, 0.0, a.value() - b.value());
 }
@@ -222,7 +243,8 @@ inline Taylor operator*(const Taylor& a, const Taylor& b) {
 }
 inline Taylor operator/(const Taylor& a, const Taylor& b) {
   if (detail::both_constant(a, b)) return a.value() / b.value();
-  if (b.is_constant()) return Tape::active().record(Tape::Op::kMulConst, a, 1.0 / b.value(), a.value() / b.value());
+  if (b.is_constant())
+    return Tape::active().record(Tape::Op::kMulConst, a, 1.0 / b.value(), a.value() / b.value());
   if (a.is_constant()) return Tape::active().record(Tape::Op::kConstDiv, b, a.value(), a.value() / b.value());
   return Tape::active().record(Tape::Op::kDiv, a, b, 0.0, a.value() / b.value());
 }
@@ -258,7 +280,8 @@ inline Taylor log10(const Taylor& u) { return log(u) * (1.0 / std::log(10.0)); }
 inline Taylor sin(const Taylor& u) {  // with its companion cos u
   if (u.is_constant()) return std::sin(u.value());
   Taylor c;
-  return Tape::active().record_pair(Tape::Op::kSin, Tape::Op::kCos, u, std::sin(u.value()), std::cos(u.value()), &c);
+  return Tape::active().record_pair(Tape::Op::kSin, Tape::Op::kCos, u, std::sin(u.value()),
+                                    std::cos(u.value()), &c);
 }
 inline Taylor cos(const Taylor& u) {
   if (u.is_constant()) return std::cos(u.value());
@@ -269,27 +292,28 @@ inline Taylor cos(const Taylor& u) {
 inline Taylor tan(const Taylor& u) {  // sin / cos
   if (u.is_constant()) return std::tan(u.value());
   Taylor c;
-  const Taylor s =
-      Tape::active().record_pair(Tape::Op::kSin, Tape::Op::kCos, u, std::sin(u.value()), std::cos(u.value()), &c);
+  const Taylor s = Tape::active().record_pair(Tape::Op::kSin, Tape::Op::kCos, u, std::sin(u.value()),
+                                              std::cos(u.value()), &c);
   return s / c;
 }
 inline Taylor sinh(const Taylor& u) {
   if (u.is_constant()) return std::sinh(u.value());
   Taylor c;
-  return Tape::active().record_pair(Tape::Op::kSinh, Tape::Op::kCosh, u, std::sinh(u.value()), std::cosh(u.value()),
-                                    &c);
+  return Tape::active().record_pair(Tape::Op::kSinh, Tape::Op::kCosh, u, std::sinh(u.value()),
+                                    std::cosh(u.value()), &c);
 }
 inline Taylor cosh(const Taylor& u) {
   if (u.is_constant()) return std::cosh(u.value());
   Taylor c;
-  Tape::active().record_pair(Tape::Op::kSinh, Tape::Op::kCosh, u, std::sinh(u.value()), std::cosh(u.value()), &c);
+  Tape::active().record_pair(Tape::Op::kSinh, Tape::Op::kCosh, u, std::sinh(u.value()), std::cosh(u.value()),
+                             &c);
   return c;
 }
 inline Taylor tanh(const Taylor& u) {  // sinh / cosh
   if (u.is_constant()) return std::tanh(u.value());
   Taylor c;
-  const Taylor s =
-      Tape::active().record_pair(Tape::Op::kSinh, Tape::Op::kCosh, u, std::sinh(u.value()), std::cosh(u.value()), &c);
+  const Taylor s = Tape::active().record_pair(Tape::Op::kSinh, Tape::Op::kCosh, u, std::sinh(u.value()),
+                                              std::cosh(u.value()), &c);
   return s / c;
 }
 inline Taylor atan(const Taylor& u) {  // w' = u' / (1 + u²)
@@ -360,12 +384,23 @@ inline void Tape::sweep(int k) {
     auto w = [&](int j) { return at(self, j); };
     double r = 0.0;
     switch (n.op) {
-      case Op::kInput: continue;  // set by the caller
-      case Op::kAdd: r = a(k) + at(n.b, k); break;
-      case Op::kSub: r = a(k) - at(n.b, k); break;
-      case Op::kAddConst: r = n.a >= 0 ? a(k) : 0.0; break;
-      case Op::kMulConst: r = n.c * a(k); break;
-      case Op::kConstSub: r = -a(k); break;
+      case Op::kInput:
+        continue;  // set by the caller
+      case Op::kAdd:
+        r = a(k) + at(n.b, k);
+        break;
+      case Op::kSub:
+        r = a(k) - at(n.b, k);
+        break;
+      case Op::kAddConst:
+        r = n.a >= 0 ? a(k) : 0.0;
+        break;
+      case Op::kMulConst:
+        r = n.c * a(k);
+        break;
+      case Op::kConstSub:
+        r = -a(k);
+        break;
       case Op::kMul:
         for (int j = 0; j <= k; ++j) r += a(j) * at(n.b, k - j);
         break;
@@ -420,24 +455,42 @@ inline void Tape::sweep(int k) {
 inline double Tape::first_order(const Node& n, int self, double da, double db) const {
   const double w0 = n.value;
   switch (n.op) {
-    case Op::kInput: return 0.0;
-    case Op::kAdd: return da + db;
-    case Op::kSub: return da - db;
-    case Op::kAddConst: return da;
-    case Op::kMulConst: return n.c * da;
-    case Op::kConstSub: return -da;
-    case Op::kMul: return nodes_[static_cast<std::size_t>(n.b)].value * da + nodes_[static_cast<std::size_t>(n.a)].value * db;
-    case Op::kDiv: return (da - w0 * db) / nodes_[static_cast<std::size_t>(n.b)].value;
-    case Op::kConstDiv: return -w0 * da / nodes_[static_cast<std::size_t>(n.a)].value;
-    case Op::kSqrt: return da / (2.0 * w0);
-    case Op::kExp: return w0 * da;
-    case Op::kLog: return da / nodes_[static_cast<std::size_t>(n.a)].value;
-    case Op::kPowReal: return n.c * w0 * da / nodes_[static_cast<std::size_t>(n.a)].value;
-    case Op::kSin: return nodes_[static_cast<std::size_t>(n.b)].value * da;   // cos u_0
-    case Op::kCos: return -nodes_[static_cast<std::size_t>(n.b)].value * da;  // -sin u_0
+    case Op::kInput:
+      return 0.0;
+    case Op::kAdd:
+      return da + db;
+    case Op::kSub:
+      return da - db;
+    case Op::kAddConst:
+      return da;
+    case Op::kMulConst:
+      return n.c * da;
+    case Op::kConstSub:
+      return -da;
+    case Op::kMul:
+      return nodes_[static_cast<std::size_t>(n.b)].value * da +
+             nodes_[static_cast<std::size_t>(n.a)].value * db;
+    case Op::kDiv:
+      return (da - w0 * db) / nodes_[static_cast<std::size_t>(n.b)].value;
+    case Op::kConstDiv:
+      return -w0 * da / nodes_[static_cast<std::size_t>(n.a)].value;
+    case Op::kSqrt:
+      return da / (2.0 * w0);
+    case Op::kExp:
+      return w0 * da;
+    case Op::kLog:
+      return da / nodes_[static_cast<std::size_t>(n.a)].value;
+    case Op::kPowReal:
+      return n.c * w0 * da / nodes_[static_cast<std::size_t>(n.a)].value;
+    case Op::kSin:
+      return nodes_[static_cast<std::size_t>(n.b)].value * da;  // cos u_0
+    case Op::kCos:
+      return -nodes_[static_cast<std::size_t>(n.b)].value * da;  // -sin u_0
     case Op::kSinh:
-    case Op::kCosh: return nodes_[static_cast<std::size_t>(n.b)].value * da;
-    case Op::kIntegral: return da / nodes_[static_cast<std::size_t>(n.b)].value;
+    case Op::kCosh:
+      return nodes_[static_cast<std::size_t>(n.b)].value * da;
+    case Op::kIntegral:
+      return da / nodes_[static_cast<std::size_t>(n.b)].value;
   }
   (void)self;
   return 0.0;

@@ -1,0 +1,79 @@
+// A branch: a solution curve of R(U) = 0 followed by ANM patches, as a continuous representation U(s) in
+// arclength s that can be evaluated, differentiated and sampled at any density.
+//
+// A branch ends when it closes on itself (it comes back to its start point with its start tangent), when it
+// leaves the bounding box, or at the patch limit; each end is reported with its reason. Along the branch
+// the sign of det [J; U_1^T] is recorded at every patch start: it changes across a simple bifurcation point,
+// not at a fold, which is the paper's detector.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "frontier/patch.hpp"
+
+namespace frontier {
+
+struct Box {
+  Eigen::VectorXd lower, upper;  // per unknown; ±inf for an unbounded coordinate
+  bool contains(const Eigen::VectorXd& U) const {
+    return (U.array() >= lower.array()).all() && (U.array() <= upper.array()).all();
+  }
+};
+
+struct BranchOptions {
+  AnmOptions anm;
+  int max_patches = 1000;
+  std::optional<Box> box;
+  double closure_distance = 1e-7;  // times the problem scale: how close the curve must come back
+};
+
+enum class BranchEnd { kClosed, kLeftBox, kPatchLimit, kFailed };
+const char* to_string(BranchEnd end);
+
+/// A point of a branch where a test function changes sign.
+struct BranchEvent {
+  int patch;
+  double a;  // within the patch
+  double s;  // arclength along the branch
+  Eigen::VectorXd U;
+};
+
+class Branch {
+ public:
+  std::vector<Patch> patches;  // the last one is cut where the branch ends
+  BranchEnd end = BranchEnd::kFailed;
+  std::string message;  // why it ended, for a person
+
+  double length() const { return starts_.empty() ? 0.0 : starts_.back() + patch_length(patches.size() - 1); }
+  /// U at arclength s in [0, length()].
+  Eigen::VectorXd at(double s) const;
+  /// Unit tangent dU/ds at arclength s.
+  Eigen::VectorXd tangent(double s) const;
+  /// Points at most `spacing` apart in arclength, both ends included.
+  std::vector<Eigen::VectorXd> samples(double spacing) const;
+  /// Where `g(U, dU/da)` changes sign, located to rounding by bisection on the patches' polynomials.
+  std::vector<BranchEvent> events(
+      const std::function<double(const Eigen::VectorXd&, const Eigen::VectorXd&)>& g) const;
+  /// Patch indices i such that det changes sign between patch i and patch i + 1.
+  std::vector<int> determinant_sign_changes() const;
+
+  // Construction (by trace_branch).
+  void append(Patch p);
+  /// Arclength from the start of patch i to its parameter a.
+  double arclength_in_patch(std::size_t i, double a) const;
+
+ private:
+  double patch_length(std::size_t i) const { return arclength_in_patch(i, patches[i].a_max); }
+  // Patch and parameter a at arclength s.
+  std::pair<std::size_t, double> locate(double s) const;
+  std::vector<double> starts_;  // arclength at each patch start
+};
+
+/// Follows the curve through U0 in the direction of `tangent` (which need not be exact).
+Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const Eigen::VectorXd& tangent,
+                    const BranchOptions& options);
+
+}  // namespace frontier

@@ -1,0 +1,73 @@
+// One step of the Asymptotic Numerical Method: a Taylor patch U(a) = U_0 + Σ_{k=1..K} a^k U_k of a solution
+// curve of R(U) = 0, valid for a in [0, a_max].
+//
+//   order 1:  J U_1 = 0, |U_1| = 1, oriented along the previous tangent (J = R'(U_0));
+//   order k:  [J; U_1^T] U_k = [-F_k; 0], F_k the order-k coefficient of R(U(a)) with U_k = 0.
+//
+// The bordered matrix is the same at every order: one LU factorisation per patch, K - 1 back-substitutions;
+// F_k comes from the tape (taylor.hpp) at O(k) per operation. a is the pseudo-arclength <U(a) - U_0, U_1>.
+//
+// Validity range: the residual criterion (ε / |F_{K+1}|)^(1/(K+1)), the coefficient criterion
+// (δ |U_1| / |U_K|)^(1/(K-1)), or the smaller of the two; where the odd or even coefficients vanish
+// (symmetric points, or a circle, whose pseudo-arclength series is even) U_{K-1} and F_K stand in for U_K and
+// F_{K+1}, so that a vanishing coefficient cannot inflate the range. Then |R(U(a))|∞ is evaluated at points
+// of the patch and a_max shrinks until every one meets the tolerance ε.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "frontier/residual.hpp"
+
+namespace frontier {
+
+/// Which estimate of the validity range a patch uses before its residual is checked along it.
+enum class RangeCriterion {
+  kResidual,     // (ε / |F_{K+1}|)^(1/(K+1)): the tolerance itself decides (default)
+  kCoefficient,  // (δ |U_1| / |U_K|)^(1/(K-1)): the classical criterion of Cochelin et al.
+  kBoth,         // the smaller of the two
+};
+
+struct AnmOptions {
+  int order = 20;  // K
+  RangeCriterion criterion = RangeCriterion::kResidual;
+  double tolerance = 1e-10;         // ε: |R|∞ at every point of every patch, times `scale`
+  double coefficient_delta = 1e-8;  // δ of the coefficient criterion
+  double scale = 1.0;               // problem scale multiplying the tolerance
+  int residual_checks = 8;          // points of each patch where |R| is evaluated
+  int max_shrinks = 30;             // factor 0.7 each
+};
+
+struct Patch {
+  Eigen::MatrixXd coefficients;  // n x (K + 1), column k is U_k
+  double a_max = 0.0;            // validity range
+  double determinant = 0.0;      // det [J; U_1^T] at U_0
+  double residual_max = 0.0;     // max |R|∞ found at the checked points
+
+  int order() const { return static_cast<int>(coefficients.cols()) - 1; }
+  Eigen::VectorXd start() const { return coefficients.col(0); }
+  Eigen::VectorXd tangent() const { return coefficients.col(1); }
+  /// U(a) by Horner's scheme.
+  Eigen::VectorXd at(double a) const;
+  /// dU/da.
+  Eigen::VectorXd derivative(double a) const;
+  Eigen::VectorXd end() const { return at(a_max); }
+};
+
+/// The unit tangent of the solution curve at U0: the null vector of J, oriented along `previous` (which
+/// may be zero: then the sign is that of the largest component). Empty when J is rank deficient, i.e.
+/// when U0 is a singular point of the curve.
+std::optional<Eigen::VectorXd> tangent_at(const Eigen::MatrixXd& J, const Eigen::VectorXd& previous);
+
+/// Newton's method on [R(U); <U - U_guess, t>] = 0: moves U onto the curve across it, also at folds.
+/// Returns false when it does not converge to `tolerance` in `max_iterations`.
+bool correct(const Residual& residual, Eigen::VectorXd& U, const Eigen::VectorXd& t, double tolerance,
+             int max_iterations = 12);
+
+/// The patch at U0 (on the curve), with U_1 oriented along `previous_tangent`. Throws
+/// std::runtime_error with the reason when the patch cannot be computed (singular J, NaN in R).
+Patch compute_patch(const Residual& residual, const Eigen::VectorXd& U0,
+                    const Eigen::VectorXd& previous_tangent, const AnmOptions& options);
+
+}  // namespace frontier

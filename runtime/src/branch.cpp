@@ -1,0 +1,232 @@
+// Branches: patch sequences with arclength, closure, bounding box and events.
+#include "frontier/branch.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace frontier {
+
+namespace {
+
+// 8-point Gauss-Legendre nodes and weights on [-1, 1].
+constexpr double kGaussNodes[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
+                                   -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
+                                   0.7966664774136267,  0.9602898564975363};
+constexpr double kGaussWeights[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
+                                     0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
+                                     0.2223810344533745, 0.1012285362903763};
+constexpr int kQuadraturePieces = 8;
+
+// Bisection to rounding on [lo, hi] of a function with f(lo) and f(hi) of opposite signs.
+double bisect(const std::function<double(double)>& f, double lo, double hi) {
+  double flo = f(lo);
+  for (int i = 0;
+       i < 200 && hi - lo > 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(hi)); ++i) {
+    const double mid = 0.5 * (lo + hi);
+    const double fm = f(mid);
+    if (fm == 0) return mid;
+    if ((fm < 0) == (flo < 0)) {
+      lo = mid;
+      flo = fm;
+    } else {
+      hi = mid;
+    }
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+const char* to_string(BranchEnd end) {
+  switch (end) {
+    case BranchEnd::kClosed:
+      return "closed";
+    case BranchEnd::kLeftBox:
+      return "left the bounding box";
+    case BranchEnd::kPatchLimit:
+      return "patch limit";
+    case BranchEnd::kFailed:
+      return "failed";
+  }
+  return "?";
+}
+
+double Branch::arclength_in_patch(std::size_t i, double a) const {
+  const Patch& p = patches[i];
+  double s = 0.0;
+  const double h = a / kQuadraturePieces;
+  for (int piece = 0; piece < kQuadraturePieces; ++piece) {
+    const double mid = h * (piece + 0.5);
+    for (int g = 0; g < 8; ++g)
+      s += kGaussWeights[g] * 0.5 * h * p.derivative(mid + 0.5 * h * kGaussNodes[g]).norm();
+  }
+  return s;
+}
+
+void Branch::append(Patch p) {
+  starts_.push_back(patches.empty() ? 0.0 : starts_.back() + patch_length(patches.size() - 1));
+  patches.push_back(std::move(p));
+}
+
+std::pair<std::size_t, double> Branch::locate(double s) const {
+  if (patches.empty()) throw std::logic_error("an empty branch has no points");
+  std::size_t i = 0;
+  while (i + 1 < patches.size() && starts_[i + 1] <= s) ++i;
+  const double target = s - starts_[i];
+  // Invert the arclength in the patch: s(a) is increasing, s'(a) = |U'(a)|.
+  double a = std::clamp(target, 0.0, patches[i].a_max);
+  for (int it = 0; it < 50; ++it) {
+    const double f = arclength_in_patch(i, a) - target;
+    const double d = patches[i].derivative(a).norm();
+    const double step = f / d;
+    a = std::clamp(a - step, 0.0, patches[i].a_max);
+    if (std::fabs(step) <= 1e-15 * std::max(1.0, a)) break;
+  }
+  return {i, a};
+}
+
+Eigen::VectorXd Branch::at(double s) const {
+  const auto [i, a] = locate(s);
+  return patches[i].at(a);
+}
+
+Eigen::VectorXd Branch::tangent(double s) const {
+  const auto [i, a] = locate(s);
+  return patches[i].derivative(a).normalized();
+}
+
+std::vector<Eigen::VectorXd> Branch::samples(double spacing) const {
+  std::vector<Eigen::VectorXd> out;
+  for (std::size_t i = 0; i < patches.size(); ++i) {
+    const double len = patch_length(i);
+    const int pieces = std::max(1, static_cast<int>(std::ceil(len / spacing)));
+    // Equal steps in a are close to equal in arclength within a patch; check the spacing with a margin.
+    for (int j = 0; j < pieces; ++j) out.push_back(patches[i].at(patches[i].a_max * j / pieces));
+  }
+  if (!patches.empty()) out.push_back(patches.back().end());
+  return out;
+}
+
+std::vector<BranchEvent> Branch::events(
+    const std::function<double(const Eigen::VectorXd&, const Eigen::VectorXd&)>& g) const {
+  std::vector<BranchEvent> found;
+  constexpr int kScan = 32;
+  for (std::size_t i = 0; i < patches.size(); ++i) {
+    const Patch& p = patches[i];
+    auto f = [&](double a) { return g(p.at(a), p.derivative(a)); };
+    double a0 = 0.0, f0 = f(0.0);
+    for (int j = 1; j <= kScan; ++j) {
+      const double a1 = p.a_max * j / kScan;
+      const double f1 = f(a1);
+      if ((f0 < 0) != (f1 < 0) && f0 != 0) {
+        const double a = bisect(f, a0, a1);
+        found.push_back(BranchEvent{static_cast<int>(i), a, starts_[i] + arclength_in_patch(i, a), p.at(a)});
+      }
+      a0 = a1;
+      f0 = f1;
+    }
+  }
+  return found;
+}
+
+std::vector<int> Branch::determinant_sign_changes() const {
+  std::vector<int> changes;
+  for (std::size_t i = 0; i + 1 < patches.size(); ++i) {
+    if ((patches[i].determinant < 0) != (patches[i + 1].determinant < 0))
+      changes.push_back(static_cast<int>(i));
+  }
+  return changes;
+}
+
+Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const Eigen::VectorXd& tangent,
+                    const BranchOptions& options) {
+  Branch branch;
+  const double eps = options.anm.tolerance * options.anm.scale;
+  Eigen::VectorXd U = U0;
+  Eigen::VectorXd t = tangent.normalized();
+  if (!correct(residual, U, t, eps)) {
+    branch.message = "the start point does not solve the equations (Newton from it did not converge)";
+    return branch;
+  }
+  const Eigen::VectorXd start = U;
+  const double closure = options.closure_distance * options.anm.scale;
+  for (int n = 0;; ++n) {
+    if (n == options.max_patches) {
+      branch.end = BranchEnd::kPatchLimit;
+      branch.message = "stopped after " + std::to_string(n) + " patches";
+      return branch;
+    }
+    Patch p;
+    try {
+      p = compute_patch(residual, U, t, options.anm);
+    } catch (const std::exception& e) {
+      branch.end = BranchEnd::kFailed;
+      branch.message = e.what();
+      return branch;
+    }
+    Eigen::VectorXd start_tangent = branch.patches.empty() ? p.tangent() : branch.patches.front().tangent();
+
+    // Leaving the box: cut at the crossing.
+    if (options.box) {
+      constexpr int kScan = 32;
+      double inside = 0.0;
+      bool left = false;
+      for (int j = 1; j <= kScan && !left; ++j) {
+        const double a = p.a_max * j / kScan;
+        if (!options.box->contains(p.at(a))) {
+          p.a_max = bisect([&](double x) { return options.box->contains(p.at(x)) ? -1.0 : 1.0; }, inside, a);
+          left = true;
+        } else {
+          inside = a;
+        }
+      }
+      if (left) {
+        branch.append(std::move(p));
+        branch.end = BranchEnd::kLeftBox;
+        branch.message = "left the bounding box";
+        return branch;
+      }
+    }
+
+    // Closure: the patch passes back through the start point, in the start direction.
+    if (!branch.patches.empty() && branch.length() > 10 * closure) {
+      constexpr int kScan = 64;
+      double best_a = 0.0, best_d = std::numeric_limits<double>::infinity();
+      for (int j = 0; j <= kScan; ++j) {
+        const double a = p.a_max * j / kScan;
+        const double d = (p.at(a) - start).norm();
+        if (d < best_d) best_d = d, best_a = a;
+      }
+      // Refine the closest approach by golden-section search around the best sample.
+      double lo = std::max(0.0, best_a - p.a_max / kScan), hi = std::min(p.a_max, best_a + p.a_max / kScan);
+      for (int it = 0; it < 100; ++it) {
+        const double m1 = lo + 0.382 * (hi - lo), m2 = lo + 0.618 * (hi - lo);
+        if ((p.at(m1) - start).norm() < (p.at(m2) - start).norm())
+          hi = m2;
+        else
+          lo = m1;
+      }
+      best_a = 0.5 * (lo + hi);
+      best_d = (p.at(best_a) - start).norm();
+      if (best_d <= closure && p.derivative(best_a).dot(start_tangent) > 0) {
+        p.a_max = best_a;
+        branch.append(std::move(p));
+        branch.end = BranchEnd::kClosed;
+        branch.message = "closed on itself";
+        return branch;
+      }
+    }
+
+    U = p.end();
+    t = p.derivative(p.a_max).normalized();
+    branch.append(std::move(p));
+    // The next patch starts on the curve to rounding: the error of this one is not carried on.
+    if (!correct(residual, U, t, eps)) {
+      branch.end = BranchEnd::kFailed;
+      branch.message = "the end point of a patch could not be corrected onto the curve";
+      return branch;
+    }
+  }
+}
+
+}  // namespace frontier

@@ -1,0 +1,126 @@
+// ANM patches and branches on curves whose geometry is known in closed form.
+#include "frontier/branch.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using frontier::Branch;
+using frontier::BranchEnd;
+using frontier::BranchOptions;
+using frontier::Residual;
+
+// The engine's promise: every point of every patch has |R|∞ below the tolerance.
+constexpr double kTolerance = 1e-10;
+// Geometric quantities computed from the series (lengths by quadrature, closure points by minimisation) are
+// exact to a small multiple of the tolerance.
+constexpr double kGeometry = 1e-8;
+
+Residual unit_circle() {
+  return Residual::from(2, [](const auto* U, auto* R) { R[0] = U[0] * U[0] + U[1] * U[1] - 1.0; });
+}
+
+TEST(Branch, UnitCircleIsOneClosedBranchOfLengthTwoPi) {
+  BranchOptions options;
+  const Branch b = trace_branch(unit_circle(), Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), options);
+  ASSERT_EQ(b.end, BranchEnd::kClosed) << b.message;
+  EXPECT_NEAR(b.length(), 2 * M_PI, kGeometry);
+  EXPECT_TRUE(b.determinant_sign_changes().empty());
+  for (const Eigen::VectorXd& U : b.samples(0.01)) {
+    EXPECT_LE(std::fabs(U.squaredNorm() - 1.0), kTolerance);
+  }
+}
+
+TEST(Branch, EveryPatchMeetsTheToleranceAtDenseSamples) {
+  BranchOptions options;
+  const Residual r = unit_circle();
+  const Branch b = trace_branch(r, Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), options);
+  for (const auto& p : b.patches) {
+    for (int j = 0; j <= 100; ++j)
+      EXPECT_LE(r(p.at(p.a_max * j / 100)).lpNorm<Eigen::Infinity>(), kTolerance);
+  }
+}
+
+TEST(Branch, HigherOrderTakesFewerPatches) {
+  for (auto criterion : {frontier::RangeCriterion::kResidual, frontier::RangeCriterion::kCoefficient,
+                         frontier::RangeCriterion::kBoth}) {
+    int previous = 1 << 30;
+    for (int order : {5, 10, 20, 30}) {
+      BranchOptions options;
+      options.anm.order = order;
+      options.anm.criterion = criterion;
+      options.max_patches = 5000;
+      const Branch b = trace_branch(unit_circle(), Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), options);
+      ASSERT_EQ(b.end, BranchEnd::kClosed) << "order " << order << ": " << b.message;
+      EXPECT_NEAR(b.length(), 2 * M_PI, kGeometry);
+      EXPECT_LT(static_cast<int>(b.patches.size()), previous) << "order " << order;
+      previous = static_cast<int>(b.patches.size());
+    }
+  }
+}
+
+TEST(Branch, ArclengthParametrisationIsExact) {
+  BranchOptions options;
+  const Branch b = trace_branch(unit_circle(), Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), options);
+  for (double s : {0.1, 1.0, 2.5, 4.0, 6.0}) {
+    const Eigen::VectorXd U = b.at(s);
+    EXPECT_NEAR(U[0], std::cos(s), kGeometry) << s;
+    EXPECT_NEAR(U[1], std::sin(s), kGeometry) << s;
+    const Eigen::VectorXd t = b.tangent(s);
+    EXPECT_NEAR(t[0], -std::sin(s), kGeometry) << s;
+  }
+}
+
+TEST(Branch, FoldsAreEventsNotBifurcations) {
+  // The ellipse x²/4 + y² = 1 has folds in y at (0, ±1): dy/da changes sign there.
+  const Residual ellipse =
+      Residual::from(2, [](const auto* U, auto* R) { R[0] = U[0] * U[0] / 4.0 + U[1] * U[1] - 1.0; });
+  BranchOptions options;
+  const Branch b = trace_branch(ellipse, Eigen::Vector2d(2, 0), Eigen::Vector2d(0, 1), options);
+  ASSERT_EQ(b.end, BranchEnd::kClosed) << b.message;
+  const auto folds = b.events([](const Eigen::VectorXd&, const Eigen::VectorXd& dU) { return dU[1]; });
+  ASSERT_EQ(folds.size(), 2u);
+  for (const auto& fold : folds) {
+    EXPECT_NEAR(std::fabs(fold.U[1]), 1.0, kGeometry);
+    EXPECT_NEAR(fold.U[0], 0.0, kGeometry);
+  }
+  EXPECT_TRUE(b.determinant_sign_changes().empty());
+}
+
+TEST(Branch, LeavesTheBoundingBox) {
+  // The line y = x / 2 leaves the box [-1, 1]² at x = 1.
+  const Residual line = Residual::from(2, [](const auto* U, auto* R) { R[0] = U[1] - 0.5 * U[0]; });
+  BranchOptions options;
+  options.box = frontier::Box{Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1)};
+  const Branch b = trace_branch(line, Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0.5), options);
+  ASSERT_EQ(b.end, BranchEnd::kLeftBox) << b.message;
+  EXPECT_NEAR(b.patches.back().end()[0], 1.0, 1e-12);
+}
+
+TEST(Branch, StartPointOffTheCurveIsReported) {
+  BranchOptions options;
+  const Residual r =
+      Residual::from(2, [](const auto* U, auto* R) { R[0] = U[0] * U[0] + U[1] * U[1] + 1.0; });
+  const Branch b = trace_branch(r, Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), options);
+  EXPECT_EQ(b.end, BranchEnd::kFailed);
+  EXPECT_NE(b.message.find("start point does not solve the equations"), std::string::npos);
+}
+
+TEST(Branch, DeterminantChangesSignAcrossASimpleBifurcation) {
+  // Two circles of radius √2 centred at (±1, 0) cross at (0, ±1). Along the right circle from (1 + √2, 0)
+  // the determinant changes sign at each crossing.
+  const Residual two_circles = Residual::from(2, [](const auto* U, auto* R) {
+    const auto a = (U[0] - 1.0) * (U[0] - 1.0) + U[1] * U[1] - 2.0;
+    const auto b = (U[0] + 1.0) * (U[0] + 1.0) + U[1] * U[1] - 2.0;
+    R[0] = a * b;
+  });
+  BranchOptions options;
+  options.max_patches = 200;
+  const Branch b =
+      trace_branch(two_circles, Eigen::Vector2d(1 + std::sqrt(2.0), 0), Eigen::Vector2d(0, 1), options);
+  EXPECT_GE(b.determinant_sign_changes().size(), 1u) << b.message;
+}
+
+}  // namespace
