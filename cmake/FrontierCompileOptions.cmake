@@ -14,4 +14,8 @@ if(FRONTIER_SANITIZE)
   target_compile_options(frontier_compile_options INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(frontier_compile_options INTERFACE -fsanitize=address,undefined)
+  # GCC's flow analysis gives false positives under the sanitizers' instrumentation, inside the standard
+  # library (std::regex: maybe-uninitialized) and LLVM's headers (ExternalASTSource.h: nonnull). The
+  # Release build keeps both warnings as errors.
+  target_compile_options(frontier_compile_options INTERFACE -Wno-maybe-uninitialized -Wno-nonnull)
 endif()

@@ -22,11 +22,6 @@ target_compile_definitions(frontier_ad_lib PUBLIC ${LLVM_DEFINITIONS_LIST})
 # LLVM is built without RTTI; classes derived from its classes must be too.
 target_compile_options(frontier_ad_lib PUBLIC -fno-rtti)
 target_link_libraries(frontier_ad_lib PUBLIC clang-cpp LLVM PRIVATE frontier::compile_options)
-if(FRONTIER_SANITIZE)
-  # With the sanitizers' instrumentation GCC sees a possibly-null `this` inside LLVM's own inline headers
-  # (ExternalASTSource.h); the warning is about LLVM's code, not ours.
-  target_compile_options(frontier_ad_lib PUBLIC -Wno-nonnull)
-endif()
 
 add_executable(frontier-ad tool/frontier_ad.cpp)
 target_compile_definitions(frontier-ad PRIVATE FRONTIER_CLANG_RESOURCE_DIR="${FRONTIER_CLANG_RESOURCE_DIR}")
