@@ -3,6 +3,13 @@
 # finite differences of its original.
 set(FRONTIER_RANDOM_SEED 20240601 CACHE STRING "Seed of the random corpus of tests/codegen/random")
 set(FRONTIER_RANDOM_COUNT 500 CACHE STRING "Number of random functions in tests/codegen/random")
+# Constructs to leave out while a known transformer bug makes them fail (see FINDINGS.md); empty by default, so
+# that the test keeps catching them: e.g. -DFRONTIER_RANDOM_AVOID=value-output-alias.
+set(FRONTIER_RANDOM_AVOID "" CACHE STRING "Constructs the random corpus leaves out (tests/codegen/random/FINDINGS.md)")
+set(avoid_args)
+foreach(construct IN LISTS FRONTIER_RANDOM_AVOID)
+  list(APPEND avoid_args --avoid ${construct})
+endforeach()
 # The registry is split so that the instantiated tangents compile in parallel.
 set(parts 4)
 
@@ -21,7 +28,7 @@ endforeach()
 add_custom_command(
   OUTPUT ${outputs}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${dir}
-  COMMAND random_corpus_generator ${FRONTIER_RANDOM_SEED} ${FRONTIER_RANDOM_COUNT} ${parts} ${dir}
+  COMMAND random_corpus_generator ${FRONTIER_RANDOM_SEED} ${FRONTIER_RANDOM_COUNT} ${parts} ${dir} ${avoid_args}
   DEPENDS random_corpus_generator
   COMMENT "Random corpus for frontier-ad (seed ${FRONTIER_RANDOM_SEED}, ${FRONTIER_RANDOM_COUNT} functions)"
   VERBATIM)

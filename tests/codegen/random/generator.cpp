@@ -2,7 +2,7 @@
 // rf_N(const double x[NX], double y[NY]) and the helpers they call, a probe copy that records kinks, and the
 // registry that ties each function to its generated tangent.
 //
-//   random_corpus_generator SEED COUNT PARTS OUTDIR
+//   random_corpus_generator SEED COUNT PARTS OUTDIR [--avoid value-output-alias]
 //
 // writes OUTDIR/random_corpus.cpp (the input of frontier-ad), random_corpus_probe.cpp, random_part_K.cpp for K
 // < PARTS (the registry, split so that the generated tangents compile in parallel) and random_parts.cpp.
@@ -115,7 +115,8 @@ std::vector<std::string> leftovers(const Scope& s) {
 
 class Generator {
  public:
-  explicit Generator(std::uint64_t seed) : rng_(seed) {}
+  Generator(std::uint64_t seed, bool avoid_value_output_alias)
+      : rng_(seed), avoid_value_output_alias_(avoid_value_output_alias) {}
 
   void helpers(int count, std::string& plain, std::string& probe);
   void function(const std::string& name, int nx, int ny, Src& out);
@@ -128,6 +129,8 @@ class Generator {
   Src leaf(Scope& s);
   Src index(Scope& s, int size);
   Src condition(Scope& s, int depth);
+  Src bounded(Scope& s, int depth);
+  Src off(const Src& e);
   Src helper_call_expression(Scope& s, int depth);
   void statements(Scope& s, int count, int nesting, int indent, Src& out);
   void statement(Scope& s, int nesting, int indent, Src& out);
@@ -139,6 +142,7 @@ class Generator {
   }
 
   Rng rng_;
+  bool avoid_value_output_alias_;
   std::vector<Helper> helpers_;
   std::vector<std::string> globals_;
   std::set<std::string> names_;  // taken in the current function
@@ -188,16 +192,35 @@ Src Generator::leaf(Scope& s) {
   return same(constant(rng_));
 }
 
-// `b`, or `b` moved off `a` where the two are the same expression: a kink of two equal arguments is a tie at
-// every point, where finite differences never apply.
-Src distinct(const Src& a, const Src& b) { return a.plain == b.plain ? "(" + b + " + 0.5)" : b; }
+// `e` moved by a random constant. Kinks and comparisons take their (second) argument through this, so that no
+// kink sits at a structural tie (as fmin(a, a), fabs(a - a), or a helper's min(p, q) called with p = q), where
+// finite differences never apply; the kink is still crossed at random points.
+Src Generator::off(const Src& e) {
+  return "(" + e + (rng_.percent(50) ? " + " : " - ") + constant(rng_) + ")";
+}
+
+// A factor whose magnitude stays below about 3, so that products and powers cannot grow without bound when a loop
+// feeds a variable back into itself.
+Src Generator::bounded(Scope& s, int depth) {
+  switch (rng_.below(7)) {
+    case 0: return call("sin", {expression(s, depth)});
+    case 1: return call("cos", {expression(s, depth)});
+    case 2: return call("tanh", {expression(s, depth)});
+    case 3: return call("atan", {expression(s, depth)});
+    case 4: return call("exp", {"0.5 * " + call("sin", {expression(s, depth)})});
+    case 5:  // an independent, which lies in [-1, 1] (helpers have none)
+      if (!s.arrays.empty() && s.arrays[0].name == "x") return same("x[" + std::to_string(rng_.below(s.arrays[0].size)) + "]");
+      return same(constant(rng_));
+    default: return same(constant(rng_));
+  }
+}
 
 // A comparison of real values: a branch, so a kink for finite differences.
 Src Generator::condition(Scope& s, int depth) {
   static const char* const ops[] = {"<", "<=", ">", ">="};
   static const char* const probes[] = {"rprobe::klt", "rprobe::kle", "rprobe::kgt", "rprobe::kge"};
   const int op = rng_.below(4);
-  const Src a = expression(s, depth), b = distinct(a, expression(s, depth));
+  const Src a = expression(s, depth), b = off(expression(s, depth));
   return Src{a.plain + " " + ops[op] + " " + b.plain, std::string(probes[op]) + "(" + a.probe + ", " + b.probe + ")"};
 }
 
@@ -235,8 +258,8 @@ Src Generator::expression(Scope& s, int depth) {
   const int r = rng_.below(47);
   switch (r) {
     case 0: case 1: case 2: return "(" + e() + " + " + e() + ")";
-    case 3: case 4: { const Src a = e(); return "(" + a + " - " + distinct(a, e()) + ")"; }
-    case 5: case 6: case 7: return "(" + e() + " * " + e() + ")";
+    case 3: case 4: return "(" + e() + " - " + e() + ")";
+    case 5: case 6: case 7: return "(" + e() + " * " + bounded(s, d) + ")";
     case 8: return "-" + leaf(s);
     case 9: { const Src b = e(); return "(" + e() + " / (2 + " + b + " * " + b + "))"; }
     case 10: return "(" + e() + " / (1.5 + " + call("cos", {e()}) + "))";
@@ -262,15 +285,15 @@ Src Generator::expression(Scope& s, int depth) {
     case 30: return call("cbrt", {call("sin", {e()}) + " - 2"});
     case 31: return call("pow", {"1.5 + " + call("sin", {e()}), "0.5 * " + call("tanh", {e()})});
     case 32: return call("pow", {call("tanh", {e()}), same(rng_.percent(50) ? "2" : "3")});
-    case 33: { const Src b = e(); return call("pow", {"1 + " + b + " * " + b, same("0.75")}); }
+    case 33: { const Src b = bounded(s, d); return call("pow", {"1 + " + b + " * " + b, same("0.75")}); }
     case 34: return call("pow", {same("2.0"), call("tanh", {e()})});
-    case 35: { const Src b = e(); return call("hypot", {e(), "0.5 + " + b + " * " + b}); }
-    case 36: return call("fabs", "rprobe::kfabs", {e()});
-    case 37: return call("std::abs", "rprobe::kabs", {e()});
-    case 38: { const Src a = e(); return call("fmin", "rprobe::kfmin", {a, distinct(a, e())}); }
-    case 39: { const Src a = e(); return call("fmax", "rprobe::kfmax", {a, distinct(a, e())}); }
-    case 40: { const Src a = e(); return call("std::min", "rprobe::kmin", {a, distinct(a, e())}); }
-    case 41: { const Src a = e(); return call("std::max", "rprobe::kmax", {a, distinct(a, e())}); }
+    case 35: { const Src b = bounded(s, d); return call("hypot", {e(), "0.5 + " + b + " * " + b}); }
+    case 36: return call("fabs", "rprobe::kfabs", {off(e())});
+    case 37: return call("std::abs", "rprobe::kabs", {off(e())});
+    case 38: return call("fmin", "rprobe::kfmin", {e(), off(e())});
+    case 39: return call("fmax", "rprobe::kfmax", {e(), off(e())});
+    case 40: return call("std::min", "rprobe::kmin", {e(), off(e())});
+    case 41: return call("std::max", "rprobe::kmax", {e(), off(e())});
     case 42: case 43: return "(" + condition(s, d + 1) + " ? " + e() + " : " + e() + ")";
     case 44: case 45: if (!helpers_.empty()) return helper_call_expression(s, d); return e();
     default: return "(M_PI * " + e() + ")";
@@ -355,9 +378,21 @@ bool Generator::helper_call_statement(Scope& s, int indent, Src& out) {
       }
     }
   }
-  // No argument array may be written through another parameter: aliasing is outside the tested contract.
+  // No argument array may be written through another parameter: aliasing of arrays is outside the tested contract.
   for (std::size_t i = 0; i < h.params.size(); ++i) {
     if (h.params[i].kind == ParamKind::kArrayIn && written.count(args[i].plain) != 0) return false;
+  }
+  // A by-value argument that names a variable written through another parameter, as in h(s, s) with
+  // h(double a, double& r), is valid C++ (a is a copy) and stays in the corpus: it found a transformer bug
+  // (FINDINGS.md). --avoid value-output-alias turns it into an expression while that bug is open.
+  if (avoid_value_output_alias_) {
+    for (std::size_t i = 0; i < h.params.size(); ++i) {
+      if (h.params[i].kind != ParamKind::kScalar) continue;
+      const std::string& a = args[i].plain;
+      bool aliased = written.count(a) != 0;
+      for (const std::string& w : written) aliased = aliased || a.compare(0, w.size() + 1, w + "[") == 0;
+      if (aliased) args[i] = "(1.0 * " + args[i] + ")";
+    }
   }
   if (h.returns && !s.assignable.empty() && rng_.percent(70)) {
     std::vector<std::string> fit;
@@ -495,7 +530,7 @@ void Generator::statement(Scope& s, int nesting, int indent, Src& out) {
   }
   if (r < 81 && top) {  // a passive int from a cast: a step function of x, used as a loop bound later
     const std::string m = fresh("m");
-    const Src e = "2 + 0.9 * " + call("sin", {expression(s, 1)});
+    const Src e = "2.3 + 0.9 * " + call("sin", {expression(s, 1)});
     line(indent, Src{"const int " + m + " = static_cast<int>(" + e.plain + ");",
                      "const int " + m + " = rprobe::kint(" + e.probe + ");"},
          out);
@@ -685,9 +720,20 @@ int lines_in(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 5) {
-    std::cerr << "usage: random_corpus_generator SEED COUNT PARTS OUTDIR\n";
+  if (argc < 5) {
+    std::cerr << "usage: random_corpus_generator SEED COUNT PARTS OUTDIR [--avoid CONSTRUCT]...\n";
     return 2;
+  }
+  bool avoid_value_output_alias = false;
+  for (int i = 5; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--avoid" && i + 1 < argc && std::string(argv[i + 1]) == "value-output-alias") {
+      avoid_value_output_alias = true;
+      ++i;
+    } else {
+      std::cerr << "random_corpus_generator: unknown argument " << a << "\n";
+      return 2;
+    }
   }
   const std::uint64_t seed = std::strtoull(argv[1], nullptr, 0);
   const int count = std::atoi(argv[2]);
@@ -698,7 +744,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  Generator gen(seed);
+  Generator gen(seed, avoid_value_output_alias);
   Rng shapes(seed ^ 0x9e3779b97f4a7c15ull);
   const std::string banner = "// Generated by tests/codegen/random/generator.cpp (seed " + std::string(argv[1]) +
                              "); DO NOT EDIT.\n";
