@@ -63,11 +63,12 @@ Coef scaled(const Coef& c, const Code& factor, bool factor_negative = false) {
   return r;
 }
 
-Coef divided(const Coef& c, const Code& d) {
+// `integral`: d is an integer, so a unit numerator must be floating-point (1 / n would truncate to 0).
+Coef divided(const Coef& c, const Code& d, bool integral) {
   Coef r;
   r.negative = c.negative;
   r.one = false;
-  r.value = binary(c.one ? Code::atom("1") : c.value, "/", d, kMultiplicative);
+  r.value = binary(c.one ? Code::atom(integral ? "1.0" : "1") : c.value, "/", d, kMultiplicative);
   return r;
 }
 
@@ -112,10 +113,13 @@ std::vector<Term> scaled(std::vector<Term> terms, const Code& factor, bool negat
   return terms;
 }
 
-std::vector<Term> divided(std::vector<Term> terms, const Code& d) {
-  for (Term& t : terms) t.coef = divided(t.coef, d);
+std::vector<Term> divided(std::vector<Term> terms, const Code& d, bool integral) {
+  for (Term& t : terms) t.coef = divided(t.coef, d, integral);
   return terms;
 }
+
+// True when `e` is an integer before its implicit conversion to floating point, as `n` in `x / n`.
+bool is_integral_operand(const Expr* e) { return e->IgnoreParenImpCasts()->getType()->isIntegralOrEnumerationType(); }
 
 // A name, a non-negative literal, or an element with a simple index: cheap to write twice.
 bool is_cheap(const Code& c) {
@@ -177,17 +181,151 @@ bool is_assigned(const Stmt* body, const VarDecl* var) {
 }
 
 // ---------------------------------------------------------------------------------------------------------
+// Output-only tangents of the requested routine.
+//
+// The caller gives no tangent for an output that is not an independent, so the routine must not read its
+// tangent before writing it. It sets it to zero on entry, unless the body provably writes every element
+// before anything reads it (`y = ...` as the first statement that names y, as Tapenade would generate).
+
+// True when `s` names `var`.
+bool mentions_var(const Stmt* s, const VarDecl* var) {
+  struct Finder : RecursiveASTVisitor<Finder> {
+    const VarDecl* var;
+    bool found = false;
+    bool VisitDeclRefExpr(DeclRefExpr* e) {
+      if (e->getDecl() == var) found = true;
+      return !found;
+    }
+  } finder;
+  finder.var = var;
+  finder.TraverseStmt(const_cast<Stmt*>(s));
+  return finder.found;
+}
+
+// The number of elements of an output parameter: 1 for a reference or a pointer used only as `*p` or
+// `p[0]`, N for `T p[N]`, -1 when unknown (a pointer indexed otherwise).
+long long output_size(const ParmVarDecl* p) {
+  const QualType type = p->getOriginalType();
+  if (type->isReferenceType()) return 1;
+  if (const auto* array = dyn_cast_or_null<ConstantArrayType>(p->getASTContext().getAsArrayType(type))) {
+    return static_cast<long long>(array->getSize().getZExtValue());
+  }
+  struct Finder : RecursiveASTVisitor<Finder> {
+    const VarDecl* var;
+    ASTContext* ctx;
+    bool indexed = false;
+    bool VisitArraySubscriptExpr(ArraySubscriptExpr* e) {
+      const auto* ref = dyn_cast<DeclRefExpr>(e->getBase()->IgnoreParenImpCasts());
+      Expr::EvalResult value;
+      if (ref && ref->getDecl() == var &&
+          !(e->getIdx()->EvaluateAsInt(value, *ctx) && value.Val.getInt().getExtValue() == 0)) {
+        indexed = true;
+      }
+      return true;
+    }
+  } finder;
+  finder.var = p;
+  finder.ctx = &p->getASTContext();
+  const FunctionDecl* fn = dyn_cast<FunctionDecl>(p->getDeclContext());
+  if (fn && fn->getBody()) finder.TraverseStmt(fn->getBody());
+  return finder.indexed ? -1 : 1;
+}
+
+// True when `e` is `var`, `*var` or `var[c]` with a constant c; sets `index` to c (0 for the first two).
+bool is_element_of(const Expr* e, const VarDecl* var, long long* index) {
+  e = e->IgnoreParenImpCasts();
+  if (const auto* ref = dyn_cast<DeclRefExpr>(e)) {
+    *index = 0;
+    return ref->getDecl() == var;
+  }
+  if (const auto* un = dyn_cast<UnaryOperator>(e); un && un->getOpcode() == UO_Deref) {
+    const auto* ref = dyn_cast<DeclRefExpr>(un->getSubExpr()->IgnoreParenImpCasts());
+    *index = 0;
+    return ref && ref->getDecl() == var;
+  }
+  if (const auto* sub = dyn_cast<ArraySubscriptExpr>(e)) {
+    const auto* ref = dyn_cast<DeclRefExpr>(sub->getBase()->IgnoreParenImpCasts());
+    Expr::EvalResult value;
+    if (!ref || ref->getDecl() != var || !sub->getIdx()->EvaluateAsInt(value, var->getASTContext())) return false;
+    *index = value.Val.getInt().getExtValue();
+    return true;
+  }
+  return false;
+}
+
+// True when the body of `fn` writes all `size` elements of its parameter `p` before reading any of them,
+// as far as straight-line code at the top of the body shows; false when unsure.
+bool written_before_read(const FunctionDecl* fn, const ParmVarDecl* p, long long size, int depth = 0) {
+  const auto* body = dyn_cast_or_null<CompoundStmt>(fn->getBody());
+  if (!body || size < 1 || depth > 8) return false;
+  std::set<long long> written;
+  for (const Stmt* s : body->body()) {
+    if (!mentions_var(s, p)) continue;
+    const Expr* e = dyn_cast<Expr>(s);
+    if (const auto* cleanups = dyn_cast_or_null<ExprWithCleanups>(e)) e = cleanups->getSubExpr();
+    if (e) e = e->IgnoreParens();
+    long long index = 0;
+    if (const auto* op = dyn_cast_or_null<BinaryOperator>(e);
+        op && op->getOpcode() == BO_Assign && !mentions_var(op->getRHS(), p) &&
+        is_element_of(op->getLHS(), p, &index) && index >= 0 && index < size) {
+      written.insert(index);
+    } else if (const auto* call = dyn_cast_or_null<CallExpr>(e)) {
+      // A call that hands p itself to a parameter the callee fully writes first.
+      const FunctionDecl* callee = user_callee(call);
+      if (!callee || call->getNumArgs() != callee->getNumParams()) return false;
+      bool handled = false;
+      for (unsigned i = 0; i < call->getNumArgs(); ++i) {
+        if (!mentions_var(call->getArg(i), p)) continue;
+        const auto* ref = dyn_cast<DeclRefExpr>(call->getArg(i)->IgnoreParenImpCasts());
+        const ParmVarDecl* param = callee->getParamDecl(i);
+        if (handled || !ref || ref->getDecl() != p || !is_output_parameter(param) || output_size(param) != size ||
+            !written_before_read(callee, param, size, depth + 1)) {
+          return false;
+        }
+        handled = true;
+      }
+      for (long long k = 0; k < size; ++k) written.insert(k);
+    } else {
+      return false;
+    }
+    if (static_cast<long long>(written.size()) == size) return true;
+  }
+  return false;
+}
+
+// True when the body reads `p` in any way: anything but the target of a plain `=`.
+bool is_read(const FunctionDecl* fn, const ParmVarDecl* p) {
+  struct Finder : RecursiveASTVisitor<Finder> {
+    const VarDecl* var;
+    int targets = 0;
+    int mentions = 0;
+    bool VisitBinaryOperator(BinaryOperator* op) {
+      if (op->getOpcode() == BO_Assign && base_variable(op->getLHS()) == var) ++targets;
+      return true;
+    }
+    bool VisitDeclRefExpr(DeclRefExpr* e) {
+      if (e->getDecl() == var) ++mentions;
+      return true;
+    }
+  } finder;
+  finder.var = p;
+  if (fn->getBody()) finder.TraverseStmt(fn->getBody());
+  return finder.mentions > finder.targets;
+}
+
+// ---------------------------------------------------------------------------------------------------------
 // One generated routine.
 
 class FunctionEmitter {
  public:
   FunctionEmitter(TangentGenerator& gen, const FunctionDecl* fn, const ActivityPattern& pattern,
-                  std::string name)
+                  std::string name, std::vector<bool> cleared)
       : gen_(gen),
         ctx_(gen.context()),
         fn_(fn),
         pattern_(pattern),
         name_(std::move(name)),
+        cleared_(std::move(cleared)),
         activity_(fn, gen.scalar_type_predicate()),
         policy_(ctx_.getLangOpts()) {
     policy_.SuppressTagKeyword = true;
@@ -255,6 +393,7 @@ class FunctionEmitter {
   const FunctionDecl* fn_;
   ActivityPattern pattern_;
   std::string name_;
+  std::vector<bool> cleared_;
   FunctionActivity activity_;
   PrintingPolicy policy_;
 
@@ -571,10 +710,13 @@ Diff FunctionEmitter::diff(const Expr* e) {
                     merged(scaled(a.terms, b.primal), scaled(b.terms, a.primal))};
       }
       default: {  // BO_Div: (a / b)' = a' / b - (a / b) · b' / b
-        if (!b.active()) return Diff{binary(a.primal, "/", b.primal, kMultiplicative), divided(a.terms, b.primal)};
+        if (!b.active()) {
+          return Diff{binary(a.primal, "/", b.primal, kMultiplicative),
+                      divided(a.terms, b.primal, is_integral_operand(bin->getRHS()))};
+        }
         b.primal = hoist(b.primal, bin->getRHS()->getType());
         const Code q = hoist_t(binary(a.primal, "/", b.primal, kMultiplicative));
-        return Diff{q, merged(divided(a.terms, b.primal),
+        return Diff{q, merged(divided(a.terms, b.primal, false),
                               scaled(b.terms, binary(q, "/", b.primal, kMultiplicative), true))};
       }
     }
@@ -805,13 +947,13 @@ void FunctionEmitter::assignment(const BinaryOperator* op) {
     case BO_DivAssign: {  // (l / r)' = l' / r - (l / r) · r' / r
       std::vector<Term> self{Term{Coef{}, target}};
       if (!r.active()) {
-        tangent_loop(target, "=", divided(self, r.primal));
+        tangent_loop(target, "=", divided(self, r.primal, is_integral_operand(op->getRHS())));
         break;
       }
       r.primal = hoist(r.primal, op->getRHS()->getType());
       const Code q = hoist_t(binary(l, "/", r.primal, kMultiplicative));
       tangent_loop(target, "=",
-                   merged(divided(self, r.primal), scaled(r.terms, binary(q, "/", r.primal, kMultiplicative), true)));
+                   merged(divided(self, r.primal, false), scaled(r.terms, binary(q, "/", r.primal, kMultiplicative), true)));
       flush_pending();
       emit_line(l.text + " = " + q.text + ";");
       return;
@@ -1089,6 +1231,12 @@ std::string FunctionEmitter::emit() {
     params.push_back((output ? "" : "const ") + t_ + "* " + td);
     tangent_names_[p] = td;
     const QualType type = p->getOriginalType();
+    if (i < cleared_.size() && cleared_[i]) {
+      const long long size = output_size(p);
+      const std::string count = size > 1 ? std::to_string(size) + " * " + nbdirs_ : nbdirs_;
+      prologue.push_back("for (int " + nd_ + " = 0; " + nd_ + " < " + count + "; ++" + nd_ + ") " + td + "[" + nd_ +
+                         "] = 0;");
+    }
     const bool by_value = !type->isPointerType() && !type->isArrayType() && !type->isReferenceType();
     if (by_value && is_assigned(fn_->getBody(), p)) {
       // The body may assign the parameter: work on a copy of its tangent.
@@ -1191,7 +1339,25 @@ std::string TangentGenerator::require_tangent(const FunctionDecl* fn, const std:
     if (is_output_parameter(fn->getParamDecl(i)) && varied.count(fn->getParamDecl(i))) pattern.params[i] = true;
   }
   pattern.result = fn->getReturnType()->isRealFloatingType() && activity.result_varied(wrt);
-  return require(fn, pattern, fn->getLocation());
+  std::vector<bool> cleared(fn->getNumParams(), false);
+  bool any_cleared = false;
+  for (unsigned i = 0; i < fn->getNumParams(); ++i) {
+    const ParmVarDecl* p = fn->getParamDecl(i);
+    if (!pattern.params[i] || (i < wrt.size() && wrt[i])) continue;
+    const long long size = output_size(p);
+    if (size < 0) {
+      // Its size is unknown, so its tangent cannot be cleared: only a body that never reads it is correct.
+      if (is_read(fn, p)) {
+        reporter_.error(p->getLocation(), "the body reads the output '" + p->getNameAsString() +
+                                              "', whose tangent frontier-ad must then set to zero on entry; "
+                                              "declare its size, as in 'double " + p->getNameAsString() + "[3]'");
+      }
+      continue;
+    }
+    if (!written_before_read(fn, p, size)) cleared[i] = any_cleared = true;
+  }
+  if (!any_cleared) cleared.clear();
+  return require(fn, pattern, fn->getLocation(), cleared);
 }
 
 std::string TangentGenerator::require_primal(const FunctionDecl* fn) {
@@ -1200,8 +1366,9 @@ std::string TangentGenerator::require_primal(const FunctionDecl* fn) {
   return require(fn, none, fn->getLocation());
 }
 
-std::string TangentGenerator::require(const FunctionDecl* fn, const ActivityPattern& pattern, SourceLocation use) {
-  const Key key{fn, pattern};
+std::string TangentGenerator::require(const FunctionDecl* fn, const ActivityPattern& pattern, SourceLocation use,
+                                      const std::vector<bool>& cleared) {
+  const Key key{fn, pattern, cleared};
   if (in_progress_[fn] > 0) {
     reporter_.error(use, "recursive call of '" + fn->getNameAsString() + "' is not supported by frontier-ad");
     return fn->getNameAsString();
@@ -1216,7 +1383,7 @@ std::string TangentGenerator::require(const FunctionDecl* fn, const ActivityPatt
   }
   names_[key] = name;
   ++in_progress_[fn];
-  FunctionEmitter emitter(*this, fn, pattern, name);
+  FunctionEmitter emitter(*this, fn, pattern, name, cleared);
   std::string text = emitter.emit();
   --in_progress_[fn];
   routines_.push_back(Routine{fn, pattern.any(), std::move(text)});

@@ -51,7 +51,11 @@ class TangentGenerator {
   /// A copy of `fn` templated on `T`, without tangents.
   std::string require_primal(const clang::FunctionDecl* fn);
   /// The routine for `fn` and `pattern`, generated with its callees when new. `use` locates the call.
-  std::string require(const clang::FunctionDecl* fn, const ActivityPattern& pattern, clang::SourceLocation use);
+  /// `cleared` flags the parameters whose tangent is an output only (not given by the caller): the routine
+  /// sets it to zero on entry, since the body may read it (as in `y += x`). Only the requested routine has
+  /// such parameters; a callee's tangent arguments always hold the caller's tangents.
+  std::string require(const clang::FunctionDecl* fn, const ActivityPattern& pattern, clang::SourceLocation use,
+                      const std::vector<bool>& cleared = {});
 
   /// A namespace-scope constant used by generated code; returns its name.
   std::string require_global(const clang::VarDecl* var, clang::SourceLocation use);
@@ -74,7 +78,12 @@ class TangentGenerator {
   struct Key {
     const clang::FunctionDecl* fn;
     ActivityPattern pattern;
-    bool operator<(const Key& o) const { return fn != o.fn ? fn < o.fn : pattern < o.pattern; }
+    std::vector<bool> cleared;
+    bool operator<(const Key& o) const {
+      if (fn != o.fn) return fn < o.fn;
+      if (pattern < o.pattern || o.pattern < pattern) return pattern < o.pattern;
+      return cleared < o.cleared;
+    }
   };
   std::string fresh_function_name(const std::string& base);
 

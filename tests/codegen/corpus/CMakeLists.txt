@@ -38,7 +38,9 @@ foreach(stem IN LISTS corpus_sources)
     string(APPEND includes "#include \"${name}\"\n")
   endforeach()
   file(CONFIGURE OUTPUT ${corpus_out}/${stem}_all.hpp CONTENT "${includes}")
-  frontier_add_test(corpus_${stem}_test SOURCES ${stem}_test.cpp ${headers_of_${stem}}
-                    LIBRARIES frontier::runtime)
-  target_include_directories(corpus_${stem}_test PRIVATE ${corpus_dir} ${corpus_out})
+  frontier_add_test(corpus_${stem}_test SOURCES ${stem}_test.cpp ${headers_of_${stem}})
+  # Generated code needs only the header-only part of frontier::runtime (frontier/local_tangent.hpp):
+  # take its include directories without linking its compiled sources, which the corpus does not use.
+  target_include_directories(corpus_${stem}_test PRIVATE ${corpus_dir} ${corpus_out}
+                             $<TARGET_PROPERTY:frontier::runtime,INTERFACE_INCLUDE_DIRECTORIES>)
 endforeach()
