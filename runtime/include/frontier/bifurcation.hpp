@@ -1,0 +1,53 @@
+// Simple bifurcation points of R(U) = 0: detection, location, and the tangents of every branch through them.
+//
+// At a simple bifurcation point U_b the (n-1) x n Jacobian J loses one rank: its null space is spanned by
+// φ_1, φ_2 and its left null space by ψ. A branch through U_b has a tangent t = ξ_1 φ_1 + ξ_2 φ_2 that solves
+// the algebraic bifurcation equation ψ^T R''(U_b)[t, t] = 0: a quadratic form in (ξ_1, ξ_2) with two real
+// root directions when two branches cross transversally. The second derivatives come from the Taylor tape:
+// the order-2 coefficient of R(U_b + a d) is R''[d, d] / 2, and polarisation gives the mixed term.
+//
+// Detection, two independent ways:
+//  * the sign of det [J; U_1^T] changes across the point (not at a fold);
+//  * Cochelin & Medale's power-series analysis: approaching the point, the last coefficients of a patch
+//    form a geometric series U_k ≈ α^-k u_b, whose ratio α is the distance (in a) to the point.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "frontier/patch.hpp"
+
+namespace frontier {
+
+/// α when the last three coefficients of the patch are collinear with a constant ratio (a geometric series
+/// within `tolerance`), as they become when a simple bifurcation point is at distance α.
+std::optional<double> geometric_series_ratio(const Patch& patch, double tolerance = 0.05);
+
+/// det [J(U); t^T] for the unit tangent t of the curve at U along `direction`.
+double bordered_determinant(const Residual& residual, const Eigen::VectorXd& U,
+                            const Eigen::VectorXd& direction);
+
+/// A piece of one branch as a function of a parameter, with its derivative (a patch, or a bridge).
+using CurvePiece = std::function<Eigen::VectorXd(double)>;
+
+/// The simple bifurcation point on `curve` between parameters lo and hi, where det [J; t^T] changes sign:
+/// bisection on the curve's points (each corrected onto the branch), then Gauss-Newton on the extended
+/// system R(U) = 0, J(U)^T ψ = 0, |ψ| = 1, which converges quadratically to the point itself.
+Eigen::VectorXd locate_bifurcation(const Residual& residual, const CurvePiece& curve,
+                                   const CurvePiece& derivative, double lo, double hi, double tolerance);
+
+/// Gauss-Newton on the extended system from an estimate of a simple bifurcation point.
+Eigen::VectorXd refine_bifurcation(const Residual& residual, const Eigen::VectorXd& estimate);
+
+struct BifurcationAnalysis {
+  int corank = 0;                         // dimension of the null space of J minus one
+  std::vector<Eigen::VectorXd> tangents;  // unit tangents of the branches, both orientations
+  bool perturbation_used = false;         // the bifurcation equation had no usable roots
+};
+
+/// The tangents of all branches through the simple bifurcation point U_b, from the bifurcation equation.
+BifurcationAnalysis analyse_bifurcation(const Residual& residual, const Eigen::VectorXd& Ub);
+
+}  // namespace frontier

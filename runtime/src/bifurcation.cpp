@@ -1,0 +1,156 @@
+// Simple bifurcation points: geometric-series detector, location on the curve, bifurcation equation.
+#include "frontier/bifurcation.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/SVD>
+#include <cmath>
+
+namespace frontier {
+
+std::optional<double> geometric_series_ratio(const Patch& patch, double tolerance) {
+  const int K = patch.order();
+  if (K < 4) return std::nullopt;
+  const Eigen::VectorXd u = patch.coefficients.col(K), v = patch.coefficients.col(K - 1),
+                        w = patch.coefficients.col(K - 2);
+  const double nu = u.norm(), nv = v.norm(), nw = w.norm();
+  if (nu == 0 || nv == 0 || nw == 0) return std::nullopt;
+  const double c1 = u.dot(v) / (nu * nv), c2 = v.dot(w) / (nv * nw);
+  if (std::fabs(c1) < 1 - tolerance || std::fabs(c2) < 1 - tolerance) return std::nullopt;
+  const double r1 = nv / nu, r2 = nw / nv;
+  if (std::fabs(r1 / r2 - 1) > tolerance) return std::nullopt;
+  return c1 > 0 ? r1 : -r1;
+}
+
+double bordered_determinant(const Residual& residual, const Eigen::VectorXd& U,
+                            const Eigen::VectorXd& direction) {
+  const Eigen::MatrixXd J = residual.jacobian(U);
+  const std::optional<Eigen::VectorXd> t = tangent_at(J, direction);
+  if (!t) return 0.0;
+  Eigen::MatrixXd A(U.size(), U.size());
+  A.topRows(U.size() - 1) = J;
+  A.row(U.size() - 1) = t->transpose();
+  return A.partialPivLu().determinant();
+}
+
+namespace {
+
+// R''(U)[d, d] / 2: the order-2 coefficient of R(U + a d).
+Eigen::VectorXd half_second_derivative(const Residual& residual, const Eigen::VectorXd& U,
+                                       const Eigen::VectorXd& d) {
+  Tape tape;
+  residual.record(U, tape);
+  tape.prepare(2);
+  for (int i = 0; i < tape.num_inputs(); ++i) tape.input_coefficient(i, 1) = d[i];
+  tape.sweep(1);
+  tape.sweep(2);
+  Eigen::VectorXd c(tape.num_outputs());
+  for (int i = 0; i < tape.num_outputs(); ++i) c[i] = tape.output_coefficient(i, 2);
+  return c;
+}
+
+// The Hessian of the scalar ψ · R(U), by polarisation of order-2 coefficients.
+Eigen::MatrixXd weighted_hessian(const Residual& residual, const Eigen::VectorXd& U,
+                                 const Eigen::VectorXd& psi) {
+  const Eigen::Index n = U.size();
+  Eigen::VectorXd diag(n);
+  Eigen::MatrixXd H(n, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    diag[j] = psi.dot(half_second_derivative(residual, U, Eigen::VectorXd::Unit(n, j)));
+    H(j, j) = 2 * diag[j];
+  }
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index k = j + 1; k < n; ++k) {
+      const Eigen::VectorXd d = Eigen::VectorXd::Unit(n, j) + Eigen::VectorXd::Unit(n, k);
+      H(j, k) = H(k, j) = psi.dot(half_second_derivative(residual, U, d)) - diag[j] - diag[k];
+    }
+  }
+  return H;
+}
+
+}  // namespace
+
+Eigen::VectorXd refine_bifurcation(const Residual& residual, const Eigen::VectorXd& estimate) {
+  const Eigen::Index n = estimate.size();
+  Eigen::VectorXd U = estimate;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(residual.jacobian(U), Eigen::ComputeFullU);
+  Eigen::VectorXd psi = svd.matrixU().col(n - 2);  // the left singular vector of the smallest value
+  for (int it = 0; it < 20; ++it) {
+    const Eigen::MatrixXd J = residual.jacobian(U);
+    Eigen::VectorXd G(2 * n);
+    G.head(n - 1) = residual(U);
+    G.segment(n - 1, n) = J.transpose() * psi;
+    G[2 * n - 1] = psi.squaredNorm() - 1;
+    Eigen::MatrixXd DG = Eigen::MatrixXd::Zero(2 * n, 2 * n - 1);
+    DG.block(0, 0, n - 1, n) = J;
+    DG.block(n - 1, 0, n, n) = weighted_hessian(residual, U, psi);
+    DG.block(n - 1, n, n, n - 1) = J.transpose();
+    DG.block(2 * n - 1, n, 1, n - 1) = 2 * psi.transpose();
+    const Eigen::VectorXd step = DG.colPivHouseholderQr().solve(-G);
+    U += step.head(n);
+    psi += step.tail(n - 1);
+    if (step.lpNorm<Eigen::Infinity>() <= 1e-15 * (1 + U.lpNorm<Eigen::Infinity>())) break;
+  }
+  return U;
+}
+
+Eigen::VectorXd locate_bifurcation(const Residual& residual, const CurvePiece& curve,
+                                   const CurvePiece& derivative, double lo, double hi, double tolerance) {
+  auto point = [&](double theta) {
+    Eigen::VectorXd P = curve(theta);
+    correct(residual, P, derivative(theta).normalized(), tolerance, 30);
+    return P;
+  };
+  const double f_lo = bordered_determinant(residual, point(lo), derivative(lo));
+  for (int it = 0; it < 100 && hi - lo > 1e-15 * std::max(1.0, std::fabs(hi)); ++it) {
+    const double mid = 0.5 * (lo + hi);
+    const double f = bordered_determinant(residual, point(mid), derivative(mid));
+    if (f == 0) {
+      lo = hi = mid;
+      break;
+    }
+    if ((f < 0) == (f_lo < 0))
+      lo = mid;
+    else
+      hi = mid;
+  }
+  return refine_bifurcation(residual, point(0.5 * (lo + hi)));
+}
+
+BifurcationAnalysis analyse_bifurcation(const Residual& residual, const Eigen::VectorXd& Ub) {
+  BifurcationAnalysis result;
+  const Eigen::MatrixXd J = residual.jacobian(Ub);
+  const Eigen::Index n = J.cols();
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::VectorXd sigma = svd.singularValues();  // n - 1 values, decreasing
+  const double largest = sigma.size() > 0 ? sigma[0] : 0.0;
+  const double threshold = 1e-7 * (largest > 1.0 ? largest : 1.0);
+  int rank = 0;
+  for (Eigen::Index i = 0; i < sigma.size(); ++i) rank += sigma[i] > threshold ? 1 : 0;
+  const int nullity = static_cast<int>(n) - rank;
+  result.corank = nullity - 1;
+  if (nullity != 2) return result;  // a regular point (nullity 1) or a degenerate one (handled by the caller)
+
+  const Eigen::VectorXd phi1 = svd.matrixV().col(n - 2), phi2 = svd.matrixV().col(n - 1);
+  const Eigen::VectorXd psi = svd.matrixU().col(n - 2);
+  const double A = psi.dot(half_second_derivative(residual, Ub, phi1));
+  const double C = psi.dot(half_second_derivative(residual, Ub, phi2));
+  const double B = psi.dot(half_second_derivative(residual, Ub, phi1 + phi2)) - A - C;  // R''[φ1, φ2]
+  // A cos²θ + B cosθ sinθ + C sin²θ = (A + C)/2 + ((A - C)/2) cos 2θ + (B/2) sin 2θ = 0.
+  const double amplitude = 0.5 * std::hypot(A - C, B);
+  const double mean = 0.5 * (A + C);
+  if (amplitude <= 1e-12 * (std::fabs(A) + std::fabs(B) + std::fabs(C)) || std::fabs(mean) > amplitude) {
+    result.perturbation_used = true;  // no transversal crossing: the caller falls back to perturbation
+    return result;
+  }
+  const double phase = std::atan2(B, A - C);
+  const double spread = std::acos(-mean / amplitude);
+  for (double two_theta : {phase + spread, phase - spread}) {
+    const double theta = 0.5 * two_theta;
+    const Eigen::VectorXd t = (std::cos(theta) * phi1 + std::sin(theta) * phi2).normalized();
+    result.tangents.push_back(t);
+    result.tangents.push_back(-t);
+  }
+  return result;
+}
+
+}  // namespace frontier
