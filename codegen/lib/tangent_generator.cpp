@@ -500,8 +500,9 @@ Code FunctionEmitter::print(const Expr* e) {
   if (const auto* d = dyn_cast<CXXDefaultArgExpr>(e)) return print(d->getExpr());
   if (const auto* cast = dyn_cast<ImplicitCastExpr>(e)) {
     Code sub = print(cast->getSubExpr());
+    // (The conversion inside a static_cast is printed by the explicit cast itself.)
     if ((cast->getCastKind() == CK_FloatingToIntegral || cast->getCastKind() == CK_FloatingToBoolean) &&
-        sub.is_t) {
+        sub.is_t && !cast->isPartOfExplicitCast()) {
       return Code::atom("static_cast<" + scalar_type_name(cast->getType()) + ">(" + sub.text + ")");
     }
     return sub;
@@ -1427,6 +1428,8 @@ std::string TangentGenerator::require_global(const VarDecl* var, SourceLocation 
   llvm::raw_string_ostream os(decl);
   type.getUnqualifiedType().print(os, policy, name);
   os.flush();
+  // The const of an array's elements is printed with the element type: drop it, the prefix says it.
+  decl = std::regex_replace(decl, std::regex("^const "), "");
   global_code_.push_back((var->isConstexpr() ? "constexpr " : "const ") + decl + " = " + init_text + ";\n");
   return name;
 }

@@ -103,3 +103,45 @@ double passive_locals(double x) {
   double offset = scale - 1.0;
   return scale * x + offset;
 }
+
+// Divisions by integers: the tangent's 1 / n must not be an integer division.
+double division_by_integer(double x, int n) {
+  double s = x / 2 + x / 4.0;
+  s /= n;
+  s /= 2;
+  return s + x / (n * 2);
+}
+
+constexpr int kCount = 3;
+const double kWeights[3] = {1.0, 2.0, 3.0};
+constexpr double kOffsets[2] = {0.5, 1.5};
+
+double constant_arrays(double x) {
+  double s = 0.0;
+  for (int i = 0; i < kCount; ++i) s += kWeights[i] * x * x + kOffsets[i % 2];
+  return s;
+}
+
+// The integer part is piecewise constant: its derivative is zero between the jumps.
+double floating_to_integer_cast(double x) {
+  const int k = static_cast<int>(x * 3.0);
+  return k * x + x;
+}
+
+// y is not an independent, but it is assigned an active value.
+double by_value_parameter_made_active(double x, double y) {
+  y = y * x;
+  return y + x;
+}
+
+double multiple_declarators(double x) {
+  double a = x, b = a * 2.0;
+  return a * b;
+}
+
+double self_multiply_and_divide(double x) {
+  double s = x;
+  s *= s;
+  s /= s + 1.0;
+  return s;
+}

@@ -220,4 +220,59 @@ TEST(CorpusHarness, RejectsAnUnwrittenTangent) {
       }));
 }
 
+TEST(CorpusArithmetic, DivisionByIntegers) {
+  for (int n : {3, 5}) {
+    EXPECT_TRUE(tangent_agrees(
+        kOne, 1, [n](const auto* x, auto* y) { y[0] = division_by_integer(x[0], n); },
+        [n](const double* x, const double* xd, double* y, double* yd, int nb) {
+          y[0] = ad::division_by_integer::division_by_integer_d(x[0], xd, n, yd, nb);
+        }))
+        << "n = " << n;
+  }
+}
+
+TEST(CorpusArithmetic, NamespaceScopeConstantArrays) {
+  EXPECT_TRUE(tangent_agrees(
+      kOne, 1, [](const auto* x, auto* y) { y[0] = constant_arrays(x[0]); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::constant_arrays::constant_arrays_d(x[0], xd, yd, nb);
+      }));
+}
+
+TEST(CorpusArithmetic, FloatingToIntegerCastIsPiecewiseConstant) {
+  // 3x in [1.2, 1.8] and [-1.8, -1.2]: the integer part does not jump there.
+  for (const auto& domain : {std::vector<Interval>{{0.4, 0.6}}, std::vector<Interval>{{-0.6, -0.4}}}) {
+    EXPECT_TRUE(tangent_agrees(
+        domain, 1, [](const auto* x, auto* y) { y[0] = floating_to_integer_cast(x[0]); },
+        [](const double* x, const double* xd, double* y, double* yd, int nb) {
+          y[0] = ad::floating_to_integer_cast::floating_to_integer_cast_d(x[0], xd, yd, nb);
+        }));
+  }
+}
+
+TEST(CorpusArithmetic, PassiveByValueParameterAssignedAnActiveValue) {
+  constexpr double y_value = -0.8;
+  EXPECT_TRUE(tangent_agrees(
+      kOne, 1, [](const auto* x, auto* y) { y[0] = by_value_parameter_made_active(x[0], y_value); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::by_value_parameter_made_active::by_value_parameter_made_active_d(x[0], xd, y_value, yd, nb);
+      }));
+}
+
+TEST(CorpusArithmetic, SeveralDeclaratorsInOneDeclaration) {
+  EXPECT_TRUE(tangent_agrees(
+      kOne, 1, [](const auto* x, auto* y) { y[0] = multiple_declarators(x[0]); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::multiple_declarators::multiple_declarators_d(x[0], xd, yd, nb);
+      }));
+}
+
+TEST(CorpusArithmetic, CompoundAssignmentWithItselfOnTheRight) {
+  EXPECT_TRUE(tangent_agrees(
+      kOne, 1, [](const auto* x, auto* y) { y[0] = self_multiply_and_divide(x[0]); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::self_multiply_and_divide::self_multiply_and_divide_d(x[0], xd, yd, nb);
+      }));
+}
+
 }  // namespace

@@ -85,3 +85,10 @@ double call_as_statement_on_reference(double x) {
   double_in_place(v);
   return v;
 }
+
+double call_in_compound_assignment(double x) {
+  double s = 1.0;
+  s += square(x);
+  s *= square(x + 1.0);
+  return s;
+}

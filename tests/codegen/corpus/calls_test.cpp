@@ -132,4 +132,12 @@ TEST(CorpusCalls, VoidCallUpdatingALocalTwice) {
       }));
 }
 
+TEST(CorpusCalls, CallsInCompoundAssignments) {
+  EXPECT_TRUE(tangent_agrees(
+      kOne, 1, [](const auto* x, auto* y) { y[0] = call_in_compound_assignment(x[0]); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::call_in_compound_assignment::call_in_compound_assignment_d(x[0], xd, yd, nb);
+      }));
+}
+
 }  // namespace

@@ -155,3 +155,13 @@ double loop_with_passive_bound(double x, double limit) {
   }
   return s;
 }
+
+// A local declared inside the loop body gets a fresh tangent in every iteration.
+double local_declared_in_loop(double x) {
+  double s = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    double t = x * i;
+    s += t * t;
+  }
+  return s;
+}

@@ -178,4 +178,12 @@ TEST(CorpusControlFlow, WhileLoopOnPassiveFloatingCounter) {
       }));
 }
 
+TEST(CorpusControlFlow, LocalDeclaredInsideLoopBody) {
+  EXPECT_TRUE(tangent_agrees(
+      kOne, 1, [](const auto* x, auto* y) { y[0] = local_declared_in_loop(x[0]); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::local_declared_in_loop::local_declared_in_loop_d(x[0], xd, yd, nb);
+      }));
+}
+
 }  // namespace

@@ -35,3 +35,4 @@ double math_std_min(double x, double y) { return std::min(x, y) + x; }
 double math_std_max(double x, double y) { return std::max(x, y) * y; }
 double math_composition(double x) { return exp(sin(x)) * log(2.0 + cos(x)) / sqrt(1.0 + x * x); }
 double math_constant_argument(double x) { return sin(0.5) * x + cos(x) * exp(1.0); }
+double math_pow_integer_arguments(double x) { return pow(2, x) + pow(x, 2) + sqrt(2.0) * x; }

@@ -241,4 +241,12 @@ TEST(CorpusMathFunctions, PassiveArgumentsOfMathFunctions) {
       }));
 }
 
+TEST(CorpusMathFunctions, IntegerArgumentsOfPowAndPassiveSqrt) {
+  EXPECT_TRUE(tangent_agrees_on_each(
+      kAnywhere, 1, [](const auto* x, auto* y) { y[0] = math_pow_integer_arguments(x[0]); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::math_pow_integer_arguments::math_pow_integer_arguments_d(x[0], xd, yd, nb);
+      }));
+}
+
 }  // namespace

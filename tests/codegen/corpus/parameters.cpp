@@ -74,3 +74,8 @@ double element_of_output_read_back(double x, double y[3]) {
   y[2] = y[1] + y[0];
   return y[2] * 2.0;
 }
+
+// y is written only on one branch; on the other its tangent is still an output, and zero.
+void output_written_in_branch(double x, double& y) {
+  if (x > 0.0) y = x * x;
+}

@@ -191,4 +191,19 @@ TEST(CorpusParameters, OutputElementsReadBackInBody) {
       }));
 }
 
+TEST(CorpusParameters, OutputWrittenOnOnlyOneBranch) {
+  for (const auto& domain : {std::vector<Interval>{{0.2, 2.0}}, std::vector<Interval>{{-2.0, -0.2}}}) {
+    EXPECT_TRUE(tangent_agrees(
+        domain, 1,
+        [](const auto* x, auto* y) {
+          y[0] = kIncoming;
+          output_written_in_branch(x[0], y[0]);
+        },
+        [](const double* x, const double* xd, double* y, double* yd, int nb) {
+          y[0] = kIncoming;
+          ad::output_written_in_branch::output_written_in_branch_d(x[0], xd, y[0], yd, nb);
+        }));
+  }
+}
+
 }  // namespace
