@@ -44,3 +44,27 @@ foreach(stem IN LISTS corpus_sources)
   target_include_directories(corpus_${stem}_test PRIVATE ${corpus_dir} ${corpus_out}
                              $<TARGET_PROPERTY:frontier::runtime,INTERFACE_INCLUDE_DIRECTORIES>)
 endforeach()
+
+# Constructs frontier-ad cannot differentiate correctly must be reported as errors (unsupported.cpp):
+# "TEST_NAME FUNCTION" and the start of the expected message.
+set(corpus_unsupported
+  "ReadOfAnOutputPointerOfUnknownSize|reads_unsized_output|error: the body reads the output 'y'"
+  "RecursiveCall|recursive|error: recursive call of 'recursive'"
+  "ActiveAssignmentInsideAnExpression|active_assignment_in_expression|error: assignment to the active variable 's'"
+  "CallOfAFunctionWithoutBody|calls_function_without_body|error: call to 'unknown_function'")
+file(RELATIVE_PATH unsupported_source ${PROJECT_SOURCE_DIR} ${corpus_dir}/unsupported.cpp)
+foreach(entry IN LISTS corpus_unsupported)
+  string(REPLACE "|" ";" fields "${entry}")
+  list(GET fields 0 test_name)
+  list(GET fields 1 function)
+  list(GET fields 2 message)
+  add_test(NAME CorpusUnsupported.${test_name}
+           COMMAND frontier-ad ${unsupported_source} --function ${function} --wrt x
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # The message is required; the exit status is checked by the second test of the pair.
+  set_tests_properties(CorpusUnsupported.${test_name} PROPERTIES PASS_REGULAR_EXPRESSION "${message}")
+  add_test(NAME CorpusUnsupported.${test_name}.ExitStatus
+           COMMAND frontier-ad ${unsupported_source} --function ${function} --wrt x
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(CorpusUnsupported.${test_name}.ExitStatus PROPERTIES WILL_FAIL TRUE)
+endforeach()
