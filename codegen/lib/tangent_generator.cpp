@@ -863,9 +863,11 @@ Diff FunctionEmitter::user_call(const CallExpr* call, bool as_statement, std::st
   }
   std::string result_tangent;
   if (pattern.result) {
-    result_tangent = fresh("tmp");
+    // Both the value's name and its tangent's (the name with a d) must be free.
+    do {
+      result_tangent = fresh("tmp");
+    } while (!used_names_.insert(result_tangent + "d").second);
     pending_.push_back("frontier::LocalTangent<" + t_ + "> " + result_tangent + "d(" + nbdirs_ + ");");
-    used_names_.insert(result_tangent + "d");
     text += ", " + result_tangent + "d.data()";
   }
   if (pattern.any()) text += std::string(args.empty() ? "" : ", ") + nbdirs_;

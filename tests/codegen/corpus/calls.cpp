@@ -92,3 +92,9 @@ double call_in_compound_assignment(double x) {
   s *= square(x + 1.0);
   return s;
 }
+
+// tmpd looks like the name generated code gives the tangent of a call's result.
+double call_result_name_collision(double x) {
+  const double tmpd = 1.5;
+  return square(x) * tmpd;
+}

@@ -140,4 +140,12 @@ TEST(CorpusCalls, CallsInCompoundAssignments) {
       }));
 }
 
+TEST(CorpusCalls, UserNameLikeTheTangentOfACallResult) {
+  EXPECT_TRUE(tangent_agrees(
+      kOne, 1, [](const auto* x, auto* y) { y[0] = call_result_name_collision(x[0]); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::call_result_name_collision::call_result_name_collision_d(x[0], xd, yd, nb);
+      }));
+}
+
 }  // namespace
