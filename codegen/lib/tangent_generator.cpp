@@ -793,6 +793,14 @@ Diff FunctionEmitter::user_call(const CallExpr* call, bool as_statement, std::st
   pattern.params.assign(callee->getNumParams(), false);
   std::vector<std::string> args;
   std::vector<std::string> tangents;
+  // Variables this call may change: a by-value argument naming one of them is a copy in the primal, so its
+  // tangent must be copied too rather than aliased with the output's (as in f(s, s) with f(double, double&)).
+  std::set<const VarDecl*> changed;
+  for (unsigned i = 0; i < callee->getNumParams(); ++i) {
+    if (is_output_parameter(callee->getParamDecl(i))) {
+      if (const VarDecl* v = base_variable(call->getArg(i))) changed.insert(v);
+    }
+  }
   for (unsigned i = 0; i < callee->getNumParams(); ++i) {
     const ParmVarDecl* param = callee->getParamDecl(i);
     const Expr* arg = call->getArg(i);
@@ -825,7 +833,8 @@ Diff FunctionEmitter::user_call(const CallExpr* call, bool as_statement, std::st
       } else {
         const VarDecl* v = base_variable(arg);
         const Expr* bare = arg->IgnoreParenImpCasts();
-        if (v && is_active(v) && (isa<DeclRefExpr>(bare) || isa<ArraySubscriptExpr>(bare))) {
+        const bool aliased = v && changed.count(v) && !type->isReferenceType();
+        if (v && is_active(v) && !aliased && (isa<DeclRefExpr>(bare) || isa<ArraySubscriptExpr>(bare))) {
           args.push_back(d.primal.text);
           if (const auto* sub = dyn_cast<ArraySubscriptExpr>(bare)) {
             const Code index = print(sub->getIdx());
@@ -835,7 +844,9 @@ Diff FunctionEmitter::user_call(const CallExpr* call, bool as_statement, std::st
           }
         } else {
           const Code value = hoist_t(d.primal);
-          const std::string td = fresh(value.text + "d");
+          // (An aliased argument may be an element such as a[i], which cannot name a tangent.)
+          const bool named = std::regex_match(value.text, std::regex("[A-Za-z_][A-Za-z0-9_]*"));
+          const std::string td = fresh((named ? value.text : std::string("tmp")) + "d");
           pending_.push_back("frontier::LocalTangent<" + t_ + "> " + td + "(" + nbdirs_ + ");");
           const std::string sum = tangent_sum(d.terms);
           flush_pending();

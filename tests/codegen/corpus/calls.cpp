@@ -98,3 +98,16 @@ double call_result_name_collision(double x) {
   const double tmpd = 1.5;
   return square(x) * tmpd;
 }
+
+// The same variable as a by-value input and an in/out reference: the input is a copy taken before the call.
+void shift_by(double a, double& b) {
+  b = b * b;
+  b += a;
+}
+double aliased_arguments(double x) {
+  double s = x * 2.0;
+  shift_by(s, s);
+  double w[2] = {x, x + 1.0};
+  shift_by(w[1], w[1]);
+  return s + w[1] * w[0];
+}

@@ -148,4 +148,12 @@ TEST(CorpusCalls, UserNameLikeTheTangentOfACallResult) {
       }));
 }
 
+TEST(CorpusCalls, SameVariableAsByValueInputAndReferenceOutput) {
+  EXPECT_TRUE(tangent_agrees(
+      kOne, 1, [](const auto* x, auto* y) { y[0] = aliased_arguments(x[0]); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::aliased_arguments::aliased_arguments_d(x[0], xd, yd, nb);
+      }));
+}
+
 }  // namespace
