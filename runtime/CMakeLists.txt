@@ -4,7 +4,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_library(frontier_runtime STATIC
   src/patch.cpp
   src/branch.cpp
-  src/bifurcation.cpp)
+  src/bifurcation.cpp
+  src/branch_graph.cpp)
 add_library(frontier::runtime ALIAS frontier_runtime)
 target_include_directories(frontier_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(frontier_runtime PUBLIC cxx_std_17)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "frontier/bifurcation.hpp"
+
 namespace frontier {
 
 namespace {
@@ -47,6 +49,8 @@ const char* to_string(BranchEnd end) {
       return "patch limit";
     case BranchEnd::kFailed:
       return "failed";
+    case BranchEnd::kReachedTraced:
+      return "reached a part already traced";
   }
   return "?";
 }
@@ -138,9 +142,53 @@ std::vector<int> Branch::determinant_sign_changes() const {
   return changes;
 }
 
+Patch hermite_bridge(const Residual& residual, const Eigen::VectorXd& P, const Eigen::VectorXd& tP,
+                     const Eigen::VectorXd& Q, const Eigen::VectorXd& tQ) {
+  const double h = (Q - P).norm();
+  Patch bridge;
+  bridge.coefficients.resize(P.size(), 4);
+  bridge.coefficients.col(0) = P;
+  bridge.coefficients.col(1) = tP;
+  bridge.coefficients.col(2) = (3 * (Q - P) / h - 2 * tP - tQ) / h;
+  bridge.coefficients.col(3) = (tP + tQ - 2 * (Q - P) / h) / (h * h);
+  bridge.a_max = h;
+  for (int i = 0; i <= 8; ++i) {
+    bridge.residual_max =
+        std::max(bridge.residual_max, residual(bridge.at(h * i / 8)).lpNorm<Eigen::Infinity>());
+  }
+  return bridge;
+}
+
+namespace {
+
+double sign_of(double x) { return x < 0 ? -1.0 : 1.0; }
+
+// Records a crossing located on `piece` (the last patch of the branch) between a = lo and a = hi.
+Crossing crossing_on(const Residual& residual, const Branch& branch, const Patch& piece, double lo, double hi,
+                     double eps) {
+  Crossing c;
+  c.U = locate_bifurcation(
+      residual, [&](double a) { return piece.at(a); }, [&](double a) { return piece.derivative(a); }, lo, hi,
+      eps);
+  // The parameter of the closest point of the piece gives the direction and the arclength.
+  double best = lo, best_d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= 200; ++i) {
+    const double a = lo + (hi - lo) * i / 200;
+    const double d = (piece.at(a) - c.U).norm();
+    if (d < best_d) best_d = d, best = a;
+  }
+  c.tangent = piece.derivative(best).normalized();
+  c.s = branch.length() - branch.arclength_in_patch(branch.patches.size() - 1, piece.a_max) +
+        branch.arclength_in_patch(branch.patches.size() - 1, best);
+  return c;
+}
+
+}  // namespace
+
 Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const Eigen::VectorXd& tangent,
-                    const BranchOptions& options) {
+                    const BranchOptions& options, const Patch* lead_in) {
   Branch branch;
+  if (lead_in) branch.append(*lead_in);
   const double eps = options.anm.tolerance * options.anm.scale;
   Eigen::VectorXd U = U0;
   Eigen::VectorXd t = tangent.normalized();
@@ -148,7 +196,8 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
     branch.message = "the start point does not solve the equations (Newton from it did not converge)";
     return branch;
   }
-  const Eigen::VectorXd start = U;
+  // A branch that leaves a node closes when it comes back to the node itself.
+  const Eigen::VectorXd start = lead_in ? Eigen::VectorXd(lead_in->start()) : U;
   const double closure = options.closure_distance * options.anm.scale;
   for (int n = 0;; ++n) {
     if (n == options.max_patches) {
@@ -188,8 +237,59 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
       }
     }
 
+    // A determinant sign change between two patch starts that no jump explains: the previous patch crossed
+    // a bifurcation point without seeing it. Locate it on that patch.
+    const double jump = options.jump_radius * options.anm.scale;
+    if (branch.patches.size() >= 2 || (branch.patches.size() == 1 && !lead_in)) {
+      const Patch& last = branch.patches.back();
+      if (last.order() > 3 && sign_of(last.determinant) != sign_of(p.determinant)) {
+        Crossing c = crossing_on(residual, branch, last, 0.0, last.a_max, eps);
+        branch.crossings.push_back(c);
+        if (options.on_crossing && !options.on_crossing(c)) {
+          branch.end = BranchEnd::kReachedTraced;
+          branch.message = "reached a bifurcation point from which this direction is already traced";
+          return branch;
+        }
+      }
+    }
+
+    // A bifurcation point ahead: step over it.
+    if (const std::optional<double> alpha = geometric_series_ratio(p);
+        alpha && *alpha > 0 && *alpha <= p.a_max + jump) {
+      const double d0 = std::min(jump, 0.5 * *alpha);
+      const double a_cut = std::min(p.a_max, std::max(0.0, *alpha - d0));
+      const Eigen::VectorXd P = p.at(a_cut);
+      const Eigen::VectorXd tP = p.derivative(a_cut).normalized();
+      Eigen::VectorXd Q = P + 2 * d0 * tP;
+      if (correct(residual, Q, tP, eps)) {
+        const double det_P = bordered_determinant(residual, P, tP);
+        const double det_Q = bordered_determinant(residual, Q, tP);
+        if (sign_of(det_P) != sign_of(det_Q)) {
+          const std::optional<Eigen::VectorXd> tQ = tangent_at(residual.jacobian(Q), tP);
+          if (tQ) {
+            p.a_max = a_cut;
+            branch.append(std::move(p));
+            Patch bridge = hermite_bridge(residual, P, tP, Q, *tQ);
+            bridge.determinant = det_P;
+            branch.append(bridge);
+            Crossing c = crossing_on(residual, branch, branch.patches.back(), 0.0, bridge.a_max, eps);
+            branch.crossings.push_back(c);
+            if (options.on_crossing && !options.on_crossing(c)) {
+              branch.end = BranchEnd::kReachedTraced;
+              branch.message = "reached a bifurcation point from which this direction is already traced";
+              return branch;
+            }
+            U = Q;
+            t = *tQ;
+            continue;
+          }
+        }
+      }
+    }
+
     // Closure: the patch passes back through the start point, in the start direction.
-    if (!branch.patches.empty() && branch.length() > 10 * closure) {
+    // (Not on the first patch, which starts at the start point.)
+    if (n > 0 && branch.length() > 10 * closure) {
       constexpr int kScan = 64;
       double best_a = 0.0, best_d = std::numeric_limits<double>::infinity();
       for (int j = 0; j <= kScan; ++j) {

@@ -63,6 +63,23 @@ bool correct(const Residual& residual, Eigen::VectorXd& U, const Eigen::VectorXd
   return residual(U).lpNorm<Eigen::Infinity>() <= tolerance;
 }
 
+std::optional<Eigen::VectorXd> project(const Residual& residual, const Eigen::VectorXd& sample,
+                                       double tolerance, int max_iterations) {
+  Eigen::VectorXd U = sample;
+  for (int it = 0; it < max_iterations; ++it) {
+    const Eigen::VectorXd R = residual(U);
+    if (!R.allFinite()) return std::nullopt;
+    if (R.lpNorm<Eigen::Infinity>() <= tolerance) return U;
+    const Eigen::MatrixXd J = residual.jacobian(U);
+    // J^+ R for a full-row-rank J: J^T (J J^T)^-1 R, through a complete orthogonal decomposition.
+    const Eigen::VectorXd step = J.completeOrthogonalDecomposition().solve(R);
+    if (!step.allFinite()) return std::nullopt;
+    U -= step;
+  }
+  if (residual(U).lpNorm<Eigen::Infinity>() <= tolerance) return U;
+  return std::nullopt;
+}
+
 Patch compute_patch(const Residual& residual, const Eigen::VectorXd& U0,
                     const Eigen::VectorXd& previous_tangent, const AnmOptions& options) {
   const int n = residual.unknowns();

@@ -2,17 +2,17 @@
 // the order-by-order protocol of the ANM against a plain evaluation of all orders.
 #include "frontier/taylor.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <functional>
 #include <random>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 namespace {
 
-using frontier::Taylor;
 using frontier::Tape;
+using frontier::Taylor;
 
 // A recurrence sums k products of coefficients of size O(1): rounding stays within a few ulps times k.
 constexpr double kSeriesTolerance = 1e-13;
@@ -81,7 +81,8 @@ TEST(Taylor, GeometricSeriesOfOneOverOneMinusA) {
 }
 
 TEST(Taylor, SqrtOnePlusAIsTheBinomialSeries) {
-  expect_series(series([](const Taylor& x) { return sqrt(1.0 + x); }, 0.0), [](int k) { return binomial(0.5, k); });
+  expect_series(series([](const Taylor& x) { return sqrt(1.0 + x); }, 0.0),
+                [](int k) { return binomial(0.5, k); });
 }
 
 TEST(Taylor, PowWithRealExponentIsTheBinomialSeries) {
@@ -92,8 +93,10 @@ TEST(Taylor, PowWithRealExponentIsTheBinomialSeries) {
 }
 
 TEST(Taylor, PowWithIntegerExponentIsExactAtZero) {
-  expect_series(series([](const Taylor& x) { return pow(x, 3); }, 0.0), [](int k) { return k == 3 ? 1.0 : 0.0; });
-  expect_series(series([](const Taylor& x) { return pow(x, 3.0); }, 0.0), [](int k) { return k == 3 ? 1.0 : 0.0; });
+  expect_series(series([](const Taylor& x) { return pow(x, 3); }, 0.0),
+                [](int k) { return k == 3 ? 1.0 : 0.0; });
+  expect_series(series([](const Taylor& x) { return pow(x, 3.0); }, 0.0),
+                [](int k) { return k == 3 ? 1.0 : 0.0; });
 }
 
 TEST(Taylor, PowWithActiveExponentIsExpOfLog) {
@@ -120,19 +123,22 @@ TEST(Taylor, AcosIsHalfPiMinusAsin) {
   const std::vector<double> a = series([](const Taylor& x) { return acos(x); }, 0.3);
   const std::vector<double> b = series([](const Taylor& x) { return asin(x); }, 0.3);
   EXPECT_NEAR(a[0], std::acos(0.3), kSeriesTolerance);
-  for (std::size_t k = 1; k < a.size(); ++k) EXPECT_NEAR(a[k], -b[k], kSeriesTolerance * std::fabs(b[k]) + 1e-15);
+  for (std::size_t k = 1; k < a.size(); ++k)
+    EXPECT_NEAR(a[k], -b[k], kSeriesTolerance * std::fabs(b[k]) + 1e-15);
 }
 
 TEST(Taylor, Tanh) {
   const double expected[] = {0, 1, 0, -1.0 / 3, 0, 2.0 / 15, 0, -17.0 / 315, 0, 62.0 / 2835};
   const std::vector<double> c = series([](const Taylor& x) { return tanh(x); }, 0.0, 9);
-  for (int k = 0; k <= 9; ++k) EXPECT_NEAR(c[static_cast<std::size_t>(k)], expected[k], kSeriesTolerance) << k;
+  for (int k = 0; k <= 9; ++k)
+    EXPECT_NEAR(c[static_cast<std::size_t>(k)], expected[k], kSeriesTolerance) << k;
 }
 
 TEST(Taylor, TanIsSinOverCos) {
   const double expected[] = {0, 1, 0, 1.0 / 3, 0, 2.0 / 15, 0, 17.0 / 315, 0, 62.0 / 2835};
   const std::vector<double> c = series([](const Taylor& x) { return tan(x); }, 0.0, 9);
-  for (int k = 0; k <= 9; ++k) EXPECT_NEAR(c[static_cast<std::size_t>(k)], expected[k], kSeriesTolerance) << k;
+  for (int k = 0; k <= 9; ++k)
+    EXPECT_NEAR(c[static_cast<std::size_t>(k)], expected[k], kSeriesTolerance) << k;
 }
 
 TEST(Taylor, SinhAndCosh) {
@@ -163,7 +169,8 @@ TEST(Taylor, HypotIsTheNorm) {
 TEST(Taylor, KinksFollowTheBranchOfTheOrderZeroValue) {
   EXPECT_EQ(series([](const Taylor& x) { return fabs(x); }, -0.5, 2)[1], -1.0);
   EXPECT_EQ(series([](const Taylor& x) { return fabs(x); }, 0.0, 2)[1], 1.0);  // +1 at the kink
-  EXPECT_EQ(series([](const Taylor& x) { return fmin(x, Taylor(1.0)); }, 1.0, 2)[1], 1.0);  // a tie: the first
+  EXPECT_EQ(series([](const Taylor& x) { return fmin(x, Taylor(1.0)); }, 1.0, 2)[1],
+            1.0);  // a tie: the first
   EXPECT_EQ(series([](const Taylor& x) { return fmax(Taylor(1.0), x); }, 2.0, 2)[1], 1.0);
 }
 
@@ -178,7 +185,8 @@ TEST(Taylor, ExpOfLogIsTheIdentity) {
 }
 
 TEST(Taylor, HighOrdersStayAccurate) {
-  expect_series(series([](const Taylor& x) { return exp(x); }, 0.0, 40), [](int k) { return 1 / factorial(k); });
+  expect_series(series([](const Taylor& x) { return exp(x); }, 0.0, 40),
+                [](int k) { return 1 / factorial(k); });
 }
 
 TEST(Taylor, SqrtAtZeroHasNoSeries) {
@@ -217,7 +225,8 @@ TEST(Taylor, OrderByOrderProtocolEqualsDirectEvaluation) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> d(-0.5, 0.5);
   auto f = [](const Taylor& x, const Taylor& y) {
-    return sin(x * y) + exp(x) / (2.0 + y * y) + sqrt(3.0 + x) * atan(y) - pow(x - y, 3) + tanh(x) * log(2.0 + y);
+    return sin(x * y) + exp(x) / (2.0 + y * y) + sqrt(3.0 + x) * atan(y) - pow(x - y, 3) +
+           tanh(x) * log(2.0 + y);
   };
   const double x0 = 0.3, y0 = -0.4;
   std::vector<double> ux(kOrder + 1), uy(kOrder + 1);
@@ -268,8 +277,8 @@ TEST(Taylor, LinearSweepIsTheJacobianAgainstFiniteDifferences) {
     du[i] = 1;
     double dy = 0;
     tape.linear(du, &dy);
-    const double fd = (f(x0 + kStep * du[0], y0 + kStep * du[1]) - f(x0 - kStep * du[0], y0 - kStep * du[1])) /
-                      (2 * kStep);
+    const double fd =
+        (f(x0 + kStep * du[0], y0 + kStep * du[1]) - f(x0 - kStep * du[0], y0 - kStep * du[1])) / (2 * kStep);
     EXPECT_NEAR(dy, fd, kFiniteDifferenceTolerance) << "input " << i;
   }
 }

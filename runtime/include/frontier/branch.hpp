@@ -23,14 +23,27 @@ struct Box {
   }
 };
 
+/// A simple bifurcation point that a branch went through.
+struct Crossing {
+  Eigen::VectorXd U;        // located to rounding (bifurcation.hpp)
+  Eigen::VectorXd tangent;  // the branch's direction through it
+  double s = 0.0;           // arclength along the branch
+};
+
 struct BranchOptions {
   AnmOptions anm;
   int max_patches = 1000;
   std::optional<Box> box;
   double closure_distance = 1e-7;  // times the problem scale: how close the curve must come back
+  // A bifurcation point seen ahead (the geometric series of its last coefficients) is stepped over from
+  // this distance (times the scale) before it: patches shrink geometrically near it and would never reach
+  // it. The step is bridged by a cubic Hermite piece, accurate to O(radius^4).
+  double jump_radius = 1e-3;
+  /// Called at every crossing; returning false ends the branch there (BranchEnd::kReachedTraced).
+  std::function<bool(const Crossing&)> on_crossing;
 };
 
-enum class BranchEnd { kClosed, kLeftBox, kPatchLimit, kFailed };
+enum class BranchEnd { kClosed, kLeftBox, kPatchLimit, kFailed, kReachedTraced };
 const char* to_string(BranchEnd end);
 
 /// A point of a branch where a test function changes sign.
@@ -46,6 +59,7 @@ class Branch {
   std::vector<Patch> patches;  // the last one is cut where the branch ends
   BranchEnd end = BranchEnd::kFailed;
   std::string message;  // why it ended, for a person
+  std::vector<Crossing> crossings;
 
   double length() const { return starts_.empty() ? 0.0 : starts_.back() + patch_length(patches.size() - 1); }
   /// U at arclength s in [0, length()].
@@ -72,8 +86,13 @@ class Branch {
   std::vector<double> starts_;  // arclength at each patch start
 };
 
-/// Follows the curve through U0 in the direction of `tangent` (which need not be exact).
+/// A cubic Hermite piece from P to Q with unit tangents tP and tQ, parametrised on [0, |Q - P|].
+Patch hermite_bridge(const Residual& residual, const Eigen::VectorXd& P, const Eigen::VectorXd& tP,
+                     const Eigen::VectorXd& Q, const Eigen::VectorXd& tQ);
+
+/// Follows the curve through U0 in the direction of `tangent` (which need not be exact). `lead_in`, when
+/// given, is a piece that ends at U0 (from a bifurcation point) and becomes the branch's first patch.
 Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const Eigen::VectorXd& tangent,
-                    const BranchOptions& options);
+                    const BranchOptions& options, const Patch* lead_in = nullptr);
 
 }  // namespace frontier

@@ -65,6 +65,11 @@ std::optional<Eigen::VectorXd> tangent_at(const Eigen::MatrixXd& J, const Eigen:
 bool correct(const Residual& residual, Eigen::VectorXd& U, const Eigen::VectorXd& t, double tolerance,
              int max_iterations = 12);
 
+/// Minimum-norm Gauss-Newton from `sample`: U <- U - J^+ R(U), which lands on the solution set near the
+/// sample. Used to find seeds on components that no other start reaches. Empty when it does not converge.
+std::optional<Eigen::VectorXd> project(const Residual& residual, const Eigen::VectorXd& sample,
+                                       double tolerance, int max_iterations = 30);
+
 /// The patch at U0 (on the curve), with U_1 oriented along `previous_tangent`. Throws
 /// std::runtime_error with the reason when the patch cannot be computed (singular J, NaN in R).
 Patch compute_patch(const Residual& residual, const Eigen::VectorXd& U0,

@@ -1,0 +1,62 @@
+// The complete graph of the solution curves of R(U) = 0 reachable from a set of seeds.
+//
+// Nodes are the bifurcation points met on the way (located to rounding, with the tangents of every branch
+// through them from the bifurcation equation, bifurcation.hpp); edges are the pieces of branches between
+// them. A work queue holds (point, tangent) starts: the seeds, then every tangent of every new node. Each
+// start is followed once: a branch ends when it closes on itself, leaves the bounding box, hits the patch
+// limit, or arrives at a node along a direction that is already traced. Branches that an identity map says
+// are the same (for a mechanism: equal joint angles, and ξ up to its sign) are kept once.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "frontier/branch.hpp"
+
+namespace frontier {
+
+enum class NodeType { kBifurcation, kDegenerate, kSeed };
+const char* to_string(NodeType type);
+
+struct GraphNode {
+  NodeType type = NodeType::kBifurcation;
+  Eigen::VectorXd U;
+  int corank = 1;
+  std::vector<Eigen::VectorXd> tangents;  // every direction leaving the node
+  std::vector<bool> traced;               // per tangent
+  bool perturbation_used = false;
+};
+
+struct GraphEdge {
+  int branch = -1;
+  double s_begin = 0.0, s_end = 0.0;  // arclength range on the branch; s_begin > s_end: it wraps through
+                                      // the start of a closed branch
+  int from = -1, to = -1;             // node ids
+};
+
+struct Seed {
+  Eigen::VectorXd U;
+  Eigen::VectorXd tangent;  // a direction; both are followed
+};
+
+struct GraphOptions {
+  BranchOptions branch;
+  double node_distance = 1e-7;  // times the scale: two points closer than this are the same node
+  double start_offset = 1e-3;   // times the scale: first step away from a node along a tangent
+  int max_branches = 200;
+  /// The physical identity of a point; two branches whose samples all have the same identity are one.
+  std::function<Eigen::VectorXd(const Eigen::VectorXd&)> identity;
+};
+
+struct BranchGraph {
+  std::vector<GraphNode> nodes;
+  std::vector<Branch> branches;
+  std::vector<GraphEdge> edges;
+  std::vector<std::string> notes;  // what a person should know: fallbacks, limits, duplicates removed
+};
+
+BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, const GraphOptions& options);
+
+}  // namespace frontier

@@ -1,0 +1,215 @@
+// Graph exploration: a work queue of starts over bifurcation points and seeds.
+#include "frontier/branch_graph.hpp"
+
+#include <deque>
+
+#include "frontier/bifurcation.hpp"
+
+namespace frontier {
+
+const char* to_string(NodeType type) {
+  switch (type) {
+    case NodeType::kBifurcation:
+      return "bifurcation";
+    case NodeType::kDegenerate:
+      return "degenerate";
+    case NodeType::kSeed:
+      return "seed";
+  }
+  return "?";
+}
+
+namespace {
+
+// Distance from U to the nearest point of a branch (sampling, then golden section on the best patch).
+double distance_to(const Branch& branch, const Eigen::VectorXd& U) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Patch& p : branch.patches) {
+    constexpr int kScan = 16;
+    double best_a = 0.0, best_d = std::numeric_limits<double>::infinity();
+    for (int j = 0; j <= kScan; ++j) {
+      const double a = p.a_max * j / kScan;
+      const double d = (p.at(a) - U).norm();
+      if (d < best_d) best_d = d, best_a = a;
+    }
+    double lo = std::max(0.0, best_a - p.a_max / kScan), hi = std::min(p.a_max, best_a + p.a_max / kScan);
+    for (int it = 0; it < 60; ++it) {
+      const double m1 = lo + 0.382 * (hi - lo), m2 = lo + 0.618 * (hi - lo);
+      if ((p.at(m1) - U).norm() < (p.at(m2) - U).norm()) {
+        hi = m2;
+      } else {
+        lo = m1;
+      }
+    }
+    best = std::min({best, best_d, (p.at(0.5 * (lo + hi)) - U).norm()});
+  }
+  return best;
+}
+
+// True when every sample of `candidate` has the identity of some sample of `existing`.
+bool same_identity(const Branch& candidate, const Branch& existing,
+                   const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& identity, double distance) {
+  const double spacing = std::max(candidate.length(), existing.length()) / 200;
+  std::vector<Eigen::VectorXd> reference;
+  for (const Eigen::VectorXd& U : existing.samples(spacing / 4)) reference.push_back(identity(U));
+  for (const Eigen::VectorXd& U : candidate.samples(spacing)) {
+    const Eigen::VectorXd id = identity(U);
+    double best = std::numeric_limits<double>::infinity();
+    for (const Eigen::VectorXd& r : reference) best = std::min(best, (r - id).norm());
+    if (best > distance + spacing / 4) return false;
+  }
+  return true;
+}
+
+int best_match(const GraphNode& node, const Eigen::VectorXd& direction) {
+  int best = -1;
+  double best_dot = -2.0;
+  for (std::size_t j = 0; j < node.tangents.size(); ++j) {
+    const double d = node.tangents[j].dot(direction.normalized());
+    if (d > best_dot) best_dot = d, best = static_cast<int>(j);
+  }
+  return best;
+}
+
+}  // namespace
+
+BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, const GraphOptions& options) {
+  BranchGraph graph;
+  const double scale = options.branch.anm.scale;
+  const double eps = options.branch.anm.tolerance * scale;
+  struct Start {
+    int node = -1, tangent = -1;
+    Eigen::VectorXd U, t;
+    bool reverse_of_seed = false;
+  };
+  std::deque<Start> queue;
+  for (const Seed& s : seeds) queue.push_back(Start{-1, -1, s.U, s.tangent, false});
+
+  auto find_node = [&](const Eigen::VectorXd& U) {
+    for (std::size_t k = 0; k < graph.nodes.size(); ++k) {
+      if ((graph.nodes[k].U - U).norm() <= options.node_distance * scale) return static_cast<int>(k);
+    }
+    return -1;
+  };
+  auto add_node = [&](const Eigen::VectorXd& U) {
+    GraphNode node;
+    node.U = U;
+    const BifurcationAnalysis analysis = analyse_bifurcation(residual, U);
+    node.corank = analysis.corank;
+    node.tangents = analysis.tangents;
+    node.perturbation_used = analysis.perturbation_used;
+    node.type = analysis.corank >= 2 ? NodeType::kDegenerate : NodeType::kBifurcation;
+    node.traced.assign(node.tangents.size(), false);
+    const int id = static_cast<int>(graph.nodes.size());
+    if (node.tangents.empty()) {
+      graph.notes.push_back(
+          "node " + std::to_string(id) + " (co-rank " + std::to_string(node.corank) +
+          "): no branch tangents from the bifurcation equation; only the branches that pass "
+          "through it are followed");
+    }
+    graph.nodes.push_back(node);
+    for (std::size_t j = 0; j < graph.nodes.back().tangents.size(); ++j) {
+      queue.push_back(Start{id, static_cast<int>(j), U, graph.nodes.back().tangents[j], false});
+    }
+    return id;
+  };
+
+  while (!queue.empty()) {
+    if (static_cast<int>(graph.branches.size()) >= options.max_branches) {
+      graph.notes.push_back("stopped at the branch limit (" + std::to_string(options.max_branches) +
+                            ") with " + std::to_string(queue.size()) + " starts left in the queue");
+      break;
+    }
+    const Start start = queue.front();
+    queue.pop_front();
+    if (start.node >= 0) {
+      GraphNode& node = graph.nodes[static_cast<std::size_t>(start.node)];
+      if (node.traced[static_cast<std::size_t>(start.tangent)]) continue;
+      node.traced[static_cast<std::size_t>(start.tangent)] = true;
+    } else if (!start.reverse_of_seed) {
+      bool known = false;
+      for (const Branch& b : graph.branches) known = known || distance_to(b, start.U) <= 1e3 * eps;
+      if (known) continue;
+    }
+
+    // From a node, step off it along the tangent and bridge the step.
+    Eigen::VectorXd U = start.U;
+    Eigen::VectorXd t = start.t.normalized();
+    Patch lead_in;
+    const bool from_node = start.node >= 0;
+    if (from_node) {
+      U = start.U + options.start_offset * scale * t;
+      if (!correct(residual, U, t, eps)) {
+        graph.notes.push_back("could not leave node " + std::to_string(start.node) +
+                              " along one of its tangents");
+        continue;
+      }
+      const std::optional<Eigen::VectorXd> tU = tangent_at(residual.jacobian(U), t);
+      if (!tU) continue;
+      lead_in = hermite_bridge(residual, start.U, t, U, *tU);
+      t = *tU;
+    }
+
+    std::vector<std::pair<int, double>> met;  // node ids and arclengths of the crossings
+    BranchOptions branch_options = options.branch;
+    branch_options.on_crossing = [&](const Crossing& c) {
+      int k = find_node(c.U);
+      if (k < 0) k = add_node(c.U);
+      met.emplace_back(k, c.s);
+      GraphNode& node = graph.nodes[static_cast<std::size_t>(k)];
+      if (node.tangents.empty()) return true;
+      const int out = best_match(node, c.tangent), in = best_match(node, -c.tangent);
+      const bool already = node.traced[static_cast<std::size_t>(out)];
+      node.traced[static_cast<std::size_t>(out)] = true;
+      node.traced[static_cast<std::size_t>(in)] = true;
+      return !already;
+    };
+    Branch branch = trace_branch(residual, U, t, branch_options, from_node ? &lead_in : nullptr);
+
+    if (options.identity) {
+      bool duplicate = false;
+      for (const Branch& b : graph.branches) {
+        duplicate = duplicate || same_identity(branch, b, options.identity, 1e3 * eps);
+      }
+      if (duplicate) {
+        graph.notes.push_back("a branch with the identity of one already traced was dropped");
+        continue;
+      }
+    }
+
+    const int id = static_cast<int>(graph.branches.size());
+    int from = start.node;
+    double s_prev = 0.0;
+    for (const auto& [node, s] : met) {
+      graph.edges.push_back(GraphEdge{id, s_prev, s, from, node});
+      from = node;
+      s_prev = s;
+    }
+    if (branch.end != BranchEnd::kReachedTraced) {
+      graph.edges.push_back(
+          GraphEdge{id, s_prev, branch.length(), from, branch.end == BranchEnd::kClosed ? start.node : -1});
+    }
+    if (branch.end == BranchEnd::kPatchLimit || branch.end == BranchEnd::kFailed) {
+      graph.notes.push_back("branch " + std::to_string(id) + " ended early: " + branch.message);
+    }
+    // A closed branch from a seed: its first and last pieces are one arc through the seed, which is no node.
+    if (branch.end == BranchEnd::kClosed && start.node < 0 && !met.empty()) {
+      GraphEdge last = graph.edges.back();
+      graph.edges.pop_back();
+      GraphEdge& first = graph.edges[graph.edges.size() - met.size()];
+      first.from = last.from;
+      first.s_begin = last.s_begin;  // s_begin > s_end: the arc wraps through the branch's start
+    }
+    // A closed branch from a node came back into it along the reverse of its start tangent.
+    if (branch.end == BranchEnd::kClosed && from_node) {
+      GraphNode& node = graph.nodes[static_cast<std::size_t>(start.node)];
+      node.traced[static_cast<std::size_t>(best_match(node, -start.t))] = true;
+    }
+    const bool open_seed = start.node < 0 && !start.reverse_of_seed && branch.end != BranchEnd::kClosed;
+    graph.branches.push_back(std::move(branch));
+    if (open_seed) queue.push_back(Start{-1, -1, start.U, -start.t, true});
+  }
+  return graph;
+}
+
+}  // namespace frontier

@@ -1,0 +1,99 @@
+// The complete branch graph on problems whose curves and crossings are known.
+#include "frontier/branch_graph.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using frontier::BranchGraph;
+using frontier::GraphOptions;
+using frontier::Residual;
+using frontier::Seed;
+
+constexpr double kTolerance = 1e-10;  // |R|∞ at every sample, the engine's promise
+constexpr double kLocation = 1e-10;   // bifurcation points against their exact position
+constexpr double kLength = 1e-8;      // total lengths by quadrature of the patches
+
+double worst_residual(const Residual& r, const BranchGraph& g) {
+  double worst = 0;
+  for (const auto& b : g.branches) {
+    for (const Eigen::VectorXd& U : b.samples(0.01)) worst = std::max(worst, r(U).lpNorm<Eigen::Infinity>());
+  }
+  return worst;
+}
+
+double total_length(const BranchGraph& g) {
+  double s = 0;
+  for (const auto& b : g.branches) s += b.length();
+  return s;
+}
+
+TEST(BranchGraph, TwoCrossingCirclesFromOneSeed) {
+  // Radius √2 around (±1, 0): two points (0, ±1) where four arcs meet.
+  const Residual r = Residual::from(2, [](const auto* U, auto* R) {
+    const auto a = (U[0] - 1.0) * (U[0] - 1.0) + U[1] * U[1] - 2.0;
+    const auto b = (U[0] + 1.0) * (U[0] + 1.0) + U[1] * U[1] - 2.0;
+    R[0] = a * b;
+  });
+  GraphOptions options;
+  const BranchGraph g =
+      explore(r, {Seed{Eigen::Vector2d(1 + std::sqrt(2.0), 0), Eigen::Vector2d(0, 1)}}, options);
+  for (const std::string& n : g.notes) ADD_FAILURE() << n;
+  ASSERT_EQ(g.nodes.size(), 2u);
+  for (const auto& node : g.nodes) {
+    EXPECT_NEAR(node.U[0], 0.0, kLocation);
+    EXPECT_NEAR(std::fabs(node.U[1]), 1.0, kLocation);
+    EXPECT_EQ(node.tangents.size(), 4u);
+    for (bool traced : node.traced) EXPECT_TRUE(traced);
+  }
+  EXPECT_EQ(g.edges.size(), 4u);  // the four arcs, each once
+  EXPECT_NEAR(total_length(g), 2 * 2 * M_PI * std::sqrt(2.0), kLength);
+  EXPECT_LE(worst_residual(r, g), kTolerance);
+}
+
+TEST(BranchGraph, LemniscateHasOneNodeAndTwoLoops) {
+  // (x² + y²)² = 2 (x² - y²): one crossing at the origin, two lobes.
+  const Residual r = Residual::from(2, [](const auto* U, auto* R) {
+    const auto q = U[0] * U[0] + U[1] * U[1];
+    R[0] = q * q - 2.0 * (U[0] * U[0] - U[1] * U[1]);
+  });
+  GraphOptions options;
+  const BranchGraph g =
+      explore(r, {Seed{Eigen::Vector2d(std::sqrt(2.0), 0), Eigen::Vector2d(0, 1)}}, options);
+  for (const std::string& n : g.notes) ADD_FAILURE() << n;
+  ASSERT_EQ(g.nodes.size(), 1u);
+  EXPECT_LE(g.nodes[0].U.norm(), kLocation);
+  EXPECT_EQ(g.nodes[0].tangents.size(), 4u);
+  // Each lobe is one edge from the node back to it, plus the pieces through the seed.
+  int lobes = 0;
+  for (const auto& e : g.edges) lobes += e.from == 0 && e.to == 0;
+  EXPECT_GE(lobes, 1);
+  // The lemniscate's length is 2 √2 ϖ-related: 4 K(1/√2) with the complete elliptic integral, 7.4162987...
+  EXPECT_NEAR(total_length(g), 7.416298709205487, kLength);
+  EXPECT_LE(worst_residual(r, g), kTolerance);
+}
+
+TEST(BranchGraph, DisconnectedComponentsFromProjectedSeeds) {
+  // Two separate unit circles around (±3, 0): a sample near each is projected onto the curve.
+  const Residual r = Residual::from(2, [](const auto* U, auto* R) {
+    const auto a = (U[0] - 3.0) * (U[0] - 3.0) + U[1] * U[1] - 1.0;
+    const auto b = (U[0] + 3.0) * (U[0] + 3.0) + U[1] * U[1] - 1.0;
+    R[0] = a * b;
+  });
+  std::vector<Seed> seeds;
+  for (const Eigen::Vector2d& sample :
+       {Eigen::Vector2d(3.5, 0.7), Eigen::Vector2d(-2.2, -0.4), Eigen::Vector2d(2.5, -0.5)}) {
+    const auto U = frontier::project(r, sample, 1e-13);
+    ASSERT_TRUE(U.has_value());
+    seeds.push_back(Seed{*U, Eigen::Vector2d(0, 1)});
+  }
+  GraphOptions options;
+  const BranchGraph g = explore(r, seeds, options);
+  EXPECT_EQ(g.branches.size(), 2u);  // the third seed lies on a circle already traced
+  EXPECT_TRUE(g.nodes.empty());
+  EXPECT_NEAR(total_length(g), 4 * M_PI, kLength);
+}
+
+}  // namespace
