@@ -363,6 +363,10 @@ class FunctionEmitter {
 
   // Expressions.
   Code print(const Expr* e);
+  /// The value of an expression whose tangent is not needed. A call in it that changes an active variable
+  /// through an output argument still goes through its tangent routine, hoisted before the statement.
+  Code passive_value(const Expr* e) { return changes_active_variable(e) ? diff(e).primal : print(e); }
+  bool changes_active_variable(const Expr* e) const;
   Diff diff(const Expr* e);
   Diff diff_call(const CallExpr* call);
   Diff user_call(const CallExpr* call, bool as_statement, std::string* statement);
@@ -438,6 +442,24 @@ bool FunctionEmitter::refers_to_active(const Expr* e) const {
   for (const Stmt* child : e->children()) {
     if (const auto* ce = dyn_cast_or_null<Expr>(child)) {
       if (refers_to_active(ce)) return true;
+    }
+  }
+  return false;
+}
+
+bool FunctionEmitter::changes_active_variable(const Expr* e) const {
+  if (!e) return false;
+  if (const auto* call = dyn_cast<CallExpr>(e)) {
+    if (const FunctionDecl* callee = user_callee(call)) {
+      for (unsigned i = 0; i < callee->getNumParams() && i < call->getNumArgs(); ++i) {
+        if (!is_output_parameter(callee->getParamDecl(i))) continue;
+        if (const VarDecl* out = base_variable(call->getArg(i)); out && is_active(out)) return true;
+      }
+    }
+  }
+  for (const Stmt* child : e->children()) {
+    if (const auto* ce = dyn_cast_or_null<Expr>(child)) {
+      if (changes_active_variable(ce)) return true;
     }
   }
   return false;
@@ -930,7 +952,7 @@ void FunctionEmitter::assignment(const BinaryOperator* op) {
   const std::string ops = BinaryOperator::getOpcodeStr(op->getOpcode()).str();
   if (!is_active(var)) {  // passive, or varied without influence on any output: no tangent needed
     const Code l = print(lhs);
-    const Code r = print(op->getRHS());
+    const Code r = passive_value(op->getRHS());
     flush_pending();
     emit_line(l.text + " " + ops + " " + r.text + ";");
     return;
@@ -1053,7 +1075,7 @@ void FunctionEmitter::local(const VarDecl* v) {
     flush_pending();
     emit_line(decl + " = " + d.primal.text + ";");
   } else {
-    const Code c = print(value);
+    const Code c = passive_value(value);
     flush_pending();
     emit_line(decl + " = " + c.text + ";");
   }
@@ -1111,7 +1133,8 @@ void FunctionEmitter::statement(const Stmt* s) {
       flush_pending();
       emit_line("return " + d.primal.text + ";");
     } else {
-      const Code c = print(value);
+      const Code c = passive_value(value);
+      flush_pending();
       emit_line("return " + c.text + ";");
     }
     return;

@@ -111,3 +111,17 @@ double aliased_arguments(double x) {
   shift_by(w[1], w[1]);
   return s + w[1] * w[0];
 }
+
+// A call whose value is passive but which changes an active array through its output argument: the
+// statement's left-hand side needs no tangent, the call still goes through its tangent routine.
+double doubles_and_measures(double out[1], double c) {
+  out[0] = 2.0 * out[0];
+  return log(1.5 + c * c);  // unqualified, so that the dual-number route finds its overload
+}
+double active_output_in_passive_statement(double x) {
+  double buffer[1] = {x * x};
+  double measure = 0.0;
+  measure += doubles_and_measures(buffer, 0.78);
+  if (measure > 100.0) return 0.0;  // never, on the test domain: the value only steers control flow
+  return buffer[0] + x;
+}

@@ -156,4 +156,12 @@ TEST(CorpusCalls, SameVariableAsByValueInputAndReferenceOutput) {
       }));
 }
 
+TEST(CorpusCalls, CallChangingAnActiveArrayInAPassiveStatement) {
+  EXPECT_TRUE(tangent_agrees(
+      kOne, 1, [](const auto* x, auto* y) { y[0] = active_output_in_passive_statement(x[0]); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::active_output_in_passive_statement::active_output_in_passive_statement_d(x[0], xd, yd, nb);
+      }));
+}
+
 }  // namespace
