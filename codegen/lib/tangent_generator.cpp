@@ -161,13 +161,21 @@ class NameCollector : public RecursiveASTVisitor<NameCollector> {
   }
 };
 
-// True when `body` assigns, increments or decrements `var`.
+// True when `body` assigns, increments or decrements `var`, or hands it to a call as an output argument.
 bool is_assigned(const Stmt* body, const VarDecl* var) {
   struct Finder : RecursiveASTVisitor<Finder> {
     const VarDecl* var;
     bool found = false;
     bool VisitBinaryOperator(BinaryOperator* op) {
       if (op->isAssignmentOp() && base_variable(op->getLHS()) == var) found = true;
+      return true;
+    }
+    bool VisitCallExpr(CallExpr* call) {
+      if (const FunctionDecl* callee = user_callee(call)) {
+        for (unsigned i = 0; i < callee->getNumParams() && i < call->getNumArgs(); ++i) {
+          if (is_output_parameter(callee->getParamDecl(i)) && base_variable(call->getArg(i)) == var) found = true;
+        }
+      }
       return true;
     }
     bool VisitUnaryOperator(UnaryOperator* op) {

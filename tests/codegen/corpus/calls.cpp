@@ -125,3 +125,9 @@ double active_output_in_passive_statement(double x) {
   if (measure > 100.0) return 0.0;  // never, on the test domain: the value only steers control flow
   return buffer[0] + x;
 }
+
+// A by-value parameter handed on as a reference output: the routine works on a copy of its tangent.
+double parameter_as_output_argument(double v) {
+  double_in_place(v);
+  return v * v;
+}

@@ -164,4 +164,12 @@ TEST(CorpusCalls, CallChangingAnActiveArrayInAPassiveStatement) {
       }));
 }
 
+TEST(CorpusCalls, ByValueParameterPassedOnAsAReferenceOutput) {
+  EXPECT_TRUE(tangent_agrees(
+      kOne, 1, [](const auto* x, auto* y) { y[0] = parameter_as_output_argument(x[0]); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::parameter_as_output_argument::parameter_as_output_argument_d(x[0], xd, yd, nb);
+      }));
+}
+
 }  // namespace
