@@ -7,3 +7,6 @@ target_link_libraries(codegen_bench PRIVATE benchmark::benchmark frontier::mecha
 target_compile_definitions(codegen_bench PRIVATE
   FRONTIER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FRONTIER_CLANG_RESOURCE_DIR="${FRONTIER_CLANG_RESOURCE_DIR}")
+
+add_executable(runtime_bench runtime_bench.cpp)
+target_link_libraries(runtime_bench PRIVATE benchmark::benchmark frontier::runtime frontier::compile_options)
