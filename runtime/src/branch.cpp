@@ -171,12 +171,7 @@ Crossing crossing_on(const Residual& residual, const Branch& branch, const Patch
       residual, [&](double a) { return piece.at(a); }, [&](double a) { return piece.derivative(a); }, lo, hi,
       eps);
   // The parameter of the closest point of the piece gives the direction and the arclength.
-  double best = lo, best_d = std::numeric_limits<double>::infinity();
-  for (int i = 0; i <= 200; ++i) {
-    const double a = lo + (hi - lo) * i / 200;
-    const double d = (piece.at(a) - c.U).norm();
-    if (d < best_d) best_d = d, best = a;
-  }
+  const double best = piece.closest_parameter(c.U, lo, hi, 200);
   c.tangent = piece.derivative(best).normalized();
   c.s = branch.length() - branch.arclength_in_patch(branch.patches.size() - 1, piece.a_max) +
         branch.arclength_in_patch(branch.patches.size() - 1, best);
@@ -290,24 +285,8 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
     // Closure: the patch passes back through the start point, in the start direction.
     // (Not on the first patch, which starts at the start point.)
     if (n > 0 && branch.length() > 10 * closure) {
-      constexpr int kScan = 64;
-      double best_a = 0.0, best_d = std::numeric_limits<double>::infinity();
-      for (int j = 0; j <= kScan; ++j) {
-        const double a = p.a_max * j / kScan;
-        const double d = (p.at(a) - start).norm();
-        if (d < best_d) best_d = d, best_a = a;
-      }
-      // Refine the closest approach by golden-section search around the best sample.
-      double lo = std::max(0.0, best_a - p.a_max / kScan), hi = std::min(p.a_max, best_a + p.a_max / kScan);
-      for (int it = 0; it < 100; ++it) {
-        const double m1 = lo + 0.382 * (hi - lo), m2 = lo + 0.618 * (hi - lo);
-        if ((p.at(m1) - start).norm() < (p.at(m2) - start).norm())
-          hi = m2;
-        else
-          lo = m1;
-      }
-      best_a = 0.5 * (lo + hi);
-      best_d = (p.at(best_a) - start).norm();
+      const double best_a = p.closest_parameter(start, 0.0, p.a_max, 64);
+      const double best_d = (p.at(best_a) - start).norm();
       if (best_d <= closure && p.derivative(best_a).dot(start_tangent) > 0) {
         p.a_max = best_a;
         branch.append(std::move(p));

@@ -21,27 +21,11 @@ const char* to_string(NodeType type) {
 
 namespace {
 
-// Distance from U to the nearest point of a branch (sampling, then golden section on the best patch).
+// Distance from U to the nearest point of a branch.
 double distance_to(const Branch& branch, const Eigen::VectorXd& U) {
   double best = std::numeric_limits<double>::infinity();
   for (const Patch& p : branch.patches) {
-    constexpr int kScan = 16;
-    double best_a = 0.0, best_d = std::numeric_limits<double>::infinity();
-    for (int j = 0; j <= kScan; ++j) {
-      const double a = p.a_max * j / kScan;
-      const double d = (p.at(a) - U).norm();
-      if (d < best_d) best_d = d, best_a = a;
-    }
-    double lo = std::max(0.0, best_a - p.a_max / kScan), hi = std::min(p.a_max, best_a + p.a_max / kScan);
-    for (int it = 0; it < 60; ++it) {
-      const double m1 = lo + 0.382 * (hi - lo), m2 = lo + 0.618 * (hi - lo);
-      if ((p.at(m1) - U).norm() < (p.at(m2) - U).norm()) {
-        hi = m2;
-      } else {
-        lo = m1;
-      }
-    }
-    best = std::min({best, best_d, (p.at(0.5 * (lo + hi)) - U).norm()});
+    best = std::min(best, (p.at(p.closest_parameter(U, 0.0, p.a_max, 16)) - U).norm());
   }
   return best;
 }

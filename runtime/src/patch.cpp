@@ -20,6 +20,26 @@ Eigen::VectorXd Patch::derivative(double a) const {
   return d;
 }
 
+double Patch::closest_parameter(const Eigen::VectorXd& point, double lo, double hi, int scan) const {
+  double best_a = lo, best_d = std::numeric_limits<double>::infinity();
+  for (int j = 0; j <= scan; ++j) {
+    const double a = lo + (hi - lo) * j / scan;
+    const double d = (at(a) - point).norm();
+    if (d < best_d) best_d = d, best_a = a;
+  }
+  const double step = (hi - lo) / scan;
+  double left = std::max(lo, best_a - step), right = std::min(hi, best_a + step);
+  for (int it = 0; it < 100 && right - left > 1e-16 * (1.0 + std::fabs(right)); ++it) {
+    const double m1 = left + 0.381966 * (right - left), m2 = left + 0.618034 * (right - left);
+    if ((at(m1) - point).norm() < (at(m2) - point).norm()) {
+      right = m2;
+    } else {
+      left = m1;
+    }
+  }
+  return 0.5 * (left + right);
+}
+
 std::optional<Eigen::VectorXd> tangent_at(const Eigen::MatrixXd& J, const Eigen::VectorXd& previous) {
   // The null space of the (n-1) x n Jacobian from a full QR of J^T: its last column.
   const Eigen::Index n = J.cols();

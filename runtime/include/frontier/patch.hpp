@@ -53,6 +53,9 @@ struct Patch {
   /// dU/da.
   Eigen::VectorXd derivative(double a) const;
   Eigen::VectorXd end() const { return at(a_max); }
+  /// The parameter in [lo, hi] of the patch point closest to `point`: a scan, then golden-section search
+  /// around the best sample.
+  double closest_parameter(const Eigen::VectorXd& point, double lo, double hi, int scan = 32) const;
 };
 
 /// The unit tangent of the solution curve at U0: the null vector of J, oriented along `previous` (which
