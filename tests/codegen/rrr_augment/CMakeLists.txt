@@ -6,3 +6,10 @@ target_include_directories(rrr_augment_test PRIVATE ${PROJECT_SOURCE_DIR}/mechan
 add_test(NAME generated_up_to_date
          COMMAND ${CMAKE_COMMAND} -DFROM=${CMAKE_BINARY_DIR}/generated -DTO=${PROJECT_SOURCE_DIR}/generated
                  -DMODE=check -P ${PROJECT_SOURCE_DIR}/cmake/SyncGenerated.cmake)
+
+# --augment --wrt u: the parallel-singularity variant, differentiated with respect to the outputs.
+frontier_ad_generate(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/rrr_wrt_u.hpp SOURCE ${PROJECT_SOURCE_DIR}/mechanisms/rrr.cpp
+                     FUNCTION ResidualW WRT u AUGMENT NAMESPACE rrr_wrt_u)
+add_custom_target(rrr_wrt_u_header DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/rrr_wrt_u.hpp)
+add_dependencies(rrr_augment_test rrr_wrt_u_header)
+target_include_directories(rrr_augment_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -7,6 +7,7 @@
 
 #include "frontier/taylor.hpp"
 #include "rrr.hpp"  // generated at build time from mechanisms/rrr.cpp
+#include "rrr_wrt_u.hpp"  // the same with --wrt u
 
 namespace original {
 #include "rrr.cpp"  // the user's residual, as written
@@ -205,6 +206,25 @@ TEST_F(RrrAugment, BoundarySystemJacobianOnTaylorMatchesFiniteDifferences) {
         EXPECT_NEAR(dR[i], (Rp[i] - Rm[i]) / (2 * kStep), kFiniteDifferenceTolerance) << i << "," << j;
       }
     }
+  }
+}
+
+// With --wrt u the tangent is R_u, which for a serial arm (u minus the forward kinematics) is the identity:
+// RWd = I and RWtXid = Xi.
+TEST_F(RrrAugment, WrtUGivesTheOutputJacobian) {
+  for (int trial = 0; trial < 10; ++trial) {
+    const double u[2] = {uniform(-7, 7), uniform(-7, 7)};
+    const double v[3] = {uniform(-4, 4), uniform(-4, 4), uniform(-4, 4)};
+    const double xi[2] = {uniform(-1, 1), uniform(-1, 1)};
+    const double ud[4] = {1, 0, 0, 1};
+    double rw[2], rwd[4], rwtxi, rwtxid[2], nxi;
+    rrr_wrt_u::ResidualW_d(u, ud, v, xi, rw, rwd, rwtxi, rwtxid, nxi, 2);
+    EXPECT_NEAR(rwd[0], 1.0, kRoundoff);
+    EXPECT_NEAR(rwd[1], 0.0, kRoundoff);
+    EXPECT_NEAR(rwd[2], 0.0, kRoundoff);
+    EXPECT_NEAR(rwd[3], 1.0, kRoundoff);
+    EXPECT_NEAR(rwtxid[0], xi[0], kRoundoff);
+    EXPECT_NEAR(rwtxid[1], xi[1], kRoundoff);
   }
 }
 
