@@ -67,6 +67,74 @@ Eigen::MatrixXd weighted_hessian(const Residual& residual, const Eigen::VectorXd
   return H;
 }
 
+// Branch tangents at a point of co-rank c >= 2: t = Φ ξ with |ξ| = 1 and ψ_i^T R''[t, t] = 0 for each of the
+// c left null vectors, i.e. c quadratic forms ξ^T A_i ξ = 0 on the unit sphere of R^(c+1). Newton's method on
+// (ξ^T A_i ξ = 0, |ξ|² = 1) from points spread over the sphere finds every root; roots equal up to sign are
+// kept once (both orientations are returned).
+std::vector<Eigen::VectorXd> degenerate_tangents(const Residual& residual, const Eigen::VectorXd& Ub,
+                                                 const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Psi) {
+  const Eigen::Index m = Phi.cols();
+  std::vector<Eigen::MatrixXd> A(static_cast<std::size_t>(Psi.cols()), Eigen::MatrixXd::Zero(m, m));
+  std::vector<Eigen::VectorXd> diag(static_cast<std::size_t>(m));
+  for (Eigen::Index j = 0; j < m; ++j)
+    diag[static_cast<std::size_t>(j)] = half_second_derivative(residual, Ub, Phi.col(j));
+  for (Eigen::Index j = 0; j < m; ++j) {
+    for (Eigen::Index k = j; k < m; ++k) {
+      const Eigen::VectorXd mixed =
+          j == k ? Eigen::VectorXd(diag[static_cast<std::size_t>(j)])
+                 : Eigen::VectorXd(0.5 *
+                                   (half_second_derivative(residual, Ub, Phi.col(j) + Phi.col(k)) -
+                                    diag[static_cast<std::size_t>(j)] - diag[static_cast<std::size_t>(k)]));
+      for (Eigen::Index i = 0; i < Psi.cols(); ++i) {
+        A[static_cast<std::size_t>(i)](j, k) = A[static_cast<std::size_t>(i)](k, j) = Psi.col(i).dot(mixed);
+      }
+    }
+  }
+  std::vector<Eigen::VectorXd> roots;
+  constexpr int kStarts = 400;
+  for (int s = 0; s < kStarts; ++s) {
+    // Points spread over the sphere: a deterministic low-discrepancy sequence of directions.
+    Eigen::VectorXd xi(m);
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const double q = std::fmod((s + 1) * std::sqrt(2.0 + 3.0 * static_cast<double>(j)), 1.0);
+      xi[j] = 2 * q - 1;
+    }
+    if (xi.norm() < 1e-3) continue;
+    xi.normalize();
+    bool converged = false;
+    for (int it = 0; it < 50; ++it) {
+      Eigen::VectorXd F(m);
+      Eigen::MatrixXd D(m, m);
+      for (Eigen::Index i = 0; i + 1 < m; ++i) {
+        F[i] = xi.dot(A[static_cast<std::size_t>(i)] * xi);
+        D.row(i) = 2 * (A[static_cast<std::size_t>(i)] * xi).transpose();
+      }
+      F[m - 1] = xi.squaredNorm() - 1;
+      D.row(m - 1) = 2 * xi.transpose();
+      const Eigen::VectorXd step = D.colPivHouseholderQr().solve(-F);
+      if (!step.allFinite()) break;
+      xi += step;
+      if (step.norm() < 1e-14) {
+        converged = F.norm() < 1e-10;
+        break;
+      }
+    }
+    if (!converged) continue;
+    const Eigen::VectorXd t = (Phi * xi).normalized();
+    bool known = false;
+    for (const Eigen::VectorXd& r : roots) known = known || std::fabs(std::fabs(r.dot(t)) - 1) < 1e-8;
+    if (!known) {
+      roots.push_back(t);
+    }
+  }
+  std::vector<Eigen::VectorXd> tangents;
+  for (const Eigen::VectorXd& r : roots) {
+    tangents.push_back(r);
+    tangents.push_back(-r);
+  }
+  return tangents;
+}
+
 }  // namespace
 
 Eigen::VectorXd refine_bifurcation(const Residual& residual, const Eigen::VectorXd& estimate) {
@@ -128,7 +196,13 @@ BifurcationAnalysis analyse_bifurcation(const Residual& residual, const Eigen::V
   for (Eigen::Index i = 0; i < sigma.size(); ++i) rank += sigma[i] > threshold ? 1 : 0;
   const int nullity = static_cast<int>(n) - rank;
   result.corank = nullity - 1;
-  if (nullity != 2) return result;  // a regular point (nullity 1) or a degenerate one (handled by the caller)
+  if (nullity < 2) return result;  // a regular point
+  if (nullity > 2) {
+    result.tangents = degenerate_tangents(residual, Ub, svd.matrixV().rightCols(nullity),
+                                          svd.matrixU().rightCols(nullity - 1));
+    result.perturbation_used = result.tangents.empty();
+    return result;
+  }
 
   const Eigen::VectorXd phi1 = svd.matrixV().col(n - 2), phi2 = svd.matrixV().col(n - 1);
   const Eigen::VectorXd psi = svd.matrixU().col(n - 2);

@@ -95,4 +95,19 @@ TEST(Bifurcation, GeometricSeriesAppearsApproachingTheCrossing) {
   EXPECT_NEAR(*alpha, distance, 0.05 * distance);
 }
 
+TEST(Bifurcation, CorankTwoPointHasEveryBranchTangent) {
+  // x² = y² and y² = z²: four lines through the origin, where the Jacobian vanishes (co-rank 2).
+  const Residual cones = Residual::from(3, [](const auto* U, auto* R) {
+    R[0] = U[0] * U[0] - U[1] * U[1];
+    R[1] = U[1] * U[1] - U[2] * U[2];
+  });
+  const frontier::BifurcationAnalysis analysis =
+      frontier::analyse_bifurcation(cones, Eigen::Vector3d(0, 0, 0));
+  EXPECT_EQ(analysis.corank, 2);
+  ASSERT_EQ(analysis.tangents.size(), 8u);  // four lines, both orientations
+  for (const Eigen::VectorXd& t : analysis.tangents) {
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(std::fabs(t[i]), 1 / std::sqrt(3.0), kTangent);
+  }
+}
+
 }  // namespace

@@ -6,6 +6,10 @@
 // root directions when two branches cross transversally. The second derivatives come from the Taylor tape:
 // the order-2 coefficient of R(U_b + a d) is R''[d, d] / 2, and polarisation gives the mixed term.
 //
+// At a point of co-rank c >= 2 (a null space of dimension c + 1, such as a workspace corner where every joint
+// is at a limit) the same construction gives c quadratic equations on the unit sphere of the null space, solved
+// by Newton's method from points spread over the sphere: every branch leaving the point gets its tangent.
+//
 // Detection, two independent ways:
 //  * the sign of det [J; U_1^T] changes across the point (not at a fold);
 //  * Cochelin & Medale's power-series analysis: approaching the point, the last coefficients of a patch
@@ -47,7 +51,7 @@ struct BifurcationAnalysis {
   bool perturbation_used = false;         // the bifurcation equation had no usable roots
 };
 
-/// The tangents of all branches through the simple bifurcation point U_b, from the bifurcation equation.
+/// The tangents of all branches through the singular point U_b, from the bifurcation equation(s).
 BifurcationAnalysis analyse_bifurcation(const Residual& residual, const Eigen::VectorXd& Ub);
 
 }  // namespace frontier
