@@ -33,7 +33,10 @@ void BM_PatchAgainstOrder(benchmark::State& state) {
   }
   state.SetComplexityN(order);
 }
-BENCHMARK(BM_PatchAgainstOrder)->DenseRange(5, 40, 5)->Complexity(benchmark::oNSquared)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PatchAgainstOrder)
+    ->DenseRange(5, 40, 5)
+    ->Complexity(benchmark::oNSquared)
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_PatchAgainstSystemSize(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
@@ -52,7 +55,8 @@ BENCHMARK(BM_PatchAgainstSystemSize)->RangeMultiplier(2)->Range(2, 32)->Unit(ben
 void BM_CircleLoopAgainstOrder(benchmark::State& state) {
   const int order = static_cast<int>(state.range(0));
   const double tolerance = std::pow(10.0, -static_cast<double>(state.range(1)));
-  const Residual r = Residual::from(2, [](const auto* U, auto* R) { R[0] = U[0] * U[0] + U[1] * U[1] - 1.0; });
+  const Residual r =
+      Residual::from(2, [](const auto* U, auto* R) { R[0] = U[0] * U[0] + U[1] * U[1] - 1.0; });
   frontier::BranchOptions options;
   options.anm.order = order;
   options.anm.tolerance = tolerance;
@@ -68,6 +72,25 @@ void BM_CircleLoopAgainstOrder(benchmark::State& state) {
 BENCHMARK(BM_CircleLoopAgainstOrder)
     ->ArgsProduct({{5, 10, 15, 20, 30}, {6, 10, 13}})
     ->Unit(benchmark::kMicrosecond);
+
+// The classical first-order method (order 1: Euler predictor, Newton corrector) on the same loop.
+void BM_CircleLoopFirstOrder(benchmark::State& state) {
+  const double tolerance = std::pow(10.0, -static_cast<double>(state.range(0)));
+  const Residual r =
+      Residual::from(2, [](const auto* U, auto* R) { R[0] = U[0] * U[0] + U[1] * U[1] - 1.0; });
+  frontier::BranchOptions options;
+  options.anm.order = 1;
+  options.anm.tolerance = tolerance;
+  options.max_patches = 100000;
+  std::size_t steps = 0;
+  for (auto _ : state) {
+    const frontier::Branch b = trace_branch(r, Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), options);
+    if (b.end != frontier::BranchEnd::kClosed) state.SkipWithError("the circle did not close");
+    steps = b.patches.size();
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+}
+BENCHMARK(BM_CircleLoopFirstOrder)->Arg(6)->Arg(10)->Arg(13)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 // Branches: patch sequences with arclength, closure, bounding box and events.
 #include "frontier/branch.hpp"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <stdexcept>
 
@@ -163,6 +164,50 @@ namespace {
 
 double sign_of(double x) { return x < 0 ? -1.0 : 1.0; }
 
+// The classical method (Haug et al.): Euler predictor U + h t, Newton corrector on the hyperplane through the
+// prediction orthogonal to t, step control by the corrector's effort. The step from U to the corrected point
+// is kept as a cubic Hermite piece. Only the end points are on the curve to the tolerance.
+Patch first_order_step(const Residual& residual, const Eigen::VectorXd& U, const Eigen::VectorXd& t,
+                       const AnmOptions& options, double& step) {
+  const double eps = options.tolerance * options.scale;
+  const double min_step = 1e-10 * options.scale;
+  const Eigen::VectorXd tangent = tangent_at(residual.jacobian(U), t).value_or(t.normalized());
+  while (step >= min_step) {
+    Eigen::VectorXd Q = U + step * tangent;
+    int iterations = 0;
+    bool converged = false;
+    for (; iterations < 4; ++iterations) {
+      const Eigen::VectorXd R = residual(Q);
+      if (!R.allFinite()) break;
+      if (R.lpNorm<Eigen::Infinity>() <= eps && iterations > 0) {
+        converged = true;
+        break;
+      }
+      Eigen::MatrixXd A(U.size(), U.size());
+      A.topRows(U.size() - 1) = residual.jacobian(Q);
+      A.row(U.size() - 1) = tangent.transpose();
+      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(U.size());
+      rhs.head(U.size() - 1) = -R;
+      Q += A.partialPivLu().solve(rhs);
+    }
+    const std::optional<Eigen::VectorXd> tQ =
+        converged ? tangent_at(residual.jacobian(Q), tangent) : std::optional<Eigen::VectorXd>();
+    if (!tQ || tQ->dot(tangent) < 0.9) {  // no convergence, or a turn too sharp for one step
+      step *= 0.5;
+      continue;
+    }
+    Patch piece = hermite_bridge(residual, U, tangent, Q, *tQ);
+    piece.kind = Patch::Kind::kStep;
+    Eigen::MatrixXd A(U.size(), U.size());
+    A.topRows(U.size() - 1) = residual.jacobian(U);
+    A.row(U.size() - 1) = tangent.transpose();
+    piece.determinant = A.partialPivLu().determinant();
+    if (iterations <= 2) step = std::min(1.5 * step, 10 * options.first_order_step * options.scale);
+    return piece;
+  }
+  throw std::runtime_error("the first-order corrector does not converge even with the smallest step");
+}
+
 // Records a crossing located on `piece` (the last patch of the branch) between a = lo and a = hi.
 Crossing crossing_on(const Residual& residual, const Branch& branch, const Patch& piece, double lo, double hi,
                      double eps) {
@@ -194,6 +239,7 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
   // A branch that leaves a node closes when it comes back to the node itself.
   const Eigen::VectorXd start = lead_in ? Eigen::VectorXd(lead_in->start()) : U;
   const double closure = options.closure_distance * options.anm.scale;
+  double step = options.anm.first_order_step * options.anm.scale;  // first-order method only
   for (int n = 0;; ++n) {
     if (n == options.max_patches) {
       branch.end = BranchEnd::kPatchLimit;
@@ -202,7 +248,8 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
     }
     Patch p;
     try {
-      p = compute_patch(residual, U, t, options.anm);
+      p = options.anm.order == 1 ? first_order_step(residual, U, t, options.anm, step)
+                                 : compute_patch(residual, U, t, options.anm);
     } catch (const std::exception& e) {
       branch.end = BranchEnd::kFailed;
       branch.message = e.what();
@@ -235,9 +282,9 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
     // A determinant sign change between two patch starts that no jump explains: the previous patch crossed
     // a bifurcation point without seeing it. Locate it on that patch.
     const double jump = options.jump_radius * options.anm.scale;
-    if (branch.patches.size() >= 2 || (branch.patches.size() == 1 && !lead_in)) {
+    if (!branch.patches.empty()) {
       const Patch& last = branch.patches.back();
-      if (last.order() > 3 && sign_of(last.determinant) != sign_of(p.determinant)) {
+      if (last.kind != Patch::Kind::kBridge && sign_of(last.determinant) != sign_of(p.determinant)) {
         Crossing c = crossing_on(residual, branch, last, 0.0, last.a_max, eps);
         branch.crossings.push_back(c);
         if (options.on_crossing && !options.on_crossing(c)) {
@@ -265,6 +312,7 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
             p.a_max = a_cut;
             branch.append(std::move(p));
             Patch bridge = hermite_bridge(residual, P, tP, Q, *tQ);
+            bridge.kind = Patch::Kind::kBridge;
             bridge.determinant = det_P;
             branch.append(bridge);
             Crossing c = crossing_on(residual, branch, branch.patches.back(), 0.0, bridge.a_max, eps);
@@ -287,7 +335,10 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
     if (n > 0 && branch.length() > 10 * closure) {
       const double best_a = p.closest_parameter(start, 0.0, p.a_max, 64);
       const double best_d = (p.at(best_a) - start).norm();
-      if (best_d <= closure && p.derivative(best_a).dot(start_tangent) > 0) {
+      // A first-order step is a cubic between two points of the curve, off it by O(h^4) in between: it
+      // passes the start point within that distance, not within the series' tolerance.
+      const double reach = p.kind == Patch::Kind::kStep ? std::max(closure, 1e-2 * p.a_max * p.a_max) : closure;
+      if (best_d <= reach && p.derivative(best_a).dot(start_tangent) > 0) {
         p.a_max = best_a;
         branch.append(std::move(p));
         branch.end = BranchEnd::kClosed;

@@ -131,6 +131,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       const std::optional<Eigen::VectorXd> tU = tangent_at(residual.jacobian(U), t);
       if (!tU) continue;
       lead_in = hermite_bridge(residual, start.U, t, U, *tU);
+      lead_in.kind = Patch::Kind::kBridge;
       t = *tU;
     }
 

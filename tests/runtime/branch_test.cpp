@@ -123,4 +123,21 @@ TEST(Branch, DeterminantChangesSignAcrossASimpleBifurcation) {
   EXPECT_GE(b.determinant_sign_changes().size(), 1u) << b.message;
 }
 
+TEST(Branch, FirstOrderMethodFollowsTheSameCircle) {
+  // The classical Euler-Newton method: only the step end points are on the curve, the pieces between them
+  // are cubic Hermite interpolants (error O(h^4)), so the length is accurate to about the step size^4.
+  BranchOptions options;
+  options.anm.order = 1;
+  options.max_patches = 5000;
+  const Residual r = unit_circle();
+  const Branch b = trace_branch(r, Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), options);
+  ASSERT_EQ(b.end, BranchEnd::kClosed) << b.message;
+  EXPECT_NEAR(b.length(), 2 * M_PI, 1e-5);
+  for (const auto& p : b.patches) EXPECT_LE(std::fabs(r(p.start())[0]), kTolerance);
+  // It needs many more steps than the ANM needs patches.
+  BranchOptions anm;
+  EXPECT_GT(b.patches.size(),
+            3 * trace_branch(r, Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), anm).patches.size());
+}
+
 }  // namespace

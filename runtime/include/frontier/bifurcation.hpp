@@ -7,8 +7,9 @@
 // the order-2 coefficient of R(U_b + a d) is R''[d, d] / 2, and polarisation gives the mixed term.
 //
 // At a point of co-rank c >= 2 (a null space of dimension c + 1, such as a workspace corner where every joint
-// is at a limit) the same construction gives c quadratic equations on the unit sphere of the null space, solved
-// by Newton's method from points spread over the sphere: every branch leaving the point gets its tangent.
+// is at a limit) the same construction gives c quadratic equations on the unit sphere of the null space,
+// solved by Newton's method from points spread over the sphere: every branch leaving the point gets its
+// tangent.
 //
 // Detection, two independent ways:
 //  * the sign of det [J; U_1^T] changes across the point (not at a fold);

@@ -30,16 +30,21 @@ enum class RangeCriterion {
 };
 
 struct AnmOptions {
-  int order = 20;  // K
+  int order = 20;  // K; 1 selects the classical first-order method (Euler predictor, Newton corrector)
   RangeCriterion criterion = RangeCriterion::kResidual;
   double tolerance = 1e-10;         // ε: |R|∞ at every point of every patch, times `scale`
   double coefficient_delta = 1e-8;  // δ of the coefficient criterion
   double scale = 1.0;               // problem scale multiplying the tolerance
   int residual_checks = 8;          // points of each patch where |R| is evaluated
   int max_shrinks = 30;             // factor 0.7 each
+  double first_order_step = 0.05;   // first-order method: initial step, grown or halved by the corrector
 };
 
 struct Patch {
+  /// A Taylor patch of the ANM; a step of the first-order method; or a bridge over a bifurcation point or
+  /// off a node. Steps and bridges are cubic Hermite pieces between two points of the curve.
+  enum class Kind { kSeries, kStep, kBridge };
+  Kind kind = Kind::kSeries;
   Eigen::MatrixXd coefficients;  // n x (K + 1), column k is U_k
   double a_max = 0.0;            // validity range
   double determinant = 0.0;      // det [J; U_1^T] at U_0
