@@ -168,18 +168,31 @@ Eigen::VectorXd locate_bifurcation(const Residual& residual, const CurvePiece& c
     correct(residual, P, derivative(theta).normalized(), tolerance, 30);
     return P;
   };
-  const double f_lo = bordered_determinant(residual, point(lo), derivative(lo));
-  for (int it = 0; it < 100 && hi - lo > 1e-15 * std::max(1.0, std::fabs(hi)); ++it) {
-    const double mid = 0.5 * (lo + hi);
+  // det is smooth with a simple root here: the Illinois variant of regula falsi brackets it superlinearly;
+  // a rough root is enough, since the extended system then converges quadratically to the point itself.
+  double f_lo = bordered_determinant(residual, point(lo), derivative(lo));
+  double f_hi = bordered_determinant(residual, point(hi), derivative(hi));
+  const double width = hi - lo;
+  int side = 0;
+  for (int it = 0; it < 60 && hi - lo > 1e-9 * width; ++it) {
+    double mid = (f_lo * hi - f_hi * lo) / (f_lo - f_hi);
+    if (!(mid > lo && mid < hi) || !std::isfinite(mid)) mid = 0.5 * (lo + hi);
     const double f = bordered_determinant(residual, point(mid), derivative(mid));
     if (f == 0) {
       lo = hi = mid;
       break;
     }
-    if ((f < 0) == (f_lo < 0))
+    if ((f < 0) == (f_lo < 0)) {
       lo = mid;
-    else
+      f_lo = f;
+      if (side == -1) f_hi *= 0.5;
+      side = -1;
+    } else {
       hi = mid;
+      f_hi = f;
+      if (side == 1) f_lo *= 0.5;
+      side = 1;
+    }
   }
   return refine_bifurcation(residual, point(0.5 * (lo + hi)));
 }

@@ -69,8 +69,9 @@ double Branch::arclength_in_patch(std::size_t i, double a) const {
 }
 
 void Branch::append(Patch p) {
-  starts_.push_back(patches.empty() ? 0.0 : starts_.back() + patch_length(patches.size() - 1));
+  starts_.push_back(patches.empty() ? 0.0 : starts_.back() + lengths_.back());
   patches.push_back(std::move(p));
+  lengths_.push_back(arclength_in_patch(patches.size() - 1, patches.back().a_max));
 }
 
 std::pair<std::size_t, double> Branch::locate(double s) const {
@@ -272,7 +273,16 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
         }
       }
       if (left) {
+        // A bifurcation point between the patch start and the box: no next patch will reveal it by its
+        // determinant, so compare with the determinant at the exit itself.
+        const double det_exit = bordered_determinant(residual, p.end(), p.derivative(p.a_max));
+        const bool crossed = p.kind != Patch::Kind::kBridge && sign_of(det_exit) != sign_of(p.determinant);
         branch.append(std::move(p));
+        if (crossed) {
+          Crossing c = crossing_on(residual, branch, branch.patches.back(), 0.0, branch.patches.back().a_max, eps);
+          branch.crossings.push_back(c);
+          if (options.on_crossing) options.on_crossing(c);
+        }
         branch.end = BranchEnd::kLeftBox;
         branch.message = "left the bounding box";
         return branch;

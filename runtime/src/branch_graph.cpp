@@ -30,20 +30,62 @@ double distance_to(const Branch& branch, const Eigen::VectorXd& U) {
   return best;
 }
 
-// True when every sample of `candidate` has the identity of some sample of `existing`.
-bool same_identity(const Branch& candidate, const Branch& existing,
-                   const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& identity, double distance) {
-  const double spacing = std::max(candidate.length(), existing.length()) / 200;
-  std::vector<Eigen::VectorXd> reference;
-  for (const Eigen::VectorXd& U : existing.samples(spacing / 4)) reference.push_back(identity(U));
-  for (const Eigen::VectorXd& U : candidate.samples(spacing)) {
-    const Eigen::VectorXd id = identity(U);
-    double best = std::numeric_limits<double>::infinity();
-    for (const Eigen::VectorXd& r : reference) best = std::min(best, (r - id).norm());
-    if (best > distance + spacing / 4) return false;
+// A branch in identity space: a polyline dense enough that a point of the same physical curve lies within
+// the tolerance of one of its segments, cut in chunks with bounding spheres so that a query skips most of it.
+struct IdentityPolyline {
+  static constexpr std::size_t kChunk = 16;
+  std::vector<Eigen::VectorXd> points;
+  std::vector<Eigen::VectorXd> centers;
+  std::vector<double> radii;
+
+  IdentityPolyline(const std::vector<Eigen::VectorXd>& samples,
+                   const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& identity) {
+    for (const Eigen::VectorXd& U : samples) points.push_back(identity(U));
+    for (std::size_t c = 0; c + 1 < points.size(); c += kChunk) {
+      const std::size_t last = std::min(points.size() - 1, c + kChunk);
+      Eigen::VectorXd center = Eigen::VectorXd::Zero(points[c].size());
+      for (std::size_t i = c; i <= last; ++i) center += points[i];
+      center /= static_cast<double>(last - c + 1);
+      double radius = 0;
+      for (std::size_t i = c; i <= last; ++i) radius = std::max(radius, (points[i] - center).norm());
+      centers.push_back(center);
+      radii.push_back(radius);
+    }
+  }
+
+  // True when x is within `distance` of a segment.
+  bool near(const Eigen::VectorXd& x, double distance) const {
+    if (points.size() == 1) return (points[0] - x).norm() <= distance;
+    for (std::size_t c = 0; c < centers.size(); ++c) {
+      if ((x - centers[c]).norm() > radii[c] + distance) continue;
+      const std::size_t first = c * kChunk, last = std::min(points.size() - 1, first + kChunk);
+      for (std::size_t i = first; i < last; ++i) {
+        const Eigen::VectorXd d = points[i + 1] - points[i];
+        const double len2 = d.squaredNorm();
+        const double t = len2 > 0 ? std::clamp((x - points[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
+        if ((points[i] + t * d - x).norm() <= distance) return true;
+      }
+    }
+    return false;
+  }
+};
+
+// True when every probe of a candidate branch lies on `existing` within `distance`. The middle is tried
+// first: a branch that is not a duplicate nearly always fails there.
+bool same_identity(const std::vector<Eigen::VectorXd>& probes, const IdentityPolyline& existing,
+                   double distance) {
+  if (probes.empty() || !existing.near(probes[probes.size() / 2], distance)) return false;
+  for (const Eigen::VectorXd& x : probes) {
+    if (!existing.near(x, distance)) return false;
   }
   return true;
 }
+
+// Identity comparison: kept branches as polylines at this spacing (chord error ~ spacing² κ / 8), candidates
+// probed at a coarser one, and the distance under which a probe lies on a kept branch; all times the scale.
+constexpr double kIdentitySpacing = 0.005;
+constexpr double kIdentityProbeSpacing = 0.05;
+constexpr double kIdentityDistance = 1e-4;
 
 int best_match(const GraphNode& node, const Eigen::VectorXd& direction) {
   int best = -1;
@@ -67,6 +109,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     bool reverse_of_seed = false;
   };
   std::deque<Start> queue;
+  std::vector<IdentityPolyline> identities;  // of every kept branch, when options.identity is set
   for (const Seed& s : seeds) queue.push_back(Start{-1, -1, s.U, s.tangent, false});
 
   auto find_node = [&](const Eigen::VectorXd& U) {
@@ -91,8 +134,20 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
           "): no branch tangents from the bifurcation equation; only the branches that pass "
           "through it are followed");
     }
+    // A node with the physical identity of one already found is its mirror (for a mechanism: the same
+    // configuration with -ξ): every branch through it mirrors one through the original, which is followed.
+    if (options.identity) {
+      const Eigen::VectorXd id_U = options.identity(U);
+      for (std::size_t k = 0; k < graph.nodes.size() && node.mirror_of < 0; ++k) {
+        if (graph.nodes[k].mirror_of < 0 &&
+            (options.identity(graph.nodes[k].U) - id_U).norm() <= options.node_distance * scale) {
+          node.mirror_of = static_cast<int>(k);
+          node.traced.assign(node.tangents.size(), true);
+        }
+      }
+    }
     graph.nodes.push_back(node);
-    for (std::size_t j = 0; j < graph.nodes.back().tangents.size(); ++j) {
+    for (std::size_t j = 0; node.mirror_of < 0 && j < graph.nodes.back().tangents.size(); ++j) {
       queue.push_back(Start{id, static_cast<int>(j), U, graph.nodes.back().tangents[j], false});
     }
     return id;
@@ -152,14 +207,19 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     Branch branch = trace_branch(residual, U, t, branch_options, from_node ? &lead_in : nullptr);
 
     if (options.identity) {
+      std::vector<Eigen::VectorXd> candidate;
+      for (const Eigen::VectorXd& sample : branch.samples(kIdentityProbeSpacing * scale)) {
+        candidate.push_back(options.identity(sample));
+      }
       bool duplicate = false;
-      for (const Branch& b : graph.branches) {
-        duplicate = duplicate || same_identity(branch, b, options.identity, 1e3 * eps);
+      for (std::size_t b = 0; b < identities.size() && !duplicate; ++b) {
+        duplicate = same_identity(candidate, identities[b], kIdentityDistance * scale);
       }
       if (duplicate) {
-        graph.notes.push_back("a branch with the identity of one already traced was dropped");
+        ++graph.duplicates_dropped;
         continue;
       }
+      identities.emplace_back(branch.samples(kIdentitySpacing * scale), options.identity);
     }
 
     const int id = static_cast<int>(graph.branches.size());

@@ -56,12 +56,12 @@ struct BranchEvent {
 
 class Branch {
  public:
-  std::vector<Patch> patches;  // the last one is cut where the branch ends
+  std::vector<Patch> patches;  // the last one is cut where the branch ends; append() only, never edited
   BranchEnd end = BranchEnd::kFailed;
   std::string message;  // why it ended, for a person
   std::vector<Crossing> crossings;
 
-  double length() const { return starts_.empty() ? 0.0 : starts_.back() + patch_length(patches.size() - 1); }
+  double length() const { return starts_.empty() ? 0.0 : starts_.back() + lengths_.back(); }
   /// U at arclength s in [0, length()].
   Eigen::VectorXd at(double s) const;
   /// Unit tangent dU/ds at arclength s.
@@ -80,10 +80,11 @@ class Branch {
   double arclength_in_patch(std::size_t i, double a) const;
 
  private:
-  double patch_length(std::size_t i) const { return arclength_in_patch(i, patches[i].a_max); }
+  double patch_length(std::size_t i) const { return lengths_[i]; }
   // Patch and parameter a at arclength s.
   std::pair<std::size_t, double> locate(double s) const;
-  std::vector<double> starts_;  // arclength at each patch start
+  std::vector<double> starts_;   // arclength at each patch start
+  std::vector<double> lengths_;  // arclength of each patch, by quadrature once when it is appended
 };
 
 /// A cubic Hermite piece from P to Q with unit tangents tP and tQ, parametrised on [0, |Q - P|].

@@ -27,6 +27,7 @@ struct GraphNode {
   std::vector<Eigen::VectorXd> tangents;  // every direction leaving the node
   std::vector<bool> traced;               // per tangent
   bool perturbation_used = false;
+  int mirror_of = -1;  // the node with the same physical identity found first; its branches are followed
 };
 
 struct GraphEdge {
@@ -54,7 +55,8 @@ struct BranchGraph {
   std::vector<GraphNode> nodes;
   std::vector<Branch> branches;
   std::vector<GraphEdge> edges;
-  std::vector<std::string> notes;  // what a person should know: fallbacks, limits, duplicates removed
+  std::vector<std::string> notes;  // what a person should know: fallbacks, limits, failures
+  int duplicates_dropped = 0;      // traced branches whose identity is that of a kept one
 };
 
 BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, const GraphOptions& options);
