@@ -34,38 +34,46 @@ double bordered_determinant(const Residual& residual, const Eigen::VectorXd& U,
 
 namespace {
 
-// R''(U)[d, d] / 2: the order-2 coefficient of R(U + a d).
-Eigen::VectorXd half_second_derivative(const Residual& residual, const Eigen::VectorXd& U,
-                                       const Eigen::VectorXd& d) {
-  Tape tape;
-  residual.record(U, tape);
-  tape.prepare(2);
-  for (int i = 0; i < tape.num_inputs(); ++i) tape.input_coefficient(i, 1) = d[i];
-  tape.sweep(1);
-  tape.sweep(2);
-  Eigen::VectorXd c(tape.num_outputs());
-  for (int i = 0; i < tape.num_outputs(); ++i) c[i] = tape.output_coefficient(i, 2);
-  return c;
-}
+// R recorded once at U, for the many second directional derivatives that the bifurcation equations and
+// the extended system need: recording is the expensive part, an order-2 sweep of the tape is cheap.
+class SecondOrder {
+ public:
+  SecondOrder(const Residual& residual, const Eigen::VectorXd& U) { residual.record(U, *tape_); }
 
-// The Hessian of the scalar ψ · R(U), by polarisation of order-2 coefficients.
-Eigen::MatrixXd weighted_hessian(const Residual& residual, const Eigen::VectorXd& U,
-                                 const Eigen::VectorXd& psi) {
-  const Eigen::Index n = U.size();
-  Eigen::VectorXd diag(n);
-  Eigen::MatrixXd H(n, n);
-  for (Eigen::Index j = 0; j < n; ++j) {
-    diag[j] = psi.dot(half_second_derivative(residual, U, Eigen::VectorXd::Unit(n, j)));
-    H(j, j) = 2 * diag[j];
+  Eigen::MatrixXd jacobian() const { return jacobian_of(*tape_); }
+
+  // R''(U)[d, d] / 2: the order-2 coefficient of R(U + a d).
+  Eigen::VectorXd half_second_derivative(const Eigen::VectorXd& d) {
+    tape_->prepare(2);
+    for (int i = 0; i < tape_->num_inputs(); ++i) tape_->input_coefficient(i, 1) = d[i];
+    tape_->sweep(1);
+    tape_->sweep(2);
+    Eigen::VectorXd c(tape_->num_outputs());
+    for (int i = 0; i < tape_->num_outputs(); ++i) c[i] = tape_->output_coefficient(i, 2);
+    return c;
   }
-  for (Eigen::Index j = 0; j < n; ++j) {
-    for (Eigen::Index k = j + 1; k < n; ++k) {
-      const Eigen::VectorXd d = Eigen::VectorXd::Unit(n, j) + Eigen::VectorXd::Unit(n, k);
-      H(j, k) = H(k, j) = psi.dot(half_second_derivative(residual, U, d)) - diag[j] - diag[k];
+
+  // The Hessian of the scalar ψ · R(U), by polarisation of order-2 coefficients.
+  Eigen::MatrixXd weighted_hessian(const Eigen::VectorXd& psi) {
+    const Eigen::Index n = tape_->num_inputs();
+    Eigen::VectorXd diag(n);
+    Eigen::MatrixXd H(n, n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      diag[j] = psi.dot(half_second_derivative(Eigen::VectorXd::Unit(n, j)));
+      H(j, j) = 2 * diag[j];
     }
+    for (Eigen::Index j = 0; j < n; ++j) {
+      for (Eigen::Index k = j + 1; k < n; ++k) {
+        const Eigen::VectorXd d = Eigen::VectorXd::Unit(n, j) + Eigen::VectorXd::Unit(n, k);
+        H(j, k) = H(k, j) = psi.dot(half_second_derivative(d)) - diag[j] - diag[k];
+      }
+    }
+    return H;
   }
-  return H;
-}
+
+ private:
+  ScratchTape tape_;
+};
 
 // Branch tangents at a point of co-rank c >= 2: t = Φ ξ with |ξ| = 1 and ψ_i^T R''[t, t] = 0 for each of the
 // c left null vectors, i.e. c quadratic forms ξ^T A_i ξ = 0 on the unit sphere of R^(c+1). Newton's method on
@@ -76,14 +84,15 @@ std::vector<Eigen::VectorXd> degenerate_tangents(const Residual& residual, const
   const Eigen::Index m = Phi.cols();
   std::vector<Eigen::MatrixXd> A(static_cast<std::size_t>(Psi.cols()), Eigen::MatrixXd::Zero(m, m));
   std::vector<Eigen::VectorXd> diag(static_cast<std::size_t>(m));
+  SecondOrder second(residual, Ub);
   for (Eigen::Index j = 0; j < m; ++j)
-    diag[static_cast<std::size_t>(j)] = half_second_derivative(residual, Ub, Phi.col(j));
+    diag[static_cast<std::size_t>(j)] = second.half_second_derivative(Phi.col(j));
   for (Eigen::Index j = 0; j < m; ++j) {
     for (Eigen::Index k = j; k < m; ++k) {
       const Eigen::VectorXd mixed =
           j == k ? Eigen::VectorXd(diag[static_cast<std::size_t>(j)])
                  : Eigen::VectorXd(0.5 *
-                                   (half_second_derivative(residual, Ub, Phi.col(j) + Phi.col(k)) -
+                                   (second.half_second_derivative(Phi.col(j) + Phi.col(k)) -
                                     diag[static_cast<std::size_t>(j)] - diag[static_cast<std::size_t>(k)]));
       for (Eigen::Index i = 0; i < Psi.cols(); ++i) {
         A[static_cast<std::size_t>(i)](j, k) = A[static_cast<std::size_t>(i)](k, j) = Psi.col(i).dot(mixed);
@@ -143,14 +152,15 @@ Eigen::VectorXd refine_bifurcation(const Residual& residual, const Eigen::Vector
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(residual.jacobian(U), Eigen::ComputeFullU);
   Eigen::VectorXd psi = svd.matrixU().col(n - 2);  // the left singular vector of the smallest value
   for (int it = 0; it < 20; ++it) {
-    const Eigen::MatrixXd J = residual.jacobian(U);
+    SecondOrder second(residual, U);
+    const Eigen::MatrixXd J = second.jacobian();
     Eigen::VectorXd G(2 * n);
     G.head(n - 1) = residual(U);
     G.segment(n - 1, n) = J.transpose() * psi;
     G[2 * n - 1] = psi.squaredNorm() - 1;
     Eigen::MatrixXd DG = Eigen::MatrixXd::Zero(2 * n, 2 * n - 1);
     DG.block(0, 0, n - 1, n) = J;
-    DG.block(n - 1, 0, n, n) = weighted_hessian(residual, U, psi);
+    DG.block(n - 1, 0, n, n) = second.weighted_hessian(psi);
     DG.block(n - 1, n, n, n - 1) = J.transpose();
     DG.block(2 * n - 1, n, 1, n - 1) = 2 * psi.transpose();
     const Eigen::VectorXd step = DG.colPivHouseholderQr().solve(-G);
@@ -219,9 +229,10 @@ BifurcationAnalysis analyse_bifurcation(const Residual& residual, const Eigen::V
 
   const Eigen::VectorXd phi1 = svd.matrixV().col(n - 2), phi2 = svd.matrixV().col(n - 1);
   const Eigen::VectorXd psi = svd.matrixU().col(n - 2);
-  const double A = psi.dot(half_second_derivative(residual, Ub, phi1));
-  const double C = psi.dot(half_second_derivative(residual, Ub, phi2));
-  const double B = psi.dot(half_second_derivative(residual, Ub, phi1 + phi2)) - A - C;  // R''[φ1, φ2]
+  SecondOrder second(residual, Ub);
+  const double A = psi.dot(second.half_second_derivative(phi1));
+  const double C = psi.dot(second.half_second_derivative(phi2));
+  const double B = psi.dot(second.half_second_derivative(phi1 + phi2)) - A - C;  // R''[φ1, φ2]
   // A cos²θ + B cosθ sinθ + C sin²θ = (A + C)/2 + ((A - C)/2) cos 2θ + (B/2) sin 2θ = 0.
   const double amplitude = 0.5 * std::hypot(A - C, B);
   const double mean = 0.5 * (A + C);

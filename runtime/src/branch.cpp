@@ -2,7 +2,11 @@
 #include "frontier/branch.hpp"
 
 #include <Eigen/Dense>
+#include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "frontier/bifurcation.hpp"
@@ -56,20 +60,60 @@ const char* to_string(BranchEnd end) {
   return "?";
 }
 
+namespace {
+
+// The coefficients q_m of |dU/da|² = Σ_m q_m a^m for U(a) = Σ_k a^k U_k: with D_j = (j + 1) U_{j+1},
+// q_m = Σ_{i+j=m} <D_i, D_j>.
+std::vector<double> squared_speed(const Patch& p) {
+  const Eigen::Index K = p.coefficients.cols() - 1;
+  if (K < 1) return {0.0};
+  Eigen::MatrixXd D = p.coefficients.rightCols(K);
+  for (Eigen::Index j = 0; j < K; ++j) D.col(j) *= static_cast<double>(j + 1);
+  const Eigen::MatrixXd G = D.transpose() * D;
+  std::vector<double> q(static_cast<std::size_t>(2 * K - 1), 0.0);
+  for (Eigen::Index i = 0; i < K; ++i) {
+    for (Eigen::Index j = 0; j < K; ++j) q[static_cast<std::size_t>(i + j)] += G(i, j);
+  }
+  return q;
+}
+
+double horner(const std::vector<double>& q, double a) {
+  double v = 0.0;
+  for (auto c = q.rbegin(); c != q.rend(); ++c) v = v * a + *c;
+  return v;
+}
+
+}  // namespace
+
 double Branch::arclength_in_patch(std::size_t i, double a) const {
   const Patch& p = patches[i];
   double s = 0.0;
   const double h = a / kQuadraturePieces;
+  if (i < speed2_.size() && !speed2_[i].empty()) {
+    const std::vector<double>& q = speed2_[i];
+    for (int piece = 0; piece < kQuadraturePieces; ++piece) {
+      const double mid = h * (piece + 0.5);
+      for (int g = 0; g < 8; ++g)
+        s += kGaussWeights[g] * 0.5 * h * std::sqrt(std::max(0.0, horner(q, mid + 0.5 * h * kGaussNodes[g])));
+    }
+    return s;
+  }
+  // A patch put in `patches` without append(): the derivative itself.
+  Eigen::VectorXd U(p.coefficients.rows()), dU(p.coefficients.rows());
   for (int piece = 0; piece < kQuadraturePieces; ++piece) {
     const double mid = h * (piece + 0.5);
-    for (int g = 0; g < 8; ++g)
-      s += kGaussWeights[g] * 0.5 * h * p.derivative(mid + 0.5 * h * kGaussNodes[g]).norm();
+    for (int g = 0; g < 8; ++g) {
+      p.evaluate(mid + 0.5 * h * kGaussNodes[g], U.data(), dU.data());
+      s += kGaussWeights[g] * 0.5 * h * dU.norm();
+    }
   }
   return s;
 }
 
 void Branch::append(Patch p) {
   starts_.push_back(patches.empty() ? 0.0 : starts_.back() + lengths_.back());
+  speed2_.resize(patches.size());  // (patches added without append() have no polynomial)
+  speed2_.push_back(squared_speed(p));
   patches.push_back(std::move(p));
   lengths_.push_back(arclength_in_patch(patches.size() - 1, patches.back().a_max));
 }
@@ -165,6 +209,11 @@ namespace {
 
 double sign_of(double x) { return x < 0 ? -1.0 : 1.0; }
 
+bool ball_inside(const Box& box, const Eigen::VectorXd& center, double radius) {
+  return ((center.array() - radius) >= box.lower.array()).all() &&
+         ((center.array() + radius) <= box.upper.array()).all();
+}
+
 // The classical method (Haug et al.): Euler predictor U + h t, Newton corrector on the hyperplane through the
 // prediction orthogonal to t, step control by the corrector's effort. The step from U to the corrected point
 // is kept as a cubic Hermite piece. Only the end points are on the curve to the tolerance.
@@ -217,12 +266,120 @@ Crossing crossing_on(const Residual& residual, const Branch& branch, const Patch
       residual, [&](double a) { return piece.at(a); }, [&](double a) { return piece.derivative(a); }, lo, hi,
       eps);
   // The parameter of the closest point of the piece gives the direction and the arclength.
-  const double best = piece.closest_parameter(c.U, lo, hi, 200);
+  const double best = piece.closest_parameter(c.U, lo, hi, 64);
   c.tangent = piece.derivative(best).normalized();
   c.s = branch.length() - branch.arclength_in_patch(branch.patches.size() - 1, piece.a_max) +
         branch.arclength_in_patch(branch.patches.size() - 1, best);
   return c;
 }
+
+// The second smallest singular value of J(U) (J is (n-1) x n; for n = 2 there is only one, and co-rank 2
+// cannot occur), and the largest, through `largest`.
+double second_smallest_singular_value(const Residual& residual, const Eigen::VectorXd& U, double* largest) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(residual.jacobian(U));
+  const Eigen::VectorXd& sigma = svd.singularValues();  // decreasing
+  if (largest) *largest = sigma.size() > 0 ? sigma[0] : 0.0;
+  return sigma.size() >= 2 ? sigma[sigma.size() - 2] : std::numeric_limits<double>::infinity();
+}
+
+// The co-rank monitor of trace_branch (BranchOptions::detect_corank): samples along the branch in order, a
+// local minimum of the test function among them, and its minimisation along the patches.
+class CorankMonitor {
+ public:
+  CorankMonitor(const Residual& residual, const BranchOptions& options)
+      : residual_(residual), options_(options) {}
+
+  // Samples the last patch of `branch` (its middle and end; its start is the previous end). Returns a
+  // crossing of co-rank >= 2 when one is found between the last three samples.
+  std::optional<Crossing> after_append(const Branch& branch) {
+    if (!options_.detect_corank || residual_.unknowns() < 3) return std::nullopt;
+    const std::size_t i = branch.patches.size() - 1;
+    const Patch& p = branch.patches[i];
+    if (samples_.empty()) add(branch, i, 0.0);
+    add(branch, i, 0.5 * p.a_max);
+    std::optional<Crossing> found = check(branch);
+    add(branch, i, p.a_max);
+    if (!found) found = check(branch);
+    return found;
+  }
+
+ private:
+  struct Sample {
+    std::size_t patch;
+    double a, value;  // second smallest singular value (absolute; scaled when compared)
+  };
+
+  void add(const Branch& branch, std::size_t patch, double a) {
+    double largest = 0.0;
+    const double value = second_smallest_singular_value(residual_, branch.patches[patch].at(a), &largest);
+    scale_ = std::max(scale_, largest);
+    samples_.push_back(Sample{patch, a, value});
+  }
+
+  double relative(double value) const { return scale_ > 0 ? value / scale_ : value; }
+
+  // The middle one of the last three samples is a local minimum below the candidate level: minimise the
+  // test function between its neighbours, patch by patch (they may lie on two patches), golden section.
+  std::optional<Crossing> check(const Branch& branch) {
+    const std::size_t n = samples_.size();
+    if (n < 3) return std::nullopt;
+    const Sample &left = samples_[n - 3], &mid = samples_[n - 2], &right = samples_[n - 1];
+    if (!(mid.value <= left.value && mid.value <= right.value) ||
+        relative(mid.value) > options_.corank_candidate || mid.patch == reported_patch_)
+      return std::nullopt;
+    double best_value = std::numeric_limits<double>::infinity(), best_a = mid.a;
+    std::size_t best_patch = mid.patch;
+    auto minimise = [&](std::size_t patch, double lo, double hi) {
+      const Patch& p = branch.patches[patch];
+      if (p.kind == Patch::Kind::kBridge || hi <= lo) return;
+      auto f = [&](double a) { return second_smallest_singular_value(residual_, p.at(a), nullptr); };
+      constexpr double kGolden = 0.6180339887498949;
+      double x1 = hi - kGolden * (hi - lo), x2 = lo + kGolden * (hi - lo);
+      double f1 = f(x1), f2 = f(x2);
+      for (int it = 0; it < 80 && hi - lo > 1e-15 * (1.0 + std::fabs(hi)); ++it) {
+        if (f1 < f2) {
+          hi = x2, x2 = x1, f2 = f1, x1 = hi - kGolden * (hi - lo), f1 = f(x1);
+        } else {
+          lo = x1, x1 = x2, f1 = f2, x2 = lo + kGolden * (hi - lo), f2 = f(x2);
+        }
+      }
+      const double a = 0.5 * (lo + hi), value = f(a);
+      if (value < best_value) best_value = value, best_a = a, best_patch = patch;
+    };
+    if (left.patch == mid.patch) {
+      minimise(mid.patch, left.a, mid.a);
+    } else {
+      minimise(left.patch, left.a, branch.patches[left.patch].a_max);
+    }
+    if (right.patch == mid.patch) {
+      minimise(mid.patch, mid.a, right.a);
+    } else {
+      minimise(right.patch, 0.0, right.a);
+    }
+    if (relative(best_value) > options_.corank_zero) return std::nullopt;
+    reported_patch_ = best_patch;
+    const Patch& p = branch.patches[best_patch];
+    Crossing c;
+    c.U = p.at(best_a);
+    c.tangent = p.derivative(best_a).normalized();
+    double s = 0.0;
+    for (std::size_t k = 0; k < best_patch; ++k) s += branch.patch_length(k);
+    c.s = s + branch.arclength_in_patch(best_patch, best_a);
+    // The co-rank from the singular values at the point: those below the same relative level.
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(residual_.jacobian(c.U));
+    const Eigen::VectorXd& sigma = svd.singularValues();
+    int zero = 0;
+    for (Eigen::Index k = 0; k < sigma.size(); ++k) zero += relative(sigma[k]) <= 1e3 * options_.corank_zero;
+    c.corank = std::max(2, zero);
+    return c;
+  }
+
+  const Residual& residual_;
+  const BranchOptions& options_;
+  std::vector<Sample> samples_;
+  double scale_ = 0.0;
+  std::size_t reported_patch_ = static_cast<std::size_t>(-1);
+};
 
 }  // namespace
 
@@ -241,6 +398,7 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
   const Eigen::VectorXd start = lead_in ? Eigen::VectorXd(lead_in->start()) : U;
   const double closure = options.closure_distance * options.anm.scale;
   double step = options.anm.first_order_step * options.anm.scale;  // first-order method only
+  CorankMonitor corank(residual, options);
   for (int n = 0;; ++n) {
     if (n == options.max_patches) {
       branch.end = BranchEnd::kPatchLimit;
@@ -259,7 +417,25 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
     Eigen::VectorXd start_tangent = branch.patches.empty() ? p.tangent() : branch.patches.front().tangent();
 
     // Leaving the box: cut at the crossing.
-    if (options.box) {
+    // A determinant sign change between two patch starts that no jump explains: the previous patch crossed
+    // a bifurcation point without seeing it. Locate it on that patch (before the box test below, which may
+    // end the branch with this patch).
+    if (!branch.patches.empty()) {
+      const Patch& last = branch.patches.back();
+      if (last.kind != Patch::Kind::kBridge && sign_of(last.determinant) != sign_of(p.determinant)) {
+        Crossing c = crossing_on(residual, branch, last, 0.0, last.a_max, eps);
+        branch.crossings.push_back(c);
+        if (options.on_crossing && !options.on_crossing(c)) {
+          branch.end = BranchEnd::kReachedTraced;
+          branch.message = "reached a bifurcation point from which this direction is already traced";
+          return branch;
+        }
+      }
+    }
+
+    // The patch lies in the ball of radius reach() around its start: when that ball is inside the box, so
+    // is the patch, and the scan below is not needed.
+    if (options.box && !ball_inside(*options.box, p.coefficients.col(0), p.reach())) {
       constexpr int kScan = 32;
       double inside = 0.0;
       bool left = false;
@@ -279,9 +455,14 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
         const bool crossed = p.kind != Patch::Kind::kBridge && sign_of(det_exit) != sign_of(p.determinant);
         branch.append(std::move(p));
         if (crossed) {
-          Crossing c = crossing_on(residual, branch, branch.patches.back(), 0.0, branch.patches.back().a_max, eps);
+          Crossing c =
+              crossing_on(residual, branch, branch.patches.back(), 0.0, branch.patches.back().a_max, eps);
           branch.crossings.push_back(c);
           if (options.on_crossing) options.on_crossing(c);
+        }
+        if (const std::optional<Crossing> c = corank.after_append(branch)) {
+          branch.crossings.push_back(*c);
+          if (options.on_crossing) options.on_crossing(*c);
         }
         branch.end = BranchEnd::kLeftBox;
         branch.message = "left the bounding box";
@@ -289,22 +470,7 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
       }
     }
 
-    // A determinant sign change between two patch starts that no jump explains: the previous patch crossed
-    // a bifurcation point without seeing it. Locate it on that patch.
     const double jump = options.jump_radius * options.anm.scale;
-    if (!branch.patches.empty()) {
-      const Patch& last = branch.patches.back();
-      if (last.kind != Patch::Kind::kBridge && sign_of(last.determinant) != sign_of(p.determinant)) {
-        Crossing c = crossing_on(residual, branch, last, 0.0, last.a_max, eps);
-        branch.crossings.push_back(c);
-        if (options.on_crossing && !options.on_crossing(c)) {
-          branch.end = BranchEnd::kReachedTraced;
-          branch.message = "reached a bifurcation point from which this direction is already traced";
-          return branch;
-        }
-      }
-    }
-
     // A bifurcation point ahead: step over it.
     if (const std::optional<double> alpha = geometric_series_ratio(p);
         alpha && *alpha > 0 && *alpha <= p.a_max + jump) {
@@ -342,12 +508,15 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
 
     // Closure: the patch passes back through the start point, in the start direction.
     // (Not on the first patch, which starts at the start point.)
-    if (n > 0 && branch.length() > 10 * closure) {
+    // The start is looked for only when it can be within the patch's reach of its first point.
+    if (n > 0 && branch.length() > 10 * closure &&
+        (p.start() - start).norm() <= p.reach() + std::max(closure, 1e-2 * p.a_max * p.a_max)) {
       const double best_a = p.closest_parameter(start, 0.0, p.a_max, 64);
       const double best_d = (p.at(best_a) - start).norm();
       // A first-order step is a cubic between two points of the curve, off it by O(h^4) in between: it
       // passes the start point within that distance, not within the series' tolerance.
-      const double reach = p.kind == Patch::Kind::kStep ? std::max(closure, 1e-2 * p.a_max * p.a_max) : closure;
+      const double reach =
+          p.kind == Patch::Kind::kStep ? std::max(closure, 1e-2 * p.a_max * p.a_max) : closure;
       if (best_d <= reach && p.derivative(best_a).dot(start_tangent) > 0) {
         p.a_max = best_a;
         branch.append(std::move(p));
@@ -360,6 +529,15 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
     U = p.end();
     t = p.derivative(p.a_max).normalized();
     branch.append(std::move(p));
+    if (const std::optional<Crossing> c = corank.after_append(branch)) {
+      branch.crossings.push_back(*c);
+      if (options.on_crossing && !options.on_crossing(*c)) {
+        branch.end = BranchEnd::kReachedTraced;
+        branch.message = "reached a point of co-rank " + std::to_string(c->corank) +
+                         " from which this direction is already traced";
+        return branch;
+      }
+    }
     // The next patch starts on the curve to rounding: the error of this one is not carried on.
     if (!correct(residual, U, t, eps)) {
       branch.end = BranchEnd::kFailed;

@@ -1,7 +1,11 @@
 // Graph exploration: a work queue of starts over bifurcation points and seeds.
 #include "frontier/branch_graph.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <deque>
+#include <random>
+#include <stdexcept>
 
 #include "frontier/bifurcation.hpp"
 
@@ -25,6 +29,8 @@ namespace {
 double distance_to(const Branch& branch, const Eigen::VectorXd& U) {
   double best = std::numeric_limits<double>::infinity();
   for (const Patch& p : branch.patches) {
+    // A patch whose every point is farther than the best distance so far cannot improve it.
+    if ((p.start() - U).norm() - p.reach() >= best) continue;
     best = std::min(best, (p.at(p.closest_parameter(U, 0.0, p.a_max, 16)) - U).norm());
   }
   return best;
@@ -33,21 +39,44 @@ double distance_to(const Branch& branch, const Eigen::VectorXd& U) {
 // A branch in identity space: a polyline dense enough that a point of the same physical curve lies within
 // the tolerance of one of its segments, cut in chunks with bounding spheres so that a query skips most of it.
 struct IdentityPolyline {
-  static constexpr std::size_t kChunk = 16;
-  std::vector<Eigen::VectorXd> points;
+  static constexpr Eigen::Index kChunk = 16;
+  Eigen::MatrixXd points;  // one column per point, in order along the branch
   std::vector<Eigen::VectorXd> centers;
   std::vector<double> radii;
 
-  IdentityPolyline(const std::vector<Eigen::VectorXd>& samples,
+  // The identities of the points of `branch` at most `spacing` apart in arclength (the points of
+  // Branch::samples, evaluated straight into one matrix).
+  IdentityPolyline(const Branch& branch, double spacing,
                    const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& identity) {
-    for (const Eigen::VectorXd& U : samples) points.push_back(identity(U));
-    for (std::size_t c = 0; c + 1 < points.size(); c += kChunk) {
-      const std::size_t last = std::min(points.size() - 1, c + kChunk);
-      Eigen::VectorXd center = Eigen::VectorXd::Zero(points[c].size());
-      for (std::size_t i = c; i <= last; ++i) center += points[i];
-      center /= static_cast<double>(last - c + 1);
-      double radius = 0;
-      for (std::size_t i = c; i <= last; ++i) radius = std::max(radius, (points[i] - center).norm());
+    std::vector<int> pieces(branch.patches.size());
+    Eigen::Index count = branch.patches.empty() ? 0 : 1;
+    for (std::size_t i = 0; i < branch.patches.size(); ++i) {
+      pieces[i] = std::max(1, static_cast<int>(std::ceil(branch.patch_length(i) / spacing)));
+      count += pieces[i];
+    }
+    Eigen::VectorXd U(branch.patches.empty() ? 0 : branch.patches.front().coefficients.rows());
+    Eigen::Index column = 0;
+    auto add = [&](const Eigen::VectorXd& id) {
+      if (column == 0) points.resize(id.size(), count);
+      points.col(column++) = id;
+    };
+    for (std::size_t i = 0; i < branch.patches.size(); ++i) {
+      const Patch& p = branch.patches[i];
+      for (int j = 0; j < pieces[i]; ++j) {
+        p.evaluate(p.a_max * j / pieces[i], U.data());
+        add(identity(U));
+      }
+    }
+    if (!branch.patches.empty()) {
+      branch.patches.back().evaluate(branch.patches.back().a_max, U.data());
+      add(identity(U));
+    }
+    const Eigen::Index n = points.cols();
+    for (Eigen::Index c = 0; c + 1 < n; c += kChunk) {
+      const Eigen::Index last = std::min(n - 1, c + kChunk);
+      const Eigen::VectorXd center = points.middleCols(c, last - c + 1).rowwise().mean();
+      const double radius =
+          (points.middleCols(c, last - c + 1).colwise() - center).colwise().norm().maxCoeff();
       centers.push_back(center);
       radii.push_back(radius);
     }
@@ -55,15 +84,29 @@ struct IdentityPolyline {
 
   // True when x is within `distance` of a segment.
   bool near(const Eigen::VectorXd& x, double distance) const {
-    if (points.size() == 1) return (points[0] - x).norm() <= distance;
+    if (points.cols() == 0) return false;
+    if (points.cols() == 1) return (points.col(0) - x).norm() <= distance;
     for (std::size_t c = 0; c < centers.size(); ++c) {
       if ((x - centers[c]).norm() > radii[c] + distance) continue;
-      const std::size_t first = c * kChunk, last = std::min(points.size() - 1, first + kChunk);
-      for (std::size_t i = first; i < last; ++i) {
-        const Eigen::VectorXd d = points[i + 1] - points[i];
-        const double len2 = d.squaredNorm();
-        const double t = len2 > 0 ? std::clamp((x - points[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
-        if ((points[i] + t * d - x).norm() <= distance) return true;
+      const Eigen::Index first = static_cast<Eigen::Index>(c) * kChunk,
+                         last = std::min(points.cols() - 1, first + kChunk);
+      const Eigen::Index dim = points.rows();
+      for (Eigen::Index i = first; i < last; ++i) {
+        // The closest point of the segment P Q to x, without temporaries: this loop runs for every probe.
+        const double* P = points.col(i).data();
+        const double* Q = points.col(i + 1).data();
+        double len2 = 0.0, along = 0.0;
+        for (Eigen::Index r = 0; r < dim; ++r) {
+          len2 += (Q[r] - P[r]) * (Q[r] - P[r]);
+          along += (x[r] - P[r]) * (Q[r] - P[r]);
+        }
+        const double t = len2 > 0 ? std::clamp(along / len2, 0.0, 1.0) : 0.0;
+        double d2 = 0.0;
+        for (Eigen::Index r = 0; r < dim; ++r) {
+          const double e = P[r] + t * (Q[r] - P[r]) - x[r];
+          d2 += e * e;
+        }
+        if (d2 <= distance * distance) return true;
       }
     }
     return false;
@@ -219,7 +262,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
         ++graph.duplicates_dropped;
         continue;
       }
-      identities.emplace_back(branch.samples(kIdentitySpacing * scale), options.identity);
+      identities.emplace_back(branch, kIdentitySpacing * scale, options.identity);
     }
 
     const int id = static_cast<int>(graph.branches.size());
@@ -255,6 +298,37 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     if (open_seed) queue.push_back(Start{-1, -1, start.U, -start.t, true});
   }
   return graph;
+}
+
+std::vector<Seed> seeds_from_samples(const Residual& residual, const Box& box, int count,
+                                     unsigned random_seed, double tolerance, double merge_distance) {
+  const int n = residual.unknowns();
+  if (box.lower.size() != n || box.upper.size() != n) {
+    throw std::invalid_argument("seeds_from_samples: expected a box of " + std::to_string(n) +
+                                " unknowns, got " + std::to_string(box.lower.size()));
+  }
+  std::mt19937 random(random_seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Seed> seeds;
+  for (int i = 0; i < count; ++i) {
+    Eigen::VectorXd sample(n);
+    for (int j = 0; j < n; ++j) {
+      // An unbounded coordinate is sampled in [-1, 1] around the finite bound, or around 0.
+      const double lo =
+          std::isfinite(box.lower[j]) ? box.lower[j] : (std::isfinite(box.upper[j]) ? box.upper[j] - 2 : -1);
+      const double hi = std::isfinite(box.upper[j]) ? box.upper[j] : lo + 2;
+      sample[j] = lo + (hi - lo) * unit(random);
+    }
+    const std::optional<Eigen::VectorXd> U = project(residual, sample, tolerance);
+    if (!U || !box.contains(*U)) continue;
+    bool known = false;
+    for (const Seed& s : seeds) known = known || (s.U - *U).norm() <= merge_distance;
+    if (known) continue;
+    const std::optional<Eigen::VectorXd> t = tangent_at(residual.jacobian(*U), Eigen::VectorXd());
+    if (!t) continue;  // a singular point: the branches through it are found from the nodes
+    seeds.push_back(Seed{*U, *t});
+  }
+  return seeds;
 }
 
 }  // namespace frontier

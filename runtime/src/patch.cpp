@@ -2,39 +2,138 @@
 #include "frontier/patch.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace frontier {
 
+void Patch::evaluate(double a, double* U, double* dU, double* d2U) const {
+  // Horner's scheme on the columns of the coefficient matrix (column-major: column k is contiguous), with
+  // the first and second derivatives carried along the same recurrence.
+  const Eigen::Index n = coefficients.rows(), K = coefficients.cols() - 1;
+  const double* c = coefficients.data();
+  for (Eigen::Index i = 0; i < n; ++i) U[i] = c[K * n + i];
+  if (dU) std::fill(dU, dU + n, 0.0);
+  if (d2U) std::fill(d2U, d2U + n, 0.0);
+  for (Eigen::Index k = K - 1; k >= 0; --k) {
+    const double* ck = c + k * n;
+    if (d2U) {
+      for (Eigen::Index i = 0; i < n; ++i) d2U[i] = d2U[i] * a + 2.0 * dU[i];
+    }
+    if (dU) {
+      for (Eigen::Index i = 0; i < n; ++i) dU[i] = dU[i] * a + U[i];
+    }
+    for (Eigen::Index i = 0; i < n; ++i) U[i] = U[i] * a + ck[i];
+  }
+}
+
 Eigen::VectorXd Patch::at(double a) const {
-  Eigen::VectorXd U = coefficients.col(coefficients.cols() - 1);
-  for (Eigen::Index k = coefficients.cols() - 2; k >= 0; --k) U = U * a + coefficients.col(k);
+  Eigen::VectorXd U(coefficients.rows());
+  evaluate(a, U.data());
   return U;
 }
 
 Eigen::VectorXd Patch::derivative(double a) const {
-  const Eigen::Index K = coefficients.cols() - 1;
-  Eigen::VectorXd d = static_cast<double>(K) * coefficients.col(K);
-  for (Eigen::Index k = K - 1; k >= 1; --k) d = d * a + static_cast<double>(k) * coefficients.col(k);
+  Eigen::VectorXd U(coefficients.rows()), d(coefficients.rows());
+  evaluate(a, U.data(), d.data());
   return d;
 }
 
+double Patch::reach() const {
+  double r = 0.0, power = 1.0;
+  for (Eigen::Index k = 1; k < coefficients.cols(); ++k) {
+    power *= a_max;
+    r += power * coefficients.col(k).norm();
+  }
+  return r;
+}
+
 double Patch::closest_parameter(const Eigen::VectorXd& point, double lo, double hi, int scan) const {
+  const Eigen::Index n = coefficients.rows();
+  // Stack storage for the usual sizes; the heap only for large systems.
+  constexpr Eigen::Index kStack = 16;
+  double stack[3 * kStack];
+  std::vector<double> heap;
+  double* buffer = stack;
+  if (n > kStack) {
+    heap.resize(static_cast<std::size_t>(3 * n));
+    buffer = heap.data();
+  }
+  double *U = buffer, *dU = buffer + n, *d2U = buffer + 2 * n;
+  const double* P = point.data();
+  auto distance2 = [&](double a) {
+    evaluate(a, U);
+    double d = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) d += (U[i] - P[i]) * (U[i] - P[i]);
+    return d;
+  };
+  // g(a) = <U(a) - P, U'(a)>, half the derivative of the squared distance, and g'(a).
+  auto slope = [&](double a, double* g_prime) {
+    evaluate(a, U, dU, d2U);
+    double g = 0.0, gp = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      g += (U[i] - P[i]) * dU[i];
+      gp += dU[i] * dU[i] + (U[i] - P[i]) * d2U[i];
+    }
+    if (g_prime) *g_prime = gp;
+    return g;
+  };
+
   double best_a = lo, best_d = std::numeric_limits<double>::infinity();
   for (int j = 0; j <= scan; ++j) {
     const double a = lo + (hi - lo) * j / scan;
-    const double d = (at(a) - point).norm();
+    const double d = distance2(a);
     if (d < best_d) best_d = d, best_a = a;
   }
   const double step = (hi - lo) / scan;
   double left = std::max(lo, best_a - step), right = std::min(hi, best_a + step);
+  const double g_left = slope(left, nullptr), g_right = slope(right, nullptr);
+  // The closest sample is an end of the range and the distance grows into the range from there: the end
+  // itself (the usual answer when a point lies behind or beyond the patch).
+  if (best_a == lo && g_left >= 0) return lo;
+  if (best_a == hi && g_right <= 0) return hi;
+  if (g_left < 0 && g_right > 0) {
+    // A minimum inside the bracket: Newton's method, kept inside the shrinking bracket (bisection when a
+    // step would leave it). Converges quadratically; the bracket guarantees it converges at all.
+    double a = best_a;
+    for (int it = 0; it < 60; ++it) {
+      double gp = 0.0;
+      const double g = slope(a, &gp);
+      if (g == 0) return a;
+      if (g < 0) {
+        left = a;
+      } else {
+        right = a;
+      }
+      double next = gp > 0 ? a - g / gp : 0.5 * (left + right);
+      if (!(next > left && next < right)) next = 0.5 * (left + right);
+      const double change = std::fabs(next - a);
+      a = next;
+      if (change <= 1e-16 * (1.0 + std::fabs(a)) || right - left <= 1e-16 * (1.0 + std::fabs(right))) break;
+    }
+    return a;
+  }
+  // No sign change of the slope: the minimum is at an end of the bracket, or the distance is not unimodal
+  // there. Golden-section search, one new evaluation per step.
+  constexpr double kGolden = 0.6180339887498949;
+  double m1 = right - kGolden * (right - left), m2 = left + kGolden * (right - left);
+  double f1 = distance2(m1), f2 = distance2(m2);
   for (int it = 0; it < 100 && right - left > 1e-16 * (1.0 + std::fabs(right)); ++it) {
-    const double m1 = left + 0.381966 * (right - left), m2 = left + 0.618034 * (right - left);
-    if ((at(m1) - point).norm() < (at(m2) - point).norm()) {
+    if (f1 < f2) {
       right = m2;
+      m2 = m1;
+      f2 = f1;
+      m1 = right - kGolden * (right - left);
+      f1 = distance2(m1);
     } else {
       left = m1;
+      m1 = m2;
+      f1 = f2;
+      m2 = left + kGolden * (right - left);
+      f2 = distance2(m2);
     }
   }
   return 0.5 * (left + right);
@@ -45,8 +144,8 @@ std::optional<Eigen::VectorXd> tangent_at(const Eigen::MatrixXd& J, const Eigen:
   const Eigen::Index n = J.cols();
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(J.transpose());
   if (qr.rank() < n - 1) return std::nullopt;
-  Eigen::MatrixXd Q = qr.householderQ();
-  Eigen::VectorXd t = Q.col(n - 1);
+  // Only the last column of Q: applying the Householder reflections to e_n is cheaper than forming Q.
+  Eigen::VectorXd t = qr.householderQ() * Eigen::VectorXd::Unit(n, n - 1);
   if (previous.size() == n && previous.squaredNorm() > 0) {
     if (t.dot(previous) < 0) t = -t;
   } else {
@@ -109,7 +208,8 @@ Patch compute_patch(const Residual& residual, const Eigen::VectorXd& U0,
                                 " unknowns, got " + std::to_string(U0.size()));
   }
   if (K < 1) throw std::invalid_argument("compute_patch: the order must be at least 1");
-  Tape tape;
+  ScratchTape scratch;
+  Tape& tape = *scratch;
   residual.record(U0, tape);
   const Eigen::MatrixXd J = jacobian_of(tape);
   if (!J.allFinite()) throw std::runtime_error("the Jacobian of the residual is not finite at this point");
@@ -173,10 +273,12 @@ Patch compute_patch(const Residual& residual, const Eigen::VectorXd& U0,
   if (!std::isfinite(a)) a = 1.0;  // an exact polynomial curve (a straight line): any range; bounded here
 
   // The residual at points of the patch, shrinking the range until all meet the tolerance.
+  Eigen::VectorXd point(n), R(n - 1);
   for (int shrink = 0;; ++shrink) {
     double worst = 0.0;
     for (int i = 1; i <= options.residual_checks; ++i) {
-      const Eigen::VectorXd R = residual(patch.at(a * i / options.residual_checks));
+      patch.evaluate(a * i / options.residual_checks, point.data());
+      residual.evaluate(point.data(), R.data());
       worst = std::max(worst,
                        R.allFinite() ? R.lpNorm<Eigen::Infinity>() : std::numeric_limits<double>::infinity());
     }

@@ -3,3 +3,4 @@ frontier_add_test(taylor_test SOURCES taylor_test.cpp LIBRARIES frontier::runtim
 frontier_add_test(branch_test SOURCES branch_test.cpp LIBRARIES frontier::runtime)
 frontier_add_test(bifurcation_test SOURCES bifurcation_test.cpp LIBRARIES frontier::runtime)
 frontier_add_test(branch_graph_test SOURCES branch_graph_test.cpp LIBRARIES frontier::runtime)
+frontier_add_test(graph_known_answers_test SOURCES graph_known_answers_test.cpp LIBRARIES frontier::runtime)

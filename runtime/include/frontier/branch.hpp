@@ -28,6 +28,7 @@ struct Crossing {
   Eigen::VectorXd U;        // located to rounding (bifurcation.hpp)
   Eigen::VectorXd tangent;  // the branch's direction through it
   double s = 0.0;           // arclength along the branch
+  int corank = 1;           // 1: a simple bifurcation point; >= 2: the null space of J grew by two or more
 };
 
 struct BranchOptions {
@@ -39,6 +40,15 @@ struct BranchOptions {
   // this distance (times the scale) before it: patches shrink geometrically near it and would never reach
   // it. The step is bridged by a cubic Hermite piece, accurate to O(radius^4).
   double jump_radius = 1e-3;
+  // Points of co-rank >= 2 on the branch: det [J; U_1^T] only touches zero there (two singular values of
+  // J vanish together), so no sign change reveals them. The second smallest singular value of J, relative
+  // to the largest seen on the branch, is sampled at the start, middle and end of every patch; a local
+  // minimum below `corank_candidate` is minimised along the patch, and one that reaches `corank_zero` is
+  // reported as a crossing of co-rank >= 2. Off by default: two SVDs of J per patch and a minimisation at
+  // each candidate (on the RRR graph it makes explore() 4x slower).
+  bool detect_corank = false;
+  double corank_candidate = 0.25;
+  double corank_zero = 1e-9;
   /// Called at every crossing; returning false ends the branch there (BranchEnd::kReachedTraced).
   std::function<bool(const Crossing&)> on_crossing;
 };
@@ -78,13 +88,17 @@ class Branch {
   void append(Patch p);
   /// Arclength from the start of patch i to its parameter a.
   double arclength_in_patch(std::size_t i, double a) const;
+  /// Arclength of patch i (cached when it was appended).
+  double patch_length(std::size_t i) const { return lengths_[i]; }
 
  private:
-  double patch_length(std::size_t i) const { return lengths_[i]; }
   // Patch and parameter a at arclength s.
   std::pair<std::size_t, double> locate(double s) const;
   std::vector<double> starts_;   // arclength at each patch start
   std::vector<double> lengths_;  // arclength of each patch, by quadrature once when it is appended
+  // |dU/da|² of each appended patch as a polynomial in a (degree 2K - 2, from the Gram matrix of the
+  // coefficients): the arclength quadrature evaluates it instead of the n-vector derivative.
+  std::vector<std::vector<double>> speed2_;
 };
 
 /// A cubic Hermite piece from P to Q with unit tangents tP and tQ, parametrised on [0, |Q - P|].

@@ -61,4 +61,13 @@ struct BranchGraph {
 
 BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, const GraphOptions& options);
 
+/// Seeds on components that no start may reach: `count` points drawn uniformly in `box` (a Mersenne
+/// twister seeded with `random_seed`, so the result is reproducible), each projected onto the solution set
+/// by minimum-norm Gauss-Newton (`project`); the ones that converge to `tolerance`, inside the box and with
+/// a regular Jacobian, become seeds with their curve tangent. Points that land within `merge_distance` of an
+/// earlier seed are dropped. explore() skips seeds on curves already traced, so extra seeds cost little.
+std::vector<Seed> seeds_from_samples(const Residual& residual, const Box& box, int count,
+                                     unsigned random_seed, double tolerance = 1e-13,
+                                     double merge_distance = 1e-6);
+
 }  // namespace frontier

@@ -58,8 +58,16 @@ struct Patch {
   /// dU/da.
   Eigen::VectorXd derivative(double a) const;
   Eigen::VectorXd end() const { return at(a_max); }
-  /// The parameter in [lo, hi] of the patch point closest to `point`: a scan, then golden-section search
-  /// around the best sample.
+  /// U(a), and dU/da and d²U/da² when asked for, into caller-owned storage of n values each: no allocation,
+  /// for the searches that evaluate a patch hundreds of times.
+  void evaluate(double a, double* U, double* dU = nullptr, double* d2U = nullptr) const;
+  /// A bound on the distance from the start of any point of the patch: Σ_{k>=1} a_max^k |U_k| (or the
+  /// chord bound of a Hermite piece, which is the same sum). A point farther than this from start() plus a
+  /// margin cannot be near the patch, which spares the closest-point search.
+  double reach() const;
+  /// The parameter in [lo, hi] of the patch point closest to `point`: a scan, then Newton's method on
+  /// <U(a) - point, U'(a)> = 0 inside the bracket around the best sample (golden-section search where the
+  /// bracket does not hold a sign change).
   double closest_parameter(const Eigen::VectorXd& point, double lo, double hi, int scan = 32) const;
 };
 

@@ -43,6 +43,8 @@ class Residual {
     value_(U.data(), R.data());
     return R;
   }
+  /// R(U) into caller-owned storage (no allocation), for the loops that evaluate it many times.
+  void evaluate(const double* U, double* R) const { value_(U, R); }
 
   /// Records R at U0 on `tape` (inputs: U, outputs: R).
   void record(const Eigen::VectorXd& U0, Tape& tape) const;
@@ -64,24 +66,19 @@ inline void Residual::record(const Eigen::VectorXd& U0, Tape& tape) const {
   for (const Taylor& r : R) tape.output(r);
 }
 
-/// The Jacobian of a recorded tape, column by column.
+/// The Jacobian of a recorded tape.
 inline Eigen::MatrixXd jacobian_of(const Tape& tape) {
   Eigen::MatrixXd J(tape.num_outputs(), tape.num_inputs());
-  Eigen::VectorXd e = Eigen::VectorXd::Zero(tape.num_inputs());
-  Eigen::VectorXd column(tape.num_outputs());
-  for (int j = 0; j < tape.num_inputs(); ++j) {
-    e.setZero();
-    e[j] = 1.0;
-    tape.linear(e.data(), column.data());
-    J.col(j) = column;
-  }
+  tape.jacobian(J.data());
   return J;
 }
 
 inline Eigen::MatrixXd Residual::jacobian(const Eigen::VectorXd& U0) const {
-  Tape tape;
-  record(U0, tape);
-  return jacobian_of(tape);
+  // Newton corrections and determinants ask for thousands of Jacobians per branch: a pooled tape is
+  // re-recorded, so that its storage is allocated once.
+  ScratchTape tape;
+  record(U0, *tape);
+  return jacobian_of(*tape);
 }
 
 }  // namespace frontier

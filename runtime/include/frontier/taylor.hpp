@@ -41,8 +41,12 @@
 // coefficients grow like v_0^{-k}, as those of the function do.
 #pragma once
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <memory>
 #include <vector>
 
 namespace frontier {
@@ -158,6 +162,9 @@ class Tape {
   void add_linear(int k, const double* du);
   /// Jacobian-vector product at the expansion point: dy = R'(U_0) du.
   void linear(const double* du, double* dy) const;
+  /// The Jacobian R'(U_0), outputs x inputs, column-major into `J`: one forward pass that carries the
+  /// derivatives with respect to every input at once (cheaper than one `linear` per column).
+  void jacobian(double* J) const;
 
   // Recording (used by the operators below).
   static Tape& active() {
@@ -166,18 +173,24 @@ class Tape {
     return *t;
   }
   Taylor record(Op op, const Taylor& a, const Taylor& b, double c, double value) {
-    return Taylor(push(op, a.node(), b.node(), c, value), value);
+    return Taylor(find_or_push(op, a.node(), b.node(), c, value), value);
   }
   Taylor record(Op op, const Taylor& a, double c, double value) {
-    return Taylor(push(op, a.node(), -1, c, value), value);
+    return Taylor(find_or_push(op, a.node(), -1, c, value), value);
   }
-  /// A node whose companion (cos for sin, ...) is recorded right after it.
+  /// A node whose companion (cos for sin, ...) is recorded right after it. sin u and cos u of the same u
+  /// are one pair however often the code asks for either.
   Taylor record_pair(Op first, Op second, const Taylor& a, double v1, double v2, Taylor* partner) {
-    const int n1 = push(first, a.node(), -1, 0.0, v1);
-    const int n2 = push(second, a.node(), n1, 0.0, v2);
-    nodes_[static_cast<std::size_t>(n1)].b = n2;
-    *partner = Taylor(n2, v2);
-    return Taylor(n1, v1);
+    int n1 = find(first, a.node(), -1, 0.0);
+    if (n1 < 0) {
+      n1 = push(first, a.node(), -1, 0.0, v1);
+      const int n2 = push(second, a.node(), n1, 0.0, v2);
+      nodes_[static_cast<std::size_t>(n1)].b = n2;
+      remember(n1);
+    }
+    const Node& first_node = nodes_[static_cast<std::size_t>(n1)];
+    *partner = Taylor(first_node.b, nodes_[static_cast<std::size_t>(first_node.b)].value);
+    return Taylor(n1, first_node.value);
   }
 
  private:
@@ -193,12 +206,86 @@ class Tape {
     inputs_.clear();
     outputs_.clear();
     coef_.clear();
+    partials_.clear();
+    std::fill(table_.begin(), table_.end(), -1);
     order_ = 0;
+  }
+
+  // Common subexpressions. Generated tangent code evaluates the same operation on the same operands many
+  // times (sin t and cos t in the residual and again in each of its derivatives); recorded once, a node
+  // costs its O(k) per order once. An open-addressing table maps (op, a, b, c) to the node; sin/cos and
+  // sinh/cosh pairs are looked up by their first node with b = -1 (b holds the companion once recorded).
+  static bool same_key(const Node& n, Op op, int a, int b, double c) {
+    if (n.op != op || n.a != a) return false;
+    if (op == Op::kSin || op == Op::kSinh) return true;
+    return n.b == b && std::memcmp(&n.c, &c, sizeof c) == 0;
+  }
+  static std::size_t hash(Op op, int a, int b, double c) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &c, sizeof bits);
+    if (op == Op::kSin || op == Op::kSinh) b = -1, bits = 0;
+    // Multiplicative hashing of each field, folded: cheap, and recording runs for every Jacobian.
+    std::uint64_t h = (static_cast<std::uint64_t>(op) + 1) * 0x9E3779B97F4A7C15ull;
+    h ^= (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) + 1) * 0xC2B2AE3D27D4EB4Full;
+    h ^= (static_cast<std::uint64_t>(static_cast<std::uint32_t>(b)) + 1) * 0x165667B19E3779F9ull;
+    h ^= bits * 0x27D4EB2F165667C5ull;
+    return static_cast<std::size_t>(h ^ (h >> 32));
+  }
+  // The node with this key, or -1; `slot` receives the free slot where it would go.
+  int find(Op op, int a, int b, double c, std::size_t* slot = nullptr) const {
+    if (table_.empty()) return -1;
+    const std::size_t mask = table_.size() - 1;
+    for (std::size_t i = hash(op, a, b, c) & mask;; i = (i + 1) & mask) {
+      const int id = table_[i];
+      if (id < 0) {
+        if (slot) *slot = i;
+        return -1;
+      }
+      if (same_key(nodes_[static_cast<std::size_t>(id)], op, a, b, c)) return id;
+    }
+  }
+  void remember(int id) {
+    if (2 * (nodes_.size() + 1) > table_.size()) {
+      // Grow to keep the table at most half full, then re-insert every remembered node.
+      std::vector<int> old;
+      old.swap(table_);
+      std::size_t size = 64;
+      while (size < 4 * nodes_.size()) size *= 2;
+      table_.assign(size, -1);
+      for (int other : old) {
+        if (other >= 0) insert(other);
+      }
+    }
+    insert(id);
+  }
+  void insert(int id) {
+    const Node& n = nodes_[static_cast<std::size_t>(id)];
+    const std::size_t mask = table_.size() - 1;
+    std::size_t slot = hash(n.op, n.a, n.b, n.c) & mask;
+    while (table_[slot] >= 0) slot = (slot + 1) & mask;
+    table_[slot] = id;
+  }
+  int find_or_push(Op op, int a, int b, double c, double value) {
+    std::size_t slot = 0;
+    const int known = find(op, a, b, c, &slot);
+    if (known >= 0) return known;
+    const int id = push(op, a, b, c, value);
+    if (!table_.empty() && 2 * (nodes_.size() + 1) <= table_.size()) {
+      table_[slot] = id;  // the free slot that the search ended on
+    } else {
+      remember(id);
+    }
+    return id;
   }
   int push(Op op, int a, int b, double c, double value) {
     nodes_.push_back(Node{op, a, b, c, value});
+    partials_.clear();
     return static_cast<int>(nodes_.size()) - 1;
   }
+  // The order-0 partial derivatives of every node with respect to its linear operands (a, and b for the
+  // binary operations), computed once per recording: add_linear, linear and jacobian all need them, and a
+  // patch calls add_linear K times on the same tape.
+  void compute_partials() const;
   double& at(int node, int k) { return coef_[static_cast<std::size_t>(node) * (order_ + 1) + k]; }
   double at(int node, int k) const { return coef_[static_cast<std::size_t>(node) * (order_ + 1) + k]; }
   // d(node)/d(operand) at order 0, for one operand value change `da`, `db`.
@@ -208,19 +295,82 @@ class Tape {
   std::vector<int> inputs_, outputs_;
   std::vector<double> coef_;
   int order_ = 0;
+  // Caches and scratch space of the first-order sweeps. They make a const tape unsafe to share between
+  // threads while it sweeps; a tape belongs to one thread anyway (recording is per thread).
+  struct Partial {
+    double da, db;
+  };
+  mutable std::vector<Partial> partials_;
+  std::vector<int> table_;  // common subexpressions: node ids by hash, -1 for a free slot (size 2^j)
+  mutable std::vector<double> scratch_;
+};
+
+/// A tape on loan from a per-thread pool, for code that records, sweeps and forgets: a tape that has been
+/// used keeps its storage (nodes, coefficients, the subexpression table), so the next loan allocates nothing.
+class ScratchTape {
+ public:
+  ScratchTape() {
+    std::vector<Tape*>& free = pool();
+    if (free.empty()) {
+      owned().emplace_back(new Tape);
+      tape_ = owned().back().get();
+    } else {
+      tape_ = free.back();
+      free.pop_back();
+    }
+  }
+  ~ScratchTape() { pool().push_back(tape_); }
+  ScratchTape(const ScratchTape&) = delete;
+  ScratchTape& operator=(const ScratchTape&) = delete;
+  Tape& operator*() const { return *tape_; }
+  Tape* operator->() const { return tape_; }
+
+ private:
+  static std::vector<Tape*>& pool() {
+    thread_local std::vector<Tape*> free;
+    return free;
+  }
+  static std::vector<std::unique_ptr<Tape>>& owned() {
+    thread_local std::vector<std::unique_ptr<Tape>> tapes;
+    return tapes;
+  }
+  Tape* tape_;
 };
 
 // ---------------------------------------------------------------------------------------------------------
-// Arithmetic. An operation on constants only is computed in double and records nothing.
+// Arithmetic. An operation on constants only is computed in double and records nothing. So are the
+// identities with an exact constant 0 or 1 that generated tangent code is full of (a derivative seeded with
+// the identity multiplies by 0 and 1 and adds 0): x·1 = x, x + 0 = x, x - 0 = x, x·0 = 0. The last one is 0
+// also where x has no series (x = √u at u_0 = 0): the product is identically zero, as in exact arithmetic;
+// it is folded only where the value of x is finite, so that the double and Taylor runs agree on the value.
 
 namespace detail {
 inline bool both_constant(const Taylor& a, const Taylor& b) { return a.is_constant() && b.is_constant(); }
+// x + 0 is x, except that IEEE gives -0 + 0 = +0: not folded there, so the value is the double one.
+inline bool adds_nothing(const Taylor& a, double zero) {
+  return zero == 0.0 && !(a.value() == 0.0 && std::signbit(a.value()));
+}
+}  // namespace detail
+
+namespace detail {
+// c · x for an active x: x itself for c = 1, the constant c · x_0 (a signed zero) for c = 0 and finite x_0.
+inline Taylor scaled(const Taylor& x, double c) {
+  if (c == 1.0) return x;
+  if (c == 0.0 && std::isfinite(x.value())) return c * x.value();
+  return Tape::active().record(Tape::Op::kMulConst, x, c, x.value() * c);
+}
 }  // namespace detail
 
 inline Taylor operator+(const Taylor& a, const Taylor& b) {
   if (detail::both_constant(a, b)) return a.value() + b.value();
-  if (b.is_constant()) return Tape::active().record(Tape::Op::kAddConst, a, b.value(), a.value() + b.value());
-  if (a.is_constant()) return Tape::active().record(Tape::Op::kAddConst, b, a.value(), a.value() + b.value());
+  if (b.is_constant()) {
+    if (detail::adds_nothing(a, b.value())) return a;
+    return Tape::active().record(Tape::Op::kAddConst, a, b.value(), a.value() + b.value());
+  }
+  if (a.is_constant()) {
+    if (detail::adds_nothing(b, a.value())) return b;
+    return Tape::active().record(Tape::Op::kAddConst, b, a.value(), a.value() + b.value());
+  }
   return Tape::active().record(Tape::Op::kAdd, a, b, 0.0, a.value() + b.value());
 }
 inline Taylor operator-(const Taylor& a) {
@@ -230,15 +380,17 @@ inline Taylor operator-(const Taylor& a) {
 inline Taylor operator+(const Taylor& a) { return a; }
 inline Taylor operator-(const Taylor& a, const Taylor& b) {
   if (detail::both_constant(a, b)) return a.value() - b.value();
-  if (b.is_constant())
+  if (b.is_constant()) {
+    if (b.value() == 0.0) return a;  // x - 0 = x exactly, also for x = -0
     return Tape::active().record(Tape::Op::kAddConst, a, -b.value(), a.value() - b.value());
+  }
   if (a.is_constant()) return Tape::active().record(Tape::Op::kConstSub, b, a.value(), a.value() - b.value());
   return Tape::active().record(Tape::Op::kSub, a, b, 0.0, a.value() - b.value());
 }
 inline Taylor operator*(const Taylor& a, const Taylor& b) {
   if (detail::both_constant(a, b)) return a.value() * b.value();
-  if (b.is_constant()) return Tape::active().record(Tape::Op::kMulConst, a, b.value(), a.value() * b.value());
-  if (a.is_constant()) return Tape::active().record(Tape::Op::kMulConst, b, a.value(), a.value() * b.value());
+  if (b.is_constant()) return detail::scaled(a, b.value());
+  if (a.is_constant()) return detail::scaled(b, a.value());
   return Tape::active().record(Tape::Op::kMul, a, b, 0.0, a.value() * b.value());
 }
 inline Taylor operator/(const Taylor& a, const Taylor& b) {
@@ -504,31 +656,75 @@ inline bool second_operand_is_linear(Tape::Op op) {
 }
 }  // namespace detail
 
+inline void Tape::compute_partials() const {
+  if (partials_.size() == nodes_.size()) return;
+  partials_.resize(nodes_.size());
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const Node& n = nodes_[i];
+    // Every first_order rule is linear in (da, db): its coefficients are its values at (1, 0) and (0, 1).
+    partials_[i].da = n.a >= 0 ? first_order(n, static_cast<int>(i), 1.0, 0.0) : 0.0;
+    partials_[i].db =
+        detail::second_operand_is_linear(n.op) ? first_order(n, static_cast<int>(i), 0.0, 1.0) : 0.0;
+  }
+}
+
 inline void Tape::add_linear(int k, const double* du) {
-  std::vector<double> delta(nodes_.size(), 0.0);
-  for (std::size_t i = 0; i < inputs_.size(); ++i) delta[static_cast<std::size_t>(inputs_[i])] = du[i];
+  compute_partials();
+  scratch_.assign(nodes_.size(), 0.0);
+  double* delta = scratch_.data();
+  for (std::size_t i = 0; i < inputs_.size(); ++i) delta[inputs_[i]] = du[i];
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const Node& n = nodes_[i];
     if (n.op != Op::kInput) {
-      const double da = n.a >= 0 ? delta[static_cast<std::size_t>(n.a)] : 0.0;
-      const double db = detail::second_operand_is_linear(n.op) ? delta[static_cast<std::size_t>(n.b)] : 0.0;
-      delta[i] = first_order(n, static_cast<int>(i), da, db);
+      const Partial& p = partials_[i];
+      double d = n.a >= 0 ? p.da * delta[n.a] : 0.0;
+      if (p.db != 0.0) d += p.db * delta[n.b];
+      delta[i] = d;
     }
     at(static_cast<int>(i), k) += delta[i];
   }
 }
 
 inline void Tape::linear(const double* du, double* dy) const {
-  std::vector<double> delta(nodes_.size(), 0.0);
-  for (std::size_t i = 0; i < inputs_.size(); ++i) delta[static_cast<std::size_t>(inputs_[i])] = du[i];
+  compute_partials();
+  scratch_.assign(nodes_.size(), 0.0);
+  double* delta = scratch_.data();
+  for (std::size_t i = 0; i < inputs_.size(); ++i) delta[inputs_[i]] = du[i];
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const Node& n = nodes_[i];
     if (n.op == Op::kInput) continue;
-    const double da = n.a >= 0 ? delta[static_cast<std::size_t>(n.a)] : 0.0;
-    const double db = detail::second_operand_is_linear(n.op) ? delta[static_cast<std::size_t>(n.b)] : 0.0;
-    delta[i] = first_order(n, static_cast<int>(i), da, db);
+    const Partial& p = partials_[i];
+    double d = n.a >= 0 ? p.da * delta[n.a] : 0.0;
+    if (p.db != 0.0) d += p.db * delta[n.b];
+    delta[i] = d;
   }
-  for (std::size_t j = 0; j < outputs_.size(); ++j) dy[j] = delta[static_cast<std::size_t>(outputs_[j])];
+  for (std::size_t j = 0; j < outputs_.size(); ++j) dy[j] = delta[outputs_[j]];
+}
+
+inline void Tape::jacobian(double* J) const {
+  compute_partials();
+  const std::size_t m = inputs_.size();
+  scratch_.assign(nodes_.size() * m, 0.0);
+  double* grad = scratch_.data();  // row i: d(node i)/d(inputs)
+  for (std::size_t j = 0; j < m; ++j) grad[static_cast<std::size_t>(inputs_[j]) * m + j] = 1.0;
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const Node& n = nodes_[i];
+    if (n.op == Op::kInput || n.a < 0) continue;
+    const Partial& p = partials_[i];
+    double* g = grad + i * m;
+    const double* ga = grad + static_cast<std::size_t>(n.a) * m;
+    if (p.db != 0.0) {
+      const double* gb = grad + static_cast<std::size_t>(n.b) * m;
+      for (std::size_t j = 0; j < m; ++j) g[j] = p.da * ga[j] + p.db * gb[j];
+    } else {
+      for (std::size_t j = 0; j < m; ++j) g[j] = p.da * ga[j];
+    }
+  }
+  const std::size_t rows = outputs_.size();
+  for (std::size_t r = 0; r < rows; ++r) {
+    const double* g = grad + static_cast<std::size_t>(outputs_[r]) * m;
+    for (std::size_t j = 0; j < m; ++j) J[j * rows + r] = g[j];
+  }
 }
 
 }  // namespace frontier
