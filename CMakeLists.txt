@@ -25,6 +25,7 @@ add_subdirectory(runtime)
 add_subdirectory(codegen)
 include(cmake/FrontierAD.cmake)
 add_subdirectory(mechanisms)
+add_subdirectory(cli)
 add_subdirectory(examples)
 
 if(FRONTIER_BUILD_TESTS)

@@ -15,6 +15,8 @@
 
 namespace {
 
+constexpr double kLinks[3] = {4.0, 2.0, 1.0};  // the parameters of mechanisms/rrr.cpp
+
 struct Point {
   double u[2], v[3], xi[2];
 };
@@ -53,7 +55,7 @@ void BM_RrrBoundaryGenerated(benchmark::State& state) {
   for (auto _ : state) {
     const Point& q = p[i++ & 63];
     double rw[2], rwd[6], rwtxi, rwtxid[3], nxi;
-    frontier::mechanisms::rrr::ResidualW_d(q.u, q.v, vd, q.xi, rw, rwd, rwtxi, rwtxid, nxi, 3);
+    frontier::mechanisms::rrr::ResidualW_d(q.u, q.v, vd, q.xi, rw, rwd, rwtxi, rwtxid, nxi, kLinks, 3);
     benchmark::DoNotOptimize(rw);
     benchmark::DoNotOptimize(rwd);
     benchmark::DoNotOptimize(rwtxid);

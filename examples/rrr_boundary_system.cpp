@@ -8,10 +8,12 @@
 
 namespace {
 
+constexpr double kLinks[3] = {4.0, 2.0, 1.0};  // the parameters of mechanisms/rrr.cpp
+
 void show(const char* title, const double u[2], const double v[3], const double xi[2]) {
   const double vd[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  // nbdirs = 3 directions: the identity
   double rw[2], rwd[6], rwtxi, rwtxid[3], nxi;
-  frontier::mechanisms::rrr::ResidualW_d(u, v, vd, xi, rw, rwd, rwtxi, rwtxid, nxi, 3);
+  frontier::mechanisms::rrr::ResidualW_d(u, v, vd, xi, rw, rwd, rwtxi, rwtxid, nxi, kLinks, 3);
   std::printf("%s\n  u = (%g, %g), v = (%g, %g, %g), xi = (%g, %g)\n", title, u[0], u[1], v[0], v[1], v[2],
               xi[0], xi[1]);
   std::printf("  RW           = (% .3e, % .3e)\n", rw[0], rw[1]);
@@ -29,7 +31,7 @@ int main() {
   // Another configuration: its end-effector position from the residual itself (RW = u - position).
   const double v1[3] = {0.3, -0.2, 0.5}, xi1[2] = {0.6, 0.8}, origin[2] = {0, 0};
   double minus_position[2];
-  frontier::mechanisms::rrr::ResidualW(origin, v1, minus_position);
+  frontier::mechanisms::rrr::ResidualW(origin, v1, minus_position, kLinks);
   const double u1[2] = {-minus_position[0], -minus_position[1]};
   show("A configuration inside the workspace (RW = 0, but (R_v)^T xi is not: no motion is impeded):", u1, v1,
        xi1);

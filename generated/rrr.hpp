@@ -11,24 +11,21 @@
 namespace frontier::mechanisms::rrr {
 
 template <class T>
-void ResidualW(const T u[2], const T v[3], T RW[2]) {
+void ResidualW(const T u[2], const T v[3], T RW[2], const T p[3]) {
   using std::cos;
   using std::sin;
-  constexpr double l1 = 4.0;
-  constexpr double l2 = 2.0;
-  constexpr double l3 = 1.0;
   const T t1 = M_PI / 3 * sin(v[0]);
   const T t2 = t1 + M_PI / 3 * sin(v[1]);
   const T t3 = t2 + M_PI / 3 * sin(v[2]);
-  RW[0] = u[0] - (l1 * cos(t1) + l2 * cos(t2) + l3 * cos(t3));
-  RW[1] = u[1] - (l1 * sin(t1) + l2 * sin(t2) + l3 * sin(t3));
+  RW[0] = u[0] - (p[0] * cos(t1) + p[1] * cos(t2) + p[2] * cos(t3));
+  RW[1] = u[1] - (p[0] * sin(t1) + p[1] * sin(t2) + p[2] * sin(t3));
 }
 
 // Step 1, augment (the paper's eq. 6): the boundary system of the mechanism.
 //   RWtXi = RW . Xi, whose derivative with respect to v is (R_v)^T Xi, and nXi = Xi . Xi - 1.
 template <class T>
-void ResidualW(const T u[2], const T v[3], const T Xi[2], T RW[2], T& RWtXi, T& nXi) {
-  ResidualW<T>(u, v, RW);
+void ResidualW(const T u[2], const T v[3], const T Xi[2], T RW[2], T& RWtXi, T& nXi, const T p[3]) {
+  ResidualW<T>(u, v, RW, p);
   RWtXi = 0;
   for (int i = 0; i < 2; ++i) {
     RWtXi += RW[i] * Xi[i];
@@ -40,12 +37,9 @@ void ResidualW(const T u[2], const T v[3], const T Xi[2], T RW[2], T& RWtXi, T& 
 }
 
 template <class T>
-void ResidualW_d(const T u[2], const T v[3], const T* vd, T RW[2], T* RWd, int nbdirs) {
+void ResidualW_d(const T u[2], const T v[3], const T* vd, T RW[2], T* RWd, const T p[3], int nbdirs) {
   using std::cos;
   using std::sin;
-  constexpr double l1 = 4.0;
-  constexpr double l2 = 2.0;
-  constexpr double l3 = 1.0;
   frontier::LocalTangent<T> t1d(nbdirs);
   const T tmp = M_PI / 3 * cos(v[0]);
   for (int nd = 0; nd < nbdirs; ++nd) t1d[nd] = tmp * vd[nd];
@@ -58,17 +52,17 @@ void ResidualW_d(const T u[2], const T v[3], const T* vd, T RW[2], T* RWd, int n
   const T tmp1 = M_PI / 3 * cos(v[2]);
   for (int nd = 0; nd < nbdirs; ++nd) t3d[nd] = t2d[nd] + tmp1 * vd[2 * nbdirs + nd];
   const T t3 = t2 + M_PI / 3 * sin(v[2]);
-  const T tmp2 = l1 * sin(t1);
-  const T tmp3 = l2 * sin(t2);
-  const T tmp4 = l3 * sin(t3);
+  const T tmp2 = p[0] * sin(t1);
+  const T tmp3 = p[1] * sin(t2);
+  const T tmp4 = p[2] * sin(t3);
   for (int nd = 0; nd < nbdirs; ++nd) RWd[nd] = tmp2 * t1d[nd] + tmp3 * t2d[nd] + tmp4 * t3d[nd];
-  RW[0] = u[0] - (l1 * cos(t1) + l2 * cos(t2) + l3 * cos(t3));
-  const T tmp5 = l1 * cos(t1);
-  const T tmp6 = l2 * cos(t2);
-  const T tmp7 = l3 * cos(t3);
+  RW[0] = u[0] - (p[0] * cos(t1) + p[1] * cos(t2) + p[2] * cos(t3));
+  const T tmp5 = p[0] * cos(t1);
+  const T tmp6 = p[1] * cos(t2);
+  const T tmp7 = p[2] * cos(t3);
   for (int nd = 0; nd < nbdirs; ++nd)
     RWd[1 * nbdirs + nd] = -tmp5 * t1d[nd] - tmp6 * t2d[nd] - tmp7 * t3d[nd];
-  RW[1] = u[1] - (l1 * sin(t1) + l2 * sin(t2) + l3 * sin(t3));
+  RW[1] = u[1] - (p[0] * sin(t1) + p[1] * sin(t2) + p[2] * sin(t3));
 }
 
 // Step 2, differentiate with respect to v in multi-directional tangent mode; seeded with the identity
@@ -76,8 +70,8 @@ void ResidualW_d(const T u[2], const T v[3], const T* vd, T RW[2], T* RWd, int n
 // Step 3, reduce: the boundary residual is (RW, RWtXid, nXi).
 template <class T>
 void ResidualW_d(const T u[2], const T v[3], const T* vd, const T Xi[2], T RW[2], T* RWd, T& RWtXi, T* RWtXid,
-                 T& nXi, int nbdirs) {
-  ResidualW_d<T>(u, v, vd, RW, RWd, nbdirs);
+                 T& nXi, const T p[3], int nbdirs) {
+  ResidualW_d<T>(u, v, vd, RW, RWd, p, nbdirs);
   for (int nd = 0; nd < nbdirs; ++nd) RWtXid[nd] = 0;
   RWtXi = 0;
   for (int i = 0; i < 2; ++i) {
@@ -89,5 +83,8 @@ void ResidualW_d(const T u[2], const T v[3], const T* vd, const T Xi[2], T RW[2]
     nXi += Xi[i] * Xi[i];
   }
 }
+
+// The sizes of the residual's arguments: u, v, RW, p (1 for a scalar).
+inline constexpr int ResidualW_sizes[] = {2, 3, 2, 3};
 
 }  // namespace frontier::mechanisms::rrr

@@ -5,7 +5,11 @@ add_library(frontier_runtime STATIC
   src/patch.cpp
   src/branch.cpp
   src/bifurcation.cpp
-  src/branch_graph.cpp)
+  src/inverse_kinematics.cpp
+  src/planar_workspace.cpp
+  src/branch_graph.cpp
+  src/mechanism_model.cpp
+  src/workspace_boundary.cpp)
 add_library(frontier::runtime ALIAS frontier_runtime)
 target_include_directories(frontier_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(frontier_runtime PUBLIC cxx_std_17)

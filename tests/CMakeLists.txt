@@ -12,3 +12,4 @@ endfunction()
 
 add_subdirectory(codegen)
 add_subdirectory(runtime)
+add_subdirectory(mechanisms)

@@ -43,6 +43,7 @@ struct ResidualShape {
   std::string scalar;                   // double, or the marker type for a template
   std::vector<std::string> extra_decl;  // further parameters, as declared
   std::vector<std::string> extra_names;
+  std::vector<std::string> extra_sizes;  // of the extra array parameters, "" for a scalar
 };
 
 struct Pass {
@@ -217,6 +218,7 @@ class Consumer : public ASTConsumer {
       os.flush();
       s.extra_decl.push_back(decl);
       s.extra_names.push_back(p->getNameAsString());
+      s.extra_sizes.push_back(array_size(p));
     }
     pass_.shape_ok = !reporter.failed();
   }
@@ -254,7 +256,22 @@ class Consumer : public ASTConsumer {
     }
     if (reporter.failed()) return;
     pass_.result.code = gen.code();
+    if (req.augment) pass_.result.code += sizes_text();
     pass_.result.ok = true;
+  }
+
+  // The argument sizes of the residual as constants, so that code calling the generated functions (the
+  // mechanism registry) can check its own declarations against them at compile time or at start-up.
+  std::string sizes_text() const {
+    const ResidualShape& s = pass_.shape;
+    std::string text = "// The sizes of the residual's arguments: " + s.names[0] + ", " + s.names[1] + ", " + s.names[2];
+    std::string values = s.sizes[0] + ", " + s.sizes[1] + ", " + s.sizes[2];
+    for (std::size_t i = 0; i < s.extra_names.size(); ++i) {
+      text += ", " + s.extra_names[i];
+      values += ", " + (s.extra_sizes[i].empty() ? std::string("1") : s.extra_sizes[i]);
+    }
+    const std::string& name = pass_.infos.front().name;
+    return "\n" + text + " (1 for a scalar).\ninline constexpr int " + name + "_sizes[] = {" + values + "};\n";
   }
 
   // The function to generate from: the definition itself, the long double instantiation of a template, or

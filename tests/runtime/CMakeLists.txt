@@ -4,3 +4,5 @@ frontier_add_test(branch_test SOURCES branch_test.cpp LIBRARIES frontier::runtim
 frontier_add_test(bifurcation_test SOURCES bifurcation_test.cpp LIBRARIES frontier::runtime)
 frontier_add_test(branch_graph_test SOURCES branch_graph_test.cpp LIBRARIES frontier::runtime)
 frontier_add_test(graph_known_answers_test SOURCES graph_known_answers_test.cpp LIBRARIES frontier::runtime)
+frontier_add_test(inverse_kinematics_test SOURCES inverse_kinematics_test.cpp LIBRARIES frontier::runtime)
+frontier_add_test(planar_workspace_test SOURCES planar_workspace_test.cpp LIBRARIES frontier::runtime)

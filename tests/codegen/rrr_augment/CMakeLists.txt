@@ -9,7 +9,8 @@ add_test(NAME generated_up_to_date
 
 # --augment --wrt u: the parallel-singularity variant, differentiated with respect to the outputs.
 frontier_ad_generate(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/rrr_wrt_u.hpp SOURCE ${PROJECT_SOURCE_DIR}/mechanisms/rrr.cpp
-                     FUNCTION ResidualW WRT u AUGMENT NAMESPACE rrr_wrt_u)
+                     FUNCTION ResidualW WRT u AUGMENT NAMESPACE rrr_wrt_u
+                     CLANG_ARGS -I${PROJECT_SOURCE_DIR}/runtime/include)
 add_custom_target(rrr_wrt_u_header DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/rrr_wrt_u.hpp)
 add_dependencies(rrr_augment_test rrr_wrt_u_header)
 target_include_directories(rrr_augment_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -5,12 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include "frontier/mechanism.hpp"
 #include "frontier/taylor.hpp"
 #include "rrr.hpp"  // generated at build time from mechanisms/rrr.cpp
 #include "rrr_wrt_u.hpp"  // the same with --wrt u
 
 namespace original {
-#include "rrr.cpp"  // the user's residual, as written
+#include "rrr.cpp"  // the user's residual, as written (its own includes are already included above)
 }  // namespace original
 
 namespace {
@@ -61,7 +62,7 @@ TEST_F(RrrAugment, RWdIsTheAnalyticJacobianWithIdentitySeeds) {
     const double xi[2] = {uniform(-1, 1), uniform(-1, 1)};
     const double vd[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};  // vd[i * 3 + k]: direction k of v[i]
     double rw[2], rwd[6], rwtxi, rwtxid[3], nxi;
-    gen::ResidualW_d(u, v, vd, xi, rw, rwd, rwtxi, rwtxid, nxi, 3);
+    gen::ResidualW_d(u, v, vd, xi, rw, rwd, rwtxi, rwtxid, nxi, kL, 3);
     const Jacobian jac = analytic_jacobian(v);
     for (int i = 0; i < 2; ++i) {
       for (int j = 0; j < 3; ++j) EXPECT_NEAR(rwd[i * 3 + j], jac.d[i][j], kRoundoff * 10) << i << "," << j;
@@ -76,7 +77,7 @@ TEST_F(RrrAugment, RWtXidIsTheTransposedJacobianTimesXi) {
     const double xi[2] = {uniform(-1, 1), uniform(-1, 1)};
     const double vd[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
     double rw[2], rwd[6], rwtxi, rwtxid[3], nxi;
-    gen::ResidualW_d(u, v, vd, xi, rw, rwd, rwtxi, rwtxid, nxi, 3);
+    gen::ResidualW_d(u, v, vd, xi, rw, rwd, rwtxi, rwtxid, nxi, kL, 3);
     const Jacobian jac = analytic_jacobian(v);
     for (int j = 0; j < 3; ++j) {
       EXPECT_NEAR(rwtxid[j], jac.d[0][j] * xi[0] + jac.d[1][j] * xi[1], kRoundoff * 10) << j;
@@ -95,7 +96,7 @@ TEST_F(RrrAugment, RandomSeedsGiveJacobianTimesSeedMatrix) {
     double vd[3 * kDirs];
     for (double& s : vd) s = uniform(-1, 1);
     double rw[2], rwd[2 * kDirs], rwtxi, rwtxid[kDirs], nxi;
-    gen::ResidualW_d(u, v, vd, xi, rw, rwd, rwtxi, rwtxid, nxi, kDirs);
+    gen::ResidualW_d(u, v, vd, xi, rw, rwd, rwtxi, rwtxid, nxi, kL, kDirs);
     const Jacobian jac = analytic_jacobian(v);
     for (int i = 0; i < 2; ++i) {
       for (int k = 0; k < kDirs; ++k) {
@@ -113,9 +114,9 @@ TEST_F(RrrAugment, PrimalCopiesComputeTheUsersResidual) {
     const double v[3] = {uniform(-4, 4), uniform(-4, 4), uniform(-4, 4)};
     const double xi[2] = {uniform(-1, 1), uniform(-1, 1)};
     double expected[2], rw[2], rw_aug[2], rwtxi, nxi;
-    original::ResidualW(u, v, expected);
-    gen::ResidualW(u, v, rw);
-    gen::ResidualW(u, v, xi, rw_aug, rwtxi, nxi);
+    original::ResidualW(u, v, expected, kL);
+    gen::ResidualW(u, v, rw, kL);
+    gen::ResidualW(u, v, xi, rw_aug, rwtxi, nxi, kL);
     for (int i = 0; i < 2; ++i) {
       EXPECT_EQ(rw[i], expected[i]);
       EXPECT_EQ(rw_aug[i], expected[i]);
@@ -129,7 +130,7 @@ TEST_F(RrrAugment, StartPointOfThePaperSolvesTheBoundarySystem) {
   const double u[2] = {7, 0}, v[3] = {0, 0, 0}, xi[2] = {1, 0};
   const double vd[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   double rw[2], rwd[6], rwtxi, rwtxid[3], nxi;
-  gen::ResidualW_d(u, v, vd, xi, rw, rwd, rwtxi, rwtxid, nxi, 3);
+  gen::ResidualW_d(u, v, vd, xi, rw, rwd, rwtxi, rwtxid, nxi, kL, 3);
   EXPECT_NEAR(rw[0], 0, kRoundoff);
   EXPECT_NEAR(rw[1], 0, kRoundoff);
   for (double r : rwtxid) EXPECT_NEAR(r, 0, kRoundoff);
@@ -151,12 +152,13 @@ TEST_F(RrrAugment, TaylorRuntimeJacobianEqualsGeneratedTangent) {
       Taylor tu[2], tv[3], trw[2];
       for (int i = 0; i < 2; ++i) tu[i] = u[i];  // constants: only v is an input
       for (int i = 0; i < 3; ++i) tv[i] = tape.input(v[i]);
-      gen::ResidualW(tu, tv, trw);
+      const Taylor tl[3] = {kL[0], kL[1], kL[2]};
+      gen::ResidualW(tu, tv, trw, tl);
       for (const Taylor& r : trw) tape.output(r);
     }
     const double vd[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
     double rw[2], rwd[6], rwtxi, rwtxid[3], nxi;
-    gen::ResidualW_d(u, v, vd, xi, rw, rwd, rwtxi, rwtxid, nxi, 3);
+    gen::ResidualW_d(u, v, vd, xi, rw, rwd, rwtxi, rwtxid, nxi, kL, 3);
     for (int j = 0; j < 3; ++j) {
       double dv[3] = {0, 0, 0}, dr[2];
       dv[j] = 1;
@@ -172,8 +174,9 @@ TEST_F(RrrAugment, TaylorRuntimeJacobianEqualsGeneratedTangent) {
 template <class Scalar>
 void boundary_residual(const Scalar* U, Scalar* R) {  // U = (u, v, xi): 7 unknowns; R: 6 equations
   const Scalar vd[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  const Scalar l[3] = {kL[0], kL[1], kL[2]};
   Scalar rw[2], rwd[6], rwtxi, rwtxid[3], nxi;
-  gen::ResidualW_d(U, U + 2, vd, U + 5, rw, rwd, rwtxi, rwtxid, nxi, 3);
+  gen::ResidualW_d(U, U + 2, vd, U + 5, rw, rwd, rwtxi, rwtxid, nxi, l, 3);
   R[0] = rw[0], R[1] = rw[1], R[2] = rwtxid[0], R[3] = rwtxid[1], R[4] = rwtxid[2], R[5] = nxi;
 }
 
@@ -218,7 +221,7 @@ TEST_F(RrrAugment, WrtUGivesTheOutputJacobian) {
     const double xi[2] = {uniform(-1, 1), uniform(-1, 1)};
     const double ud[4] = {1, 0, 0, 1};
     double rw[2], rwd[4], rwtxi, rwtxid[2], nxi;
-    rrr_wrt_u::ResidualW_d(u, ud, v, xi, rw, rwd, rwtxi, rwtxid, nxi, 2);
+    rrr_wrt_u::ResidualW_d(u, ud, v, xi, rw, rwd, rwtxi, rwtxid, nxi, kL, 2);
     EXPECT_NEAR(rwd[0], 1.0, kRoundoff);
     EXPECT_NEAR(rwd[1], 0.0, kRoundoff);
     EXPECT_NEAR(rwd[2], 0.0, kRoundoff);

@@ -1,0 +1,19 @@
+# The command line: `frontier`, and the output writers (boundary.json, branches.csv, boundary.svg) as a
+# library of their own so that tests can read what they write.
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_library(frontier_output STATIC output/atomic_file.cpp output/boundary_json.cpp output/boundary_svg.cpp)
+add_library(frontier::output ALIAS frontier_output)
+target_include_directories(frontier_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(frontier_output PUBLIC frontier::runtime nlohmann_json::nlohmann_json fmt::fmt
+                                      PRIVATE frontier::compile_options)
+
+add_executable(frontier main.cpp)
+target_link_libraries(frontier PRIVATE frontier::output frontier::mechanisms CLI11::CLI11 frontier::compile_options)
+# GCC 12's -Wnull-dereference fires inside nlohmann::json's inlined accessors (a middle-end warning that
+# system-header suppression does not reach); our own code keeps it everywhere else. Source properties come
+# after the target's options on the command line, so this one wins.
+set_source_files_properties(output/boundary_json.cpp output/boundary_svg.cpp PROPERTIES
+                            COMPILE_OPTIONS -Wno-null-dereference)

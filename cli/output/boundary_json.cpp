@@ -1,0 +1,189 @@
+// The JSON document and the CSV table of a workspace boundary.
+#include "output/boundary_json.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace frontier::output {
+
+namespace {
+
+using nlohmann::json;
+
+json vector_json(const Eigen::VectorXd& x) {
+  json a = json::array();
+  for (Eigen::Index i = 0; i < x.size(); ++i) a.push_back(x[i]);
+  return a;
+}
+
+// Samples of a branch between two arclengths, at most `spacing` apart, both ends included; a range with
+// s_end < s_begin wraps through the start of a closed branch.
+std::vector<std::pair<double, Eigen::VectorXd>> samples_between(const Branch& b, double s_begin, double s_end,
+                                                               double spacing) {
+  std::vector<std::pair<double, Eigen::VectorXd>> out;
+  auto run = [&](double lo, double hi) {
+    if (!(std::isfinite(lo) && std::isfinite(hi) && hi >= lo)) return;
+    lo = std::clamp(lo, 0.0, b.length());
+    hi = std::clamp(hi, lo, b.length());
+    const int n = static_cast<int>(std::clamp(std::ceil((hi - lo) / spacing), 1.0, 1e6));
+    for (int i = 0; i <= n; ++i) {
+      const double s = lo + (hi - lo) * i / n;
+      out.emplace_back(s, b.at(s));
+    }
+  };
+  if (s_end >= s_begin) {
+    run(s_begin, s_end);
+  } else {
+    run(s_begin, b.length());
+    run(0.0, s_end);
+  }
+  return out;
+}
+
+const char* patch_kind(Patch::Kind kind) {
+  switch (kind) {
+    case Patch::Kind::kSeries:
+      return "series";
+    case Patch::Kind::kStep:
+      return "step";
+    case Patch::Kind::kBridge:
+      return "bridge";
+  }
+  return "?";
+}
+
+}  // namespace
+
+json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& boundary) {
+  const MechanismSpec& spec = mechanism.spec();
+  const BranchGraph& graph = boundary.graph;
+  const int nu = mechanism.sizes().outputs;
+  json doc;
+  doc["frontier"] = "0.1.0";
+  json joints = json::array();
+  for (const Joint& j : spec.joints) {
+    joints.push_back({{"name", j.name}, {"limited", j.limited}, {"lower", j.lower}, {"upper", j.upper},
+                      {"unit", j.unit}});
+  }
+  doc["mechanism"] = {{"name", mechanism.name()},
+                      {"description", spec.description},
+                      {"source", mechanism.source()},
+                      {"outputs", spec.outputs},
+                      {"output_unit", spec.output_unit},
+                      {"joints", joints},
+                      {"unknowns", mechanism.unknown_names()},
+                      {"equations", mechanism.equation_names()}};
+  json parameters = json::object();
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i) parameters[spec.parameters[i].name] = boundary.parameters[i];
+  doc["parameters"] = parameters;
+  doc["settings"] = {{"order", boundary.anm.order},
+                     {"tolerance", boundary.anm.tolerance},
+                     {"scale", boundary.scale},
+                     {"residual_bound", boundary.anm.tolerance * boundary.scale},
+                     {"sample_spacing", kSampleSpacing * boundary.scale}};
+
+  // Points: the graph's nodes, then one end point per branch end that is no node.
+  json points = json::array();
+  for (std::size_t k = 0; k < graph.nodes.size(); ++k) {
+    const GraphNode& n = graph.nodes[k];
+    json p = {{"id", k}, {"type", to_string(n.type)}, {"corank", n.corank}, {"U", vector_json(n.U)},
+              {"branches_through", n.tangents.size() / 2}};
+    if (n.mirror_of >= 0) p["mirror_of"] = n.mirror_of;
+    if (n.perturbation_used) p["perturbation_used"] = true;
+    points.push_back(p);
+  }
+  std::vector<std::vector<int>> branch_points(graph.branches.size());
+  for (const GraphEdge& e : graph.edges) {
+    auto& list = branch_points[static_cast<std::size_t>(e.branch)];
+    for (int id : {e.from, e.to}) {
+      if (id >= 0 && std::find(list.begin(), list.end(), id) == list.end()) list.push_back(id);
+    }
+  }
+  for (std::size_t i = 0; i < graph.branches.size(); ++i) {
+    const Branch& b = graph.branches[i];
+    if (b.end == BranchEnd::kClosed || b.patches.empty()) continue;
+    const int id = static_cast<int>(points.size());
+    points.push_back({{"id", id}, {"type", "end"}, {"reason", to_string(b.end)}, {"U", vector_json(b.patches.back().end())}});
+    branch_points[i].push_back(id);
+  }
+  doc["points"] = points;
+
+  json branches = json::array();
+  const double spacing = kSampleSpacing * boundary.scale;
+  for (std::size_t i = 0; i < graph.branches.size(); ++i) {
+    const Branch& b = graph.branches[i];
+    json patches = json::array();
+    for (const Patch& p : b.patches) {
+      json columns = json::array();
+      for (Eigen::Index k = 0; k < p.coefficients.cols(); ++k) columns.push_back(vector_json(p.coefficients.col(k)));
+      patches.push_back({{"kind", patch_kind(p.kind)}, {"a_max", p.a_max}, {"coefficients", columns}});
+    }
+    json pieces = json::array();
+    auto add_piece = [&](const char* kind, double s0, double s1) {
+      json samples = json::array();
+      for (const auto& [s, U] : samples_between(b, s0, s1, spacing)) samples.push_back(vector_json(U));
+      pieces.push_back({{"kind", kind}, {"s_begin", s0}, {"s_end", s1}, {"samples", samples}});
+    };
+    bool any = false;
+    if (boundary.planar) {
+      for (const PlanarPiece& piece : boundary.planar->pieces) {
+        if (piece.curve != static_cast<int>(i) || piece.duplicate_of >= 0) continue;
+        add_piece(to_string(piece.kind), piece.s_begin, piece.s_end);
+        any = true;
+      }
+    }
+    // A branch with no plane image (only ξ moves) or an unclassified one: a single piece of unknown kind.
+    if (!any) add_piece(boundary.planar ? "point" : "unclassified", 0.0, b.length());
+    branches.push_back({{"id", i},
+                        {"end", to_string(b.end)},
+                        {"message", b.message},
+                        {"points", branch_points[i]},
+                        {"length", b.length()},
+                        {"patches", patches},
+                        {"pieces", pieces}});
+  }
+  doc["branches"] = branches;
+
+  if (boundary.planar) {
+    json loops = json::array();
+    for (const RegionLoop& loop : boundary.planar->loops) {
+      json outline = json::array();
+      for (const Eigen::Vector2d& q : loop.outline) outline.push_back({q.x(), q.y()});
+      loops.push_back({{"signed_area", loop.signed_area}, {"kind", loop.signed_area > 0 ? "outer" : "hole"},
+                       {"outline", outline}});
+    }
+    doc["workspace"] = {{"area", boundary.planar->area}, {"loops", loops}};
+  }
+  (void)nu;
+  int distinct = 0;
+  for (const GraphNode& n : graph.nodes) distinct += n.mirror_of < 0 ? 1 : 0;
+  doc["stats"] = {{"branches", graph.branches.size()},
+                  {"points", graph.nodes.size()},
+                  {"distinct_points", distinct},
+                  {"patches", boundary.patches},
+                  {"max_residual", boundary.max_residual},
+                  {"duplicates_dropped", graph.duplicates_dropped},
+                  {"seconds_graph", boundary.seconds_graph},
+                  {"seconds_classification", boundary.seconds_classification}};
+  doc["notes"] = boundary.notes;
+  if (!boundary.failure.empty()) doc["failure"] = boundary.failure;
+  return doc;
+}
+
+std::string branches_csv(const MechanismModel& mechanism, const WorkspaceBoundary& boundary) {
+  std::string out = "branch,s";
+  for (const std::string& name : mechanism.unknown_names()) out += "," + name;
+  out += "\n";
+  for (std::size_t i = 0; i < boundary.graph.branches.size(); ++i) {
+    const Branch& b = boundary.graph.branches[i];
+    for (const auto& [s, U] : samples_between(b, 0.0, b.length(), kSampleSpacing * boundary.scale)) {
+      out += fmt::format("{},{:.17g}", i, s);
+      for (Eigen::Index k = 0; k < U.size(); ++k) out += fmt::format(",{:.17g}", U[k]);
+      out += "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace frontier::output

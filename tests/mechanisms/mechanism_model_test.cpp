@@ -1,0 +1,106 @@
+// The bundled mechanisms as the engine sees them: declarations checked against the generated code, the
+// boundary system and its derivatives by two routes, parameters, identity and start points.
+#include "frontier/mechanism_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using frontier::MechanismError;
+using frontier::MechanismModel;
+
+TEST(Mechanisms, EveryBundledFileIsRegisteredWithConsistentDeclarations) {
+  const auto& all = frontier::registered_mechanisms();
+  std::vector<std::string> names;
+  for (const MechanismModel& m : all) names.push_back(m.name());
+  EXPECT_NE(std::find(names.begin(), names.end(), "rrr"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "rr"), names.end());
+  EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
+}
+
+TEST(Mechanisms, RrrSizesComeFromTheGeneratedCode) {
+  const MechanismModel& m = frontier::find_mechanism("rrr");
+  EXPECT_EQ(m.sizes().outputs, 2);
+  EXPECT_EQ(m.sizes().inputs, 3);
+  EXPECT_EQ(m.sizes().equations, 2);
+  EXPECT_EQ(m.sizes().parameters, 3);
+  EXPECT_EQ(m.unknowns(), 7);
+  EXPECT_EQ(m.boundary(m.parameters()).equations(), 6);
+}
+
+TEST(Mechanisms, UnknownNameListsTheKnownOnes) {
+  try {
+    frontier::find_mechanism("scara");
+    FAIL() << "no error";
+  } catch (const MechanismError& e) {
+    EXPECT_NE(std::string(e.what()).find("rrr"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Mechanisms, UnknownParameterIsAnErrorNamingTheParameters) {
+  const MechanismModel& m = frontier::find_mechanism("rrr");
+  try {
+    m.parameters({{"l4", 1.0}});
+    FAIL() << "no error";
+  } catch (const MechanismError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("l4"), std::string::npos) << what;
+    EXPECT_NE(what.find("l1, l2, l3"), std::string::npos) << what;
+  }
+  EXPECT_THROW(m.parameters({{"l1", std::nan("")}}), MechanismError);
+}
+
+TEST(Mechanisms, DeclaredStartSolvesTheBoundarySystem) {
+  const MechanismModel& m = frontier::find_mechanism("rrr");
+  const Eigen::VectorXd U = m.checked_start(m.parameters(), 1e-12);
+  EXPECT_LE(m.boundary(m.parameters())(U).lpNorm<Eigen::Infinity>(), 1e-13);
+  // With other link lengths the declared start (x = 7) no longer closes the loop: a clear error.
+  EXPECT_THROW(m.checked_start(m.parameters({{"l1", 5.0}}), 1e-8), MechanismError);
+}
+
+TEST(Mechanisms, ParametersReachTheResidual) {
+  const MechanismModel& m = frontier::find_mechanism("rrr");
+  Eigen::VectorXd U(7);
+  U << 8, 0, 0, 0, 0, 1, 0;  // stretched with l1 = 5: x = 5 + 2 + 1
+  EXPECT_LE(m.boundary(m.parameters({{"l1", 5.0}}))(U).lpNorm<Eigen::Infinity>(), 1e-13);
+  EXPECT_NEAR(m.boundary(m.parameters())(U)[0], 1.0, 1e-13);
+}
+
+// Route 1: the Jacobian from the Taylor tape over the generated tangent code; route 2: central differences
+// of the same system in double. Agreement to the finite-difference error O(h²) + O(ε/h).
+TEST(Mechanisms, BoundaryJacobianMatchesFiniteDifferences) {
+  for (const MechanismModel& m : frontier::registered_mechanisms()) {
+    const frontier::Residual R = m.boundary(m.parameters());
+    Eigen::VectorXd U = Eigen::VectorXd::LinSpaced(m.unknowns(), -0.7, 0.9);
+    const Eigen::MatrixXd J = R.jacobian(U);
+    constexpr double h = 1e-6;
+    for (int j = 0; j < m.unknowns(); ++j) {
+      Eigen::VectorXd Up = U, Um = U;
+      Up[j] += h;
+      Um[j] -= h;
+      const Eigen::VectorXd fd = (R(Up) - R(Um)) / (2 * h);
+      EXPECT_LE((fd - J.col(j)).lpNorm<Eigen::Infinity>(), 1e-7) << m.name() << " column " << j;
+    }
+  }
+}
+
+TEST(Mechanisms, IdentityIgnoresTheSignOfXiAndTheMirrorOfV) {
+  const MechanismModel& m = frontier::find_mechanism("rrr");
+  Eigen::VectorXd U(7), W(7);
+  U << 3, 4, 0.3, -0.7, 1.2, 0.6, 0.8;
+  W << 3, 4, M_PI - 0.3, -M_PI + 0.7, M_PI - 1.2, -0.6, -0.8;
+  EXPECT_LE((m.identity(U) - m.identity(W)).norm(), 1e-14);
+  W[2] += 0.1;
+  EXPECT_GT((m.identity(U) - m.identity(W)).norm(), 1e-3);
+  EXPECT_NEAR(m.joint_coordinates(U.segment(2, 3))[0], M_PI / 3 * std::sin(0.3), 1e-15);
+}
+
+TEST(Mechanisms, SpatialCutWithoutSlicesIsAClearError) {
+  const MechanismModel& m = frontier::find_mechanism("rrr");
+  MechanismModel::Slice slice{Eigen::Vector2d(1, 0), 3.0};
+  EXPECT_THROW(m.boundary(m.parameters(), {slice}), MechanismError);  // a planar workspace takes none
+}
+
+}  // namespace

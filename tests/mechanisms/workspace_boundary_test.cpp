@@ -1,0 +1,105 @@
+// Workspace boundaries end to end, checked against what does not depend on the continuation: a dense
+// sampling of the joint space, rasterised, and closed-form areas.
+#include "frontier/workspace_boundary.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "output/boundary_json.hpp"
+#include "output/boundary_svg.hpp"
+
+namespace {
+
+using frontier::WorkspaceBoundary;
+
+const WorkspaceBoundary& rrr() {
+  static const WorkspaceBoundary b = frontier::compute_boundary(frontier::find_mechanism("rrr"), {});
+  return b;
+}
+
+TEST(WorkspaceBoundary, RrrEverySampleSatisfiesTheBoundarySystem) {
+  const WorkspaceBoundary& b = rrr();
+  const auto& m = frontier::find_mechanism("rrr");
+  const frontier::Residual R = m.boundary(b.parameters);
+  const double bound = b.anm.tolerance * b.scale;
+  double worst = 0;
+  for (const auto& branch : b.graph.branches) {
+    for (const Eigen::VectorXd& U : branch.samples(0.01 * b.scale)) {
+      worst = std::max(worst, R(U).lpNorm<Eigen::Infinity>());
+    }
+  }
+  EXPECT_LE(worst, bound);
+  EXPECT_NEAR(worst, b.max_residual, 1e-15);
+  EXPECT_TRUE(b.failure.empty()) << b.failure;
+}
+
+// Every configuration of the joint space, sampled on a grid and rasterised: the pixels on the edge of the
+// reachable set are where the boundary is. Each must lie within two pixels of a traced curve: no part of the
+// boundary is missing, elbow up or elbow down, without any hand-given seed.
+TEST(WorkspaceBoundary, RrrGraphCoversTheEdgeOfTheSampledJointSpace) {
+  const WorkspaceBoundary& b = rrr();
+  constexpr int kGrid = 160, kPixels = 220;
+  const double lo = -8, hi = 8, px = (hi - lo) / kPixels;
+  std::vector<char> hit(kPixels * kPixels, 0);
+  const double a = M_PI / 3;
+  for (int i = 0; i <= kGrid; ++i) {
+    for (int j = 0; j <= kGrid; ++j) {
+      for (int k = 0; k <= kGrid; ++k) {
+        const double t1 = -a + 2 * a * i / kGrid, t2 = t1 - a + 2 * a * j / kGrid, t3 = t2 - a + 2 * a * k / kGrid;
+        const double x = 4 * std::cos(t1) + 2 * std::cos(t2) + std::cos(t3);
+        const double y = 4 * std::sin(t1) + 2 * std::sin(t2) + std::sin(t3);
+        hit[static_cast<std::size_t>(static_cast<int>((y - lo) / px) * kPixels + static_cast<int>((x - lo) / px))] = 1;
+      }
+    }
+  }
+  std::vector<Eigen::Vector2d> traced;
+  for (const auto& branch : b.graph.branches) {
+    for (const Eigen::VectorXd& U : branch.samples(0.2 * px)) traced.emplace_back(U[0], U[1]);
+  }
+  int edge = 0, missed = 0;
+  for (int r = 1; r + 1 < kPixels; ++r) {
+    for (int c = 1; c + 1 < kPixels; ++c) {
+      if (!hit[static_cast<std::size_t>(r * kPixels + c)]) continue;
+      bool on_edge = false;
+      for (int dr = -1; dr <= 1; ++dr) {
+        for (int dc = -1; dc <= 1; ++dc) on_edge = on_edge || !hit[static_cast<std::size_t>((r + dr) * kPixels + c + dc)];
+      }
+      if (!on_edge) continue;
+      ++edge;
+      const Eigen::Vector2d centre(lo + (c + 0.5) * px, lo + (r + 0.5) * px);
+      double best = 1e9;
+      for (const Eigen::Vector2d& q : traced) best = std::min(best, (q - centre).norm());
+      if (best > 2 * px) ++missed;
+    }
+  }
+  EXPECT_GT(edge, 200);
+  EXPECT_EQ(missed, 0) << "of " << edge << " edge pixels";
+}
+
+TEST(WorkspaceBoundary, JsonDocumentHoldsPointsBranchesAndPieces) {
+  const WorkspaceBoundary& b = rrr();
+  const auto& m = frontier::find_mechanism("rrr");
+  const nlohmann::json doc = frontier::output::boundary_json(m, b);
+  EXPECT_EQ(doc["mechanism"]["name"], "rrr");
+  EXPECT_EQ(doc["parameters"]["l1"], 4.0);
+  EXPECT_EQ(doc["branches"].size(), b.graph.branches.size());
+  EXPECT_GE(doc["points"].size(), b.graph.nodes.size());
+  for (const auto& branch : doc["branches"]) {
+    ASSERT_FALSE(branch["pieces"].empty());
+    for (const auto& piece : branch["pieces"]) {
+      const auto& samples = piece["samples"];
+      for (std::size_t i = 1; i < samples.size(); ++i) {
+        Eigen::VectorXd p(7), q(7);
+        for (int k = 0; k < 7; ++k) p[k] = samples[i - 1][static_cast<std::size_t>(k)], q[k] = samples[i][static_cast<std::size_t>(k)];
+        // Chords are no longer than arcs: the spacing promise in arclength bounds them.
+        EXPECT_LE((p - q).norm(), 0.01 * b.scale * (1 + 1e-9));
+      }
+    }
+  }
+  const std::string svg = frontier::output::boundary_svg(doc);
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+}
+
+}  // namespace
