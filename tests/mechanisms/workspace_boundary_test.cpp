@@ -77,6 +77,28 @@ TEST(WorkspaceBoundary, RrrGraphCoversTheEdgeOfTheSampledJointSpace) {
   EXPECT_EQ(missed, 0) << "of " << edge << " edge pixels";
 }
 
+// The 2R arm with both joints limited: an annular sector with two more arcs, whose area is known in closed
+// form, (b1 - a1) l1 l2 (cos a2 - cos b2) = π · 0.6 · √3; the area is integrated on the patches themselves.
+TEST(WorkspaceBoundary, RrAreaIsTheClosedForm) {
+  const WorkspaceBoundary b = frontier::compute_boundary(frontier::find_mechanism("rr"), {});
+  ASSERT_TRUE(b.planar.has_value());
+  EXPECT_NEAR(b.planar->area, M_PI * 0.6 * std::sqrt(3.0), 1e-6);
+  // Every piece of the outer boundary lies on one of the analytic curves: a circle about the origin
+  // (q2 at a limit, |u| = |l1 + l2 e^{i q2}|) or about the elbow at a q1 limit (radius l2).
+  for (const frontier::PlanarPiece& piece : b.planar->pieces) {
+    if (piece.kind != frontier::PieceKind::kOuter || piece.duplicate_of >= 0) continue;
+    const frontier::Branch& branch = b.graph.branches[static_cast<std::size_t>(piece.curve)];
+    const Eigen::VectorXd U = branch.at(0.5 * (piece.s_begin + piece.s_end));
+    const Eigen::Vector2d u = U.head(2);
+    const double r = u.norm();
+    const double inner = std::sqrt(1 + 0.36 + 2 * 0.6 * std::cos(5 * M_PI / 6));
+    const double outer = std::sqrt(1 + 0.36 + 2 * 0.6 * std::cos(M_PI / 6));
+    const double to_elbow = std::min((u - Eigen::Vector2d(0, 1)).norm(), (u - Eigen::Vector2d(0, -1)).norm());
+    const double off = std::min({std::fabs(r - inner), std::fabs(r - outer), std::fabs(to_elbow - 0.6)});
+    EXPECT_LE(off, 1e-9) << "piece of branch " << piece.curve << " at (" << u.x() << ", " << u.y() << ")";
+  }
+}
+
 TEST(WorkspaceBoundary, JsonDocumentHoldsPointsBranchesAndPieces) {
   const WorkspaceBoundary& b = rrr();
   const auto& m = frontier::find_mechanism("rrr");
