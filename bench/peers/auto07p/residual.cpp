@@ -28,15 +28,16 @@
 namespace {
 
 // The boundary residual (RW, (R_v)^T Xi, Xi.Xi - 1) at one point. The only call of the generated routine:
-// if its signature changes (a trailing parameter argument is planned), this is the one place to adapt.
+// if its signature changes, this is the one place to adapt.
 Eigen::Matrix<double, 6, 1> boundary_system(const double x[7]) {
   const double u[2] = {x[0], x[1]};
   const double v[3] = {x[2], x[3], x[4]};
   const double Xi[2] = {x[5], x[6]};
   // Seeding vd with the identity makes RWd the Jacobian R_v and RWtXid the vector (R_v)^T Xi.
   const double vd[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  const double links[3] = {4.0, 2.0, 1.0};  // the parameters p of mechanisms/rrr.cpp, at their defaults
   double RW[2], RWd[6], RWtXi = 0.0, RWtXid[3], nXi = 0.0;
-  frontier::mechanisms::rrr::ResidualW_d<double>(u, v, vd, Xi, RW, RWd, RWtXi, RWtXid, nXi, 3);
+  frontier::mechanisms::rrr::ResidualW_d<double>(u, v, vd, Xi, RW, RWd, RWtXi, RWtXid, nXi, links, 3);
   Eigen::Matrix<double, 6, 1> r;
   r << RW[0], RW[1], RWtXid[0], RWtXid[1], RWtXid[2], nXi;
   return r;
