@@ -22,7 +22,15 @@ option(FRONTIER_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 include(cmake/FrontierCompileOptions.cmake)
 
 add_subdirectory(runtime)
-add_subdirectory(codegen)
+# A transformer built elsewhere can stand in for codegen/ (the test that adds a mechanism to a copy of the
+# tree uses it, so as not to build Clang tooling twice).
+set(FRONTIER_AD_EXECUTABLE "" CACHE FILEPATH "A prebuilt frontier-ad to use instead of building codegen/")
+if(FRONTIER_AD_EXECUTABLE)
+  add_executable(frontier-ad IMPORTED GLOBAL)
+  set_target_properties(frontier-ad PROPERTIES IMPORTED_LOCATION ${FRONTIER_AD_EXECUTABLE})
+else()
+  add_subdirectory(codegen)
+endif()
 include(cmake/FrontierAD.cmake)
 add_subdirectory(mechanisms)
 add_subdirectory(cli)

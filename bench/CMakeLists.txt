@@ -10,3 +10,6 @@ target_compile_definitions(codegen_bench PRIVATE
 
 add_executable(runtime_bench runtime_bench.cpp)
 target_link_libraries(runtime_bench PRIVATE benchmark::benchmark frontier::runtime frontier::compile_options)
+
+add_executable(boundary_bench boundary_bench.cpp)
+target_link_libraries(boundary_bench PRIVATE benchmark::benchmark frontier::mechanisms frontier::compile_options)

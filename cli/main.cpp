@@ -128,7 +128,15 @@ int run_boundary(const BoundaryArgs& args) {
   fmt::print("{:<22} {:.1f} ms (graph {:.1f} ms, classification {:.1f} ms)\n", "wall time", 1e3 * seconds,
              1e3 * boundary.seconds_graph, 1e3 * boundary.seconds_classification);
   fmt::print("{:<22} {}\n", "written to", dir.string());
-  for (const std::string& n : boundary.notes) fmt::print(stderr, "  note: {}\n", n);
+  // Notes go to boundary.json in full; a person at the terminal gets the first few.
+  constexpr std::size_t kNotesShown = 5;
+  for (std::size_t i = 0; i < boundary.notes.size() && i < kNotesShown; ++i) {
+    fmt::print(stderr, "  note: {}\n", boundary.notes[i]);
+  }
+  if (boundary.notes.size() > kNotesShown) {
+    fmt::print(stderr, "  ... {} more notes in {}\n", boundary.notes.size() - kNotesShown,
+               (dir / "boundary.json").string());
+  }
   if (!boundary.failure.empty()) {
     fmt::print(stderr, "frontier: incomplete: {}\n", boundary.failure);
     return kPartial;

@@ -127,9 +127,14 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
     };
     bool any = false;
     if (boundary.planar) {
+      const std::vector<double> starts = patch_starts(b);
       for (const PlanarPiece& piece : boundary.planar->pieces) {
-        if (piece.curve != static_cast<int>(i) || piece.duplicate_of >= 0) continue;
-        add_piece(to_string(piece.kind), piece.s_begin, piece.s_end);
+        if (boundary.planar_curves[static_cast<std::size_t>(piece.curve)] != static_cast<int>(i) ||
+            piece.duplicate_of >= 0) {
+          continue;
+        }
+        add_piece(to_string(piece.kind), arclength_at_sigma(b, starts, piece.s_begin),
+                  arclength_at_sigma(b, starts, piece.s_end));
         any = true;
       }
     }

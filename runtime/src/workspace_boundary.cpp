@@ -83,7 +83,33 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Patch index and parameter a of σ.
+std::pair<std::size_t, double> locate_sigma(const Branch& branch, double sigma) {
+  const std::size_t count = branch.patches.size();
+  const double clamped = std::clamp(sigma, 0.0, static_cast<double>(count));
+  const std::size_t i = std::min(count - 1, static_cast<std::size_t>(clamped));
+  return {i, (clamped - static_cast<double>(i)) * branch.patches[i].a_max};
+}
+
 }  // namespace
+
+Eigen::VectorXd point_at_sigma(const Branch& branch, double sigma) {
+  const auto [i, a] = locate_sigma(branch, sigma);
+  return branch.patches[i].at(a);
+}
+
+std::vector<double> patch_starts(const Branch& branch) {
+  std::vector<double> starts(branch.patches.size() + 1, 0.0);
+  for (std::size_t i = 0; i < branch.patches.size(); ++i) {
+    starts[i + 1] = starts[i] + branch.arclength_in_patch(i, branch.patches[i].a_max);
+  }
+  return starts;
+}
+
+double arclength_at_sigma(const Branch& branch, const std::vector<double>& starts, double sigma) {
+  const auto [i, a] = locate_sigma(branch, sigma);
+  return starts[i] + branch.arclength_in_patch(i, a);
+}
 
 WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const BoundaryRequest& request) {
   WorkspaceBoundary out;
@@ -187,12 +213,16 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
       if (b->patches.empty() || !(b->length() > 0)) continue;  // a start that went nowhere
       PlanarCurve c;
       c.id = static_cast<int>(i);
-      c.length = b->length();
+      c.length = static_cast<double>(b->patches.size());
       c.closed = b->end == BranchEnd::kClosed;
-      c.point = [b](double s) -> Eigen::Vector2d { return b->at(s).head(2); };
-      c.derivative = [b](double s) -> Eigen::Vector2d { return b->tangent(s).head(2); };
-      c.inputs = [b, nu, nv](double s) -> Eigen::VectorXd { return b->at(s).segment(nu, nv); };
+      c.point = [b](double sigma) -> Eigen::Vector2d { return point_at_sigma(*b, sigma).head(2); };
+      c.derivative = [b](double sigma) -> Eigen::Vector2d {
+        const auto [k, a] = locate_sigma(*b, sigma);
+        return b->patches[k].a_max * b->patches[k].derivative(a).head(2);
+      };
+      c.inputs = [b, nu, nv](double sigma) -> Eigen::VectorXd { return point_at_sigma(*b, sigma).segment(nu, nv); };
       curves.push_back(std::move(c));
+      out.planar_curves.push_back(static_cast<int>(i));
     }
     InverseKinematicsOptions ik_options;
     ik_options.tolerance = 1e-10 * out.scale;

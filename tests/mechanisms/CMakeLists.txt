@@ -4,3 +4,11 @@ frontier_add_test(workspace_boundary_test SOURCES workspace_boundary_test.cpp
                   LIBRARIES frontier::mechanisms frontier::output)
 add_test(NAME cli_test COMMAND ${CMAKE_COMMAND} -DFRONTIER=$<TARGET_FILE:frontier> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
                                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
+
+# Dropping a file into mechanisms/ of a copy of the tree and rebuilding makes it appear in `frontier list`;
+# a file with a header that mechanism files may not include stops the configuration at its line.
+add_test(NAME new_mechanism_is_picked_up
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/new_mechanism
+                 -DFRONTIER_AD=$<TARGET_FILE:frontier-ad> -DGENERATOR=${CMAKE_GENERATOR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/new_mechanism_test.cmake)
+set_tests_properties(new_mechanism_is_picked_up PROPERTIES TIMEOUT 900)

@@ -87,15 +87,16 @@ TEST(WorkspaceBoundary, RrAreaIsTheClosedForm) {
   // (q2 at a limit, |u| = |l1 + l2 e^{i q2}|) or about the elbow at a q1 limit (radius l2).
   for (const frontier::PlanarPiece& piece : b.planar->pieces) {
     if (piece.kind != frontier::PieceKind::kOuter || piece.duplicate_of >= 0) continue;
-    const frontier::Branch& branch = b.graph.branches[static_cast<std::size_t>(piece.curve)];
-    const Eigen::VectorXd U = branch.at(0.5 * (piece.s_begin + piece.s_end));
+    const int id = b.planar_curves[static_cast<std::size_t>(piece.curve)];
+    const frontier::Branch& branch = b.graph.branches[static_cast<std::size_t>(id)];
+    const Eigen::VectorXd U = frontier::point_at_sigma(branch, 0.5 * (piece.s_begin + piece.s_end));
     const Eigen::Vector2d u = U.head(2);
     const double r = u.norm();
     const double inner = std::sqrt(1 + 0.36 + 2 * 0.6 * std::cos(5 * M_PI / 6));
     const double outer = std::sqrt(1 + 0.36 + 2 * 0.6 * std::cos(M_PI / 6));
     const double to_elbow = std::min((u - Eigen::Vector2d(0, 1)).norm(), (u - Eigen::Vector2d(0, -1)).norm());
     const double off = std::min({std::fabs(r - inner), std::fabs(r - outer), std::fabs(to_elbow - 0.6)});
-    EXPECT_LE(off, 1e-9) << "piece of branch " << piece.curve << " at (" << u.x() << ", " << u.y() << ")";
+    EXPECT_LE(off, 1e-9) << "piece of branch " << id << " at (" << u.x() << ", " << u.y() << ")";
   }
 }
 
