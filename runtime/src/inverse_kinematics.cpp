@@ -37,9 +37,10 @@ class SplitMix64 {
 // Relative step of the central differences: about cbrt(machine epsilon), which balances the O(h^2) truncation
 // error against the O(eps / h) rounding error.
 constexpr double kDifferenceStep = 6e-6;
-// The damping is relative to the mean squared singular value of J; these are its start and its bounds. The lower
-// bound keeps J J^T + lambda I positive definite when J is rank deficient; it is far below the squared smallest
-// singular value at a point 1e-6 (relative) inside a boundary, so it does not slow the convergence there.
+// The damping is relative to the mean squared singular value of J; these are its start and its bounds. The
+// lower bound keeps J J^T + lambda I positive definite when J is rank deficient; it is far below the squared
+// smallest singular value at a point 1e-6 (relative) inside a boundary, so it does not slow the convergence
+// there.
 constexpr double kInitialDamping = 1e-3;
 constexpr double kMinDamping = 1e-14;
 constexpr double kMaxDamping = 1e12;
@@ -59,16 +60,19 @@ InverseKinematics::InverseKinematics(LoopResidual residual, int outputs, int inp
   if (!residual_) throw std::invalid_argument("InverseKinematics: the loop residual is empty");
   if (outputs <= 0 || inputs <= 0 || equations <= 0) {
     throw std::invalid_argument("InverseKinematics: expected positive sizes, got " + std::to_string(outputs) +
-                                " outputs, " + std::to_string(inputs) + " inputs, " + std::to_string(equations) +
-                                " equations");
+                                " outputs, " + std::to_string(inputs) + " inputs, " +
+                                std::to_string(equations) + " equations");
   }
   if (options_.starts < 1) throw std::invalid_argument("InverseKinematics: expected at least 1 start");
-  if (options_.max_iterations < 1) throw std::invalid_argument("InverseKinematics: expected at least 1 iteration");
+  if (options_.max_iterations < 1)
+    throw std::invalid_argument("InverseKinematics: expected at least 1 iteration");
   if (!(options_.tolerance > 0) || !std::isfinite(options_.tolerance)) {
     throw std::invalid_argument("InverseKinematics: the tolerance must be positive and finite");
   }
-  if (options_.hint_perturbations < 0 || !(options_.hint_spread >= 0) || !std::isfinite(options_.hint_spread)) {
-    throw std::invalid_argument("InverseKinematics: hint perturbations must be >= 0 with a finite spread >= 0");
+  if (options_.hint_perturbations < 0 || !(options_.hint_spread >= 0) ||
+      !std::isfinite(options_.hint_spread)) {
+    throw std::invalid_argument(
+        "InverseKinematics: hint perturbations must be >= 0 with a finite spread >= 0");
   }
   SplitMix64 random(options_.seed);
   starts_.push_back(Eigen::VectorXd::Zero(inputs_));
@@ -144,7 +148,8 @@ bool InverseKinematics::iterate(const Eigen::VectorXd& u, Eigen::VectorXd& v) co
   return R.lpNorm<Eigen::Infinity>() <= options_.tolerance;
 }
 
-std::optional<Eigen::VectorXd> InverseKinematics::solve(const Eigen::VectorXd& u, const Eigen::VectorXd* hint) const {
+std::optional<Eigen::VectorXd> InverseKinematics::solve(const Eigen::VectorXd& u,
+                                                        const Eigen::VectorXd* hint) const {
   if (u.size() != outputs_) {
     throw std::invalid_argument("InverseKinematics::solve: expected " + std::to_string(outputs_) +
                                 " outputs, got " + std::to_string(u.size()));

@@ -1,11 +1,14 @@
-// Planar workspaces: crossings, pieces, outer/interior classification, loops and area from continuous boundary
-// curves. The steps and their special cases are described in planar_workspace.hpp, in the same order as here.
+// Planar workspaces: crossings, pieces, outer/interior classification, loops and area from continuous
+// boundary curves. The steps and their special cases are described in planar_workspace.hpp, in the same order
+// as here.
 #include "frontier/planar_workspace.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -45,7 +48,7 @@ constexpr double kTrivialSelf = 1e-6;
 // Newton iterations for crossings and closest points; both converge in a handful where they converge at all.
 constexpr int kNewtonIterations = 60;
 
-struct Box {
+struct PlaneBox {
   Vec lo = Vec::Constant(kInf), hi = Vec::Constant(-kInf);
   void add(const Vec& p) {
     lo = lo.cwiseMin(p);
@@ -55,7 +58,9 @@ struct Box {
     lo.array() -= m;
     hi.array() += m;
   }
-  bool overlaps(const Box& o) const { return (lo.array() <= o.hi.array()).all() && (o.lo.array() <= hi.array()).all(); }
+  bool overlaps(const PlaneBox& o) const {
+    return (lo.array() <= o.hi.array()).all() && (o.lo.array() <= hi.array()).all();
+  }
   double extent() const { return (hi - lo).maxCoeff(); }
 };
 
@@ -82,7 +87,7 @@ struct Track {
   std::vector<double> s;    // polyline parameters, s.front() = 0, s.back() = L
   std::vector<Vec> p;       // points at s
   std::vector<double> dev;  // per segment: distance of the curve's midpoint from the chord
-  Box box;
+  PlaneBox box;
   bool degenerate = false;
   double max_speed = 0;
   std::vector<double> folds;
@@ -149,8 +154,8 @@ double refine_closest(const Track& track, const Vec& x, double t, double lo, dou
   return t;
 }
 
-// Step 1: the polyline. Uniform samples, then bisection where the curve's midpoint is farther than `flat` from
-// the chord, which also records that distance for the candidate boxes of step 3.
+// Step 1: the polyline. Uniform samples, then bisection where the curve's midpoint is farther than `flat`
+// from the chord, which also records that distance for the candidate boxes of step 3.
 void refine_polyline(Track& track, double flat, int max_depth) {
   std::vector<double> s{track.s.front()};
   std::vector<Vec> p{track.p.front()};
@@ -168,8 +173,8 @@ void refine_polyline(Track& track, double flat, int max_depth) {
       const double sm = 0.5 * (seg.s0 + seg.s1);
       const Vec pm = track.curve->point(sm);
       if (!pm.allFinite()) {
-        throw std::invalid_argument("analyse_planar_workspace: " + track.name() + " is not finite at s = " +
-                                    number(sm));
+        throw std::invalid_argument("analyse_planar_workspace: " + track.name() +
+                                    " is not finite at s = " + number(sm));
       }
       const double deviation = segment_distance(pm, seg.p0, seg.p1).first;
       if (deviation > flat && seg.depth < max_depth) {
@@ -188,72 +193,66 @@ void refine_polyline(Track& track, double flat, int max_depth) {
   track.dev = std::move(dev);
 }
 
-// Step 2: folds, where the plane speed has a minimum near 0. Each discrete minimum of the sampled speed is refined
-// by golden-section search; the speed is V-shaped at a fold (it vanishes linearly), so the search converges to
-// the fold's parameter to rounding.
+// Step 2: folds, where the curve turns back in the plane: its plane velocity reverses (d_i . d_i+1 < 0
+// between samples, or vanishes at a sample between two that point opposite ways). Each is located by
+// golden-section search for the minimum of the plane speed, which is V-shaped at a fold (it vanishes
+// linearly), so the search converges to the fold's parameter to rounding; a sharp but regular turn has a
+// speed minimum well above `fold_speed` times the curve's largest speed and is not a fold.
 void find_folds(Track& track, double fold_speed) {
   const std::size_t n = track.s.size();
-  std::vector<double> speed(n);
+  std::vector<Vec> d(n);
   track.max_speed = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    speed[i] = track.curve->derivative(track.s[i]).norm();
-    track.max_speed = std::max(track.max_speed, speed[i]);
+    d[i] = track.curve->derivative(track.s[i]);
+    track.max_speed = std::max(track.max_speed, d[i].norm());
   }
   const double threshold = fold_speed * track.max_speed;
-  auto f = [&](double t) { return track.curve->derivative(t).norm(); };
-  for (std::size_t i = 0; i < n; ++i) {
-    // Neighbours: a closed curve's first and last samples are the same point. At an open curve's end the search
-    // is one-sided: a branch that stops just past a fold (at a node of the graph) has its speed minimum in its
-    // last segment.
-    double a = 0, b = 0;
-    if (i == 0 || i == n - 1) {
-      if (track.closed) {
-        if (i == n - 1) continue;  // the same as i = 0
-        if (!(speed[0] <= speed[n - 2] && speed[0] <= speed[1])) continue;
-        a = track.s[n - 2] - track.L;
-        b = track.s[1];
-      } else {
-        const std::size_t inner = i == 0 ? 1 : n - 2;
-        if (!(speed[i] <= speed[inner])) continue;
-        a = std::min(track.s[i], track.s[inner]);
-        b = std::max(track.s[i], track.s[inner]);
-      }
-    } else {
-      if (!(speed[i] <= speed[i - 1] && speed[i] <= speed[i + 1])) continue;
-      a = track.s[i - 1];
-      b = track.s[i + 1];
-    }
+  std::vector<std::pair<double, double>> brackets;
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    if (d[i].dot(d[i + 1]) < 0) brackets.emplace_back(track.s[i], track.s[i + 1]);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (d[i].norm() > threshold) continue;
+    if (i > 0 && d[i - 1].dot(d[i + 1]) < 0) brackets.emplace_back(track.s[i - 1], track.s[i + 1]);
+    if (i == 0 && track.closed && d[n - 2].dot(d[1]) < 0)
+      brackets.emplace_back(track.s[n - 2] - track.L, track.s[1]);
+  }
+  auto f = [&](double t) { return track.curve->derivative(track.wrap(t)).norm(); };
+  for (auto [a, b] : brackets) {
     constexpr double kGolden = 0.6180339887498949;
     double x1 = b - kGolden * (b - a), x2 = a + kGolden * (b - a);
-    double f1 = f(track.wrap(x1)), f2 = f(track.wrap(x2));
+    double f1 = f(x1), f2 = f(x2);
     for (int it = 0; it < 200 && b - a > 1e-15 * track.L; ++it) {
       if (f1 <= f2) {
         b = x2;
         x2 = x1;
         f2 = f1;
         x1 = b - kGolden * (b - a);
-        f1 = f(track.wrap(x1));
+        f1 = f(x1);
       } else {
         a = x1;
         x1 = x2;
         f1 = f2;
         x2 = a + kGolden * (b - a);
-        f2 = f(track.wrap(x2));
+        f2 = f(x2);
       }
     }
     const double t = track.wrap(0.5 * (a + b));
     if (f(t) > threshold) continue;
     if (!track.closed && (t <= kSameParameter * track.L || t >= (1 - kSameParameter) * track.L)) continue;
-    track.folds.push_back(t);
+    bool seen = false;
+    for (double g : track.folds) seen = seen || track.parameter_distance(g, t) <= kSameParameter * track.L;
+    if (!seen) track.folds.push_back(t);
   }
+  std::sort(track.folds.begin(), track.folds.end());
   // Folds become polyline vertices: a chord across a fold cuts off the turning point (its midpoint can lie on
-  // the chord, so the flatness test does not see it), and the two ways of the arc must be separate segments for
-  // the point projections of step 4.
+  // the chord, so the flatness test does not see it), and the two ways of the arc must be separate segments
+  // for the point projections of step 4.
   for (double t : track.folds) {
     const auto it = std::upper_bound(track.s.begin(), track.s.end(), t);
     if (it == track.s.begin() || it == track.s.end()) continue;
     const std::size_t i = static_cast<std::size_t>(it - track.s.begin());  // t in (s[i - 1], s[i])
-    if (t - track.s[i - 1] <= kSameParameter * track.L || track.s[i] - t <= kSameParameter * track.L) continue;
+    if (t - track.s[i - 1] <= kSameParameter * track.L || track.s[i] - t <= kSameParameter * track.L)
+      continue;
     const Vec p = track.curve->point(t);
     auto deviation = [&](double a, const Vec& pa, double b, const Vec& pb) {
       return segment_distance(track.curve->point(0.5 * (a + b)), pa, pb).first;
@@ -271,14 +270,14 @@ void find_folds(Track& track, double fold_speed) {
 struct Segment {
   int track;
   int i;  // between the track's samples i and i + 1
-  Box box;
+  PlaneBox box;
 };
 
 // A uniform grid over segment boxes: candidate pairs and point queries in time proportional to the output for
 // curves spread over the plane.
 class SegmentGrid {
  public:
-  SegmentGrid(const std::vector<Segment>& segments, const Box& all) : segments_(segments), all_(all) {
+  SegmentGrid(const std::vector<Segment>& segments, const PlaneBox& all) : segments_(segments), all_(all) {
     n_ = std::clamp(static_cast<int>(std::ceil(std::sqrt(static_cast<double>(segments.size())))), 1, 2048);
     const Vec size = all_.hi - all_.lo;
     cell_ = Vec(std::max(size.x(), 1e-300) / n_, std::max(size.y(), 1e-300) / n_);
@@ -286,7 +285,8 @@ class SegmentGrid {
     for (std::size_t k = 0; k < segments_.size(); ++k) {
       const auto [x0, y0, x1, y1] = range(segments_[k].box);
       for (int x = x0; x <= x1; ++x)
-        for (int y = y0; y <= y1; ++y) cells_[static_cast<std::size_t>(x) * n_ + y].push_back(static_cast<int>(k));
+        for (int y = y0; y <= y1; ++y)
+          cells_[static_cast<std::size_t>(x) * n_ + y].push_back(static_cast<int>(k));
     }
   }
 
@@ -299,8 +299,8 @@ class SegmentGrid {
         const std::vector<int>& cell = cells_[static_cast<std::size_t>(x) * n_ + y];
         for (std::size_t i = 0; i < cell.size(); ++i) {
           for (std::size_t j = i + 1; j < cell.size(); ++j) {
-            const Box& a = segments_[cell[i]].box;
-            const Box& b = segments_[cell[j]].box;
+            const PlaneBox& a = segments_[cell[i]].box;
+            const PlaneBox& b = segments_[cell[j]].box;
             if (!a.overlaps(b)) continue;
             const Vec corner = a.lo.cwiseMax(b.lo);
             if (index(corner.x(), 0) != x || index(corner.y(), 1) != y) continue;
@@ -312,7 +312,7 @@ class SegmentGrid {
   }
 
   // Segments whose boxes overlap q, each once.
-  std::vector<int> query(const Box& q) const {
+  std::vector<int> query(const PlaneBox& q) const {
     std::vector<int> out;
     const auto [x0, y0, x1, y1] = range(q);
     for (int x = x0; x <= x1; ++x)
@@ -329,12 +329,12 @@ class SegmentGrid {
     const double c = std::floor((v - all_.lo[axis]) / cell_[axis]);
     return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(n_ - 1)));
   }
-  std::tuple<int, int, int, int> range(const Box& b) const {
+  std::tuple<int, int, int, int> range(const PlaneBox& b) const {
     return {index(b.lo.x(), 0), index(b.lo.y(), 1), index(b.hi.x(), 0), index(b.hi.y(), 1)};
   }
 
   const std::vector<Segment>& segments_;
-  Box all_;
+  PlaneBox all_;
   int n_ = 1;
   Vec cell_;
   std::vector<std::vector<int>> cells_;
@@ -369,7 +369,8 @@ CrossingSolve solve_crossing(const Track& A, const Track& B, double sa, double s
     const double det = -cross(da, db);
     double na = sa, nb = sb;
     // Below this sine of the angle between the curves the Newton step is huge and almost always rejected: the
-    // curves run (nearly) parallel here, and a crossing at such an angle is a tangential contact in all but name.
+    // curves run (nearly) parallel here, and a crossing at such an angle is a tangential contact in all but
+    // name.
     constexpr double kParallel = 1e-6;
     if (std::fabs(det) > kParallel * da.norm() * db.norm()) {
       const double x = (F.x() * db.y() - db.x() * F.y()) / det;  // Cramer's rule on [a' -b'] (x, y) = -F
@@ -414,11 +415,11 @@ CrossingSolve solve_crossing(const Track& A, const Track& B, double sa, double s
   return out;
 }
 
-// Whether b passes from one side of a to the other at the common point a(sa) = b(sb): the signed distances from
-// a of b(sb - h) and b(sb + h) have opposite signs. h must exceed the distance from the true contact point at
-// which Newton stops (about sqrt(crossing tolerance / curvature difference) at a tangency) and stay below the
-// distance to the next crossing; a tenth of a polyline segment does both.
-// Points within `band` of a are on it (an overlap), on neither side.
+// Whether b passes from one side of a to the other at the common point a(sa) = b(sb): the signed distances
+// from a of b(sb - h) and b(sb + h) have opposite signs. h must exceed the distance from the true contact
+// point at which Newton stops (about sqrt(crossing tolerance / curvature difference) at a tangency) and stay
+// below the distance to the next crossing; a tenth of a polyline segment does both. Points within `band` of a
+// are on it (an overlap), on neither side.
 bool passes_through(const Track& A, double sa, const Track& B, double sb, double h, double band) {
   double side[2];
   for (int k = 0; k < 2; ++k) {
@@ -439,7 +440,7 @@ struct PieceData {
   double t0 = 0, t1 = 0;       // unwrapped: t0 < t1, t1 may exceed the length of a closed curve
   std::vector<double> params;  // ascending from t0 to t1, the curve's samples in between
   std::vector<Vec> points;
-  Box box;
+  PlaneBox box;
 };
 
 PieceData make_piece(const Track& track, double t0, double t1) {
@@ -467,8 +468,8 @@ PieceData make_piece(const Track& track, double t0, double t1) {
 }
 
 // The closest point of a piece to x: its parameter and distance. When the polyline is farther than `give_up`
-// (which must allow for the polyline's deviation from the curve) the curve is not consulted and the polyline's
-// distance is returned.
+// (which must allow for the polyline's deviation from the curve) the curve is not consulted and the
+// polyline's distance is returned.
 std::pair<double, double> closest_on_piece(const Track& track, const PieceData& piece, const Vec& x,
                                            double give_up = kInf) {
   double best = kInf, t = piece.t0;
@@ -484,8 +485,8 @@ std::pair<double, double> closest_on_piece(const Track& track, const PieceData& 
   return {t, (track.at(t) - x).norm()};
 }
 
-// 1/2 integral (x y' - y x') over [a, b] of the curve, coordinates relative to `centre`: adaptive Gauss-Legendre
-// that bisects until the halves agree with the whole to `tolerance`.
+// 1/2 integral (x y' - y x') over [a, b] of the curve, coordinates relative to `centre`: adaptive
+// Gauss-Legendre that bisects until the halves agree with the whole to `tolerance`.
 double green_integral(const Track& track, const Vec& centre, double a, double b, double tolerance, int depth,
                       int& unresolved) {
   auto rule = [&](double lo, double hi) {
@@ -521,10 +522,10 @@ double green_integral(const Track& track, const Vec& centre, double a, double b,
   return total;
 }
 
-// Unit direction in which a piece leaves its end (`at_start`: the end at t0, else the end at t1): the secant to
-// the point of the piece at plane distance rho from that end. All pieces at a vertex are compared at the same
-// distance, so pieces with the same tangent there (a tangential contact, a cusp) are still told apart by how
-// they bend; rho is far below the scale on which curves cross again.
+// Unit direction in which a piece leaves its end (`at_start`: the end at t0, else the end at t1): the secant
+// to the point of the piece at plane distance rho from that end. All pieces at a vertex are compared at the
+// same distance, so pieces with the same tangent there (a tangential contact, a cusp) are still told apart by
+// how they bend; rho is far below the scale on which curves cross again.
 Vec leaving_direction(const Track& track, const PieceData& piece, bool at_start, double rho) {
   const std::size_t n = piece.points.size();
   const Vec origin = at_start ? piece.points.front() : piece.points.back();
@@ -546,6 +547,57 @@ Vec leaving_direction(const Track& track, const PieceData& piece, bool at_start,
 
 }  // namespace
 
+BranchPlanarCurve planar_curve(const Branch& branch, int id, int first_output, int first_input, int inputs) {
+  if (branch.patches.empty()) throw std::invalid_argument("planar_curve: the branch has no patches");
+  const int n = static_cast<int>(branch.patches.front().coefficients.rows());
+  if (first_output < 0 || first_output + 2 > n || inputs < 0 ||
+      (inputs > 0 && (first_input < 0 || first_input + inputs > n))) {
+    throw std::invalid_argument("planar_curve: expected outputs and inputs inside the " + std::to_string(n) +
+                                " unknowns of the branch");
+  }
+  // Where each patch starts, in t and in arclength.
+  auto starts = std::make_shared<std::vector<double>>();
+  auto lengths = std::make_shared<std::vector<double>>();
+  double t = 0, s = 0;
+  for (std::size_t i = 0; i < branch.patches.size(); ++i) {
+    starts->push_back(t);
+    lengths->push_back(s);
+    t += branch.patches[i].a_max;
+    s += branch.arclength_in_patch(i, branch.patches[i].a_max);
+  }
+  const Branch* b = &branch;
+  // The patch holding t and the parameter inside it.
+  auto locate = [b, starts](double x) {
+    const auto it = std::upper_bound(starts->begin(), starts->end(), x);
+    const std::size_t i = it == starts->begin() ? 0 : static_cast<std::size_t>(it - starts->begin()) - 1;
+    return std::make_pair(i, std::clamp(x - (*starts)[i], 0.0, b->patches[i].a_max));
+  };
+  BranchPlanarCurve out;
+  out.curve.id = id;
+  out.curve.length = t;
+  out.curve.closed = branch.end == BranchEnd::kClosed;
+  out.curve.point = [b, locate, first_output](double x) -> Eigen::Vector2d {
+    const auto [i, a] = locate(x);
+    return b->patches[i].at(a).segment<2>(first_output);
+  };
+  out.curve.derivative = [b, locate, first_output](double x) -> Eigen::Vector2d {
+    const auto [i, a] = locate(x);
+    return b->patches[i].derivative(a).segment<2>(first_output);
+  };
+  if (inputs > 0) {
+    out.curve.inputs = [b, locate, first_input, inputs](double x) -> Eigen::VectorXd {
+      const auto [i, a] = locate(x);
+      return b->patches[i].at(a).segment(first_input, inputs);
+    };
+  }
+  for (std::size_t i = 1; i < starts->size(); ++i) out.curve.breaks.push_back((*starts)[i]);
+  out.arclength = [b, locate, lengths](double x) {
+    const auto [i, a] = locate(x);
+    return (*lengths)[i] + b->arclength_in_patch(i, a);
+  };
+  return out;
+}
+
 PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
                                          const std::function<bool(const Eigen::Vector2d&)>& reachable,
                                          const PlanarWorkspaceOptions& options) {
@@ -562,10 +614,10 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
   if (curves.empty()) throw std::invalid_argument(where + "no curves");
   if (!reachable) throw std::invalid_argument(where + "the reachability test is empty");
   auto positive = [](double x) { return x > 0 && std::isfinite(x); };
-  if (!positive(options.side_offset) || !positive(options.flatness) || !positive(options.crossing_tolerance) ||
-      !positive(options.join_tolerance) || !positive(options.overlap_tolerance) ||
-      !positive(options.degenerate_extent) || !positive(options.fold_speed) ||
-      !positive(options.quadrature_tolerance)) {
+  if (!positive(options.side_offset) || !positive(options.flatness) ||
+      !positive(options.crossing_tolerance) || !positive(options.join_tolerance) ||
+      !positive(options.overlap_tolerance) || !positive(options.degenerate_extent) ||
+      !positive(options.fold_speed) || !positive(options.quadrature_tolerance)) {
     throw std::invalid_argument(where + "every tolerance in the options must be positive and finite");
   }
   if (options.classification_points < 1 || options.samples_per_curve < 2 || options.max_refinement < 0) {
@@ -576,7 +628,7 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
   std::vector<Track> tracks(curves.size());
 
   // Step 1: uniform samples, the scale, then the refined polylines.
-  Box all;
+  PlaneBox all;
   for (std::size_t c = 0; c < curves.size(); ++c) {
     Track& track = tracks[c];
     track.curve = &curves[c];
@@ -602,7 +654,7 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
       const Vec p = curves[c].point(s);
       const Vec d = curves[c].derivative(s);
       if (!p.allFinite() || !d.allFinite()) {
-        throw std::invalid_argument(where + track.name() + " is not finite at s = " + std::to_string(s));
+        throw std::invalid_argument(where + track.name() + " is not finite at s = " + number(s));
       }
       track.s.push_back(s);
       track.p.push_back(p);
@@ -619,15 +671,15 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
   const double join = options.join_tolerance * scale;
   const Vec centre = 0.5 * (all.lo + all.hi);
 
+  std::string points;  // the curves that are one point in the plane
   for (Track& track : tracks) {
     if (track.box.extent() <= options.degenerate_extent * scale) {
       track.degenerate = true;
-      out.notes.push_back(track.name() + " stays at the point " + describe(track.p.front()) +
-                          " in the plane (only other unknowns move along it): skipped");
+      points += (points.empty() ? "" : ", ") + track.name() + " at " + describe(track.p.front());
       continue;
     }
     refine_polyline(track, options.flatness * scale, options.max_refinement);
-    track.box = Box();
+    track.box = PlaneBox();
     for (const Vec& p : track.p) track.box.add(p);
     if (track.closed && (track.p.back() - track.p.front()).norm() > join) {
       out.notes.push_back(track.name() + " is marked closed but ends " +
@@ -640,9 +692,10 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
       const double s = track.L * k / 4, h = 1e-6 * track.L;
       const Vec difference = (curves[track.index].point(s + h) - curves[track.index].point(s - h)) / (2 * h);
       const Vec given = curves[track.index].derivative(s);
-      if ((difference - given).norm() > 1e-4 * std::max(given.norm(), 1e-3 * (track.box.extent() / track.L))) {
-        out.notes.push_back(track.name() + ": the derivative at s = " + std::to_string(s) + " is " +
-                            describe(given) + " but the points change at " + describe(difference));
+      if ((difference - given).norm() >
+          1e-4 * std::max(given.norm(), 1e-3 * (track.box.extent() / track.L))) {
+        out.notes.push_back(track.name() + ": the derivative at s = " + number(s) + " is " + describe(given) +
+                            " but the points change at " + describe(difference));
         break;
       }
     }
@@ -651,19 +704,24 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
     track.cuts = track.folds;
   }
 
+  if (!points.empty()) {
+    out.notes.push_back("skipped, as they stay at one point in the plane while only other unknowns move: " +
+                        points);
+  }
+
   // Step 3: crossings and contacts between every pair of segments whose (inflated) boxes overlap.
   std::vector<Segment> segments;
   for (const Track& track : tracks) {
     if (track.degenerate) continue;
     for (std::size_t i = 0; i + 1 < track.s.size(); ++i) {
-      Segment seg{track.index, static_cast<int>(i), Box()};
+      Segment seg{track.index, static_cast<int>(i), PlaneBox()};
       seg.box.add(track.p[i]);
       seg.box.add(track.p[i + 1]);
       seg.box.inflate(2 * track.dev[i] + join);
       segments.push_back(seg);
     }
   }
-  Box grid_box = all;
+  PlaneBox grid_box = all;
   grid_box.inflate(0.01 * scale);
   const SegmentGrid grid(segments, grid_box);
   struct Contact {
@@ -685,8 +743,7 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
     const Track& A = tracks[a];
     const Track& B = tracks[b];
     for (const PlanarCrossing& c : out.crossings) {
-      if (c.curve_a == a && c.curve_b == b &&
-          A.parameter_distance(c.s_a, sa) <= kTrivialSelf * A.L &&
+      if (c.curve_a == a && c.curve_b == b && A.parameter_distance(c.s_a, sa) <= kTrivialSelf * A.L &&
           B.parameter_distance(c.s_b, sb) <= kTrivialSelf * B.L)
         return;
     }
@@ -694,9 +751,10 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
     tracks[a].cuts.push_back(sa);
     tracks[b].cuts.push_back(sb);
   };
-  // Candidate pairs in order along the curves, so that along a stretch where two curves (or two passes of one)
-  // overlap, a contact found by one pair excuses its neighbours: overlapping arcs of smooth curves do not cross
-  // within a segment of where they coincide.
+  // Candidate pairs in order along the curves, so that along a stretch where two curves (or two passes of
+  // one) overlap, a contact found by one pair excuses the pairs within a few segments: overlapping arcs of
+  // smooth curves do not cross that close to where they coincide, and a tangential contact is the same
+  // contact there.
   std::vector<std::pair<int, int>> candidates;
   grid.for_each_pair([&](int ia, int ib) { candidates.emplace_back(ia, ib); });
   std::sort(candidates.begin(), candidates.end());
@@ -704,21 +762,22 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
   for (int k = static_cast<int>(segments.size()) - 1; k >= 0; --k) first_segment[segments[k].track] = k;
   auto segment_of = [&](const Track& track, double t) {
     const auto it = std::upper_bound(track.s.begin(), track.s.end(), track.wrap(t));
-    const int local = std::clamp(static_cast<int>(it - track.s.begin()) - 1, 0, static_cast<int>(track.s.size()) - 2);
+    const int local =
+        std::clamp(static_cast<int>(it - track.s.begin()) - 1, 0, static_cast<int>(track.s.size()) - 2);
     return first_segment[track.index] + local;
   };
-  std::vector<std::pair<int, int>> excused;  // sorted on insertion below
-  auto is_excused = [&](int ia, int ib) {
-    return std::binary_search(excused.begin(), excused.end(), std::make_pair(ia, ib));
-  };
+  std::set<std::pair<int, int>> excused;
+  auto is_excused = [&](int ia, int ib) { return excused.count(std::make_pair(ia, ib)) > 0; };
+  // Pairs are visited in increasing order of a's segment, so the band reaches further ahead on a than behind.
   auto excuse_around = [&](const Track& A, double sa, const Track& B, double sb) {
     const int ga = segment_of(A, sa), gb = segment_of(B, sb);
-    for (int da = -1; da <= 1; ++da) {
-      for (int db = -1; db <= 1; ++db) {
+    for (int da = -1; da <= 3; ++da) {
+      for (int db = -3; db <= 3; ++db) {
         const int a = ga + da, b = gb + db;
-        if (a < 0 || b < 0 || a >= static_cast<int>(segments.size()) || b >= static_cast<int>(segments.size())) continue;
-        const std::pair<int, int> key(std::min(a, b), std::max(a, b));
-        excused.insert(std::upper_bound(excused.begin(), excused.end(), key), key);
+        if (a < 0 || b < 0 || a >= static_cast<int>(segments.size()) ||
+            b >= static_cast<int>(segments.size()))
+          continue;
+        excused.emplace(std::min(a, b), std::max(a, b));
       }
     }
   };
@@ -751,15 +810,16 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
     const Vec x = A.at(sol.sa);
     const bool end_a = A.is_open_end(x, join), end_b = B.is_open_end(x, join);
     if (end_a && end_b) continue;  // a corner: ends that meet are joined by the loops, not cut
-    // An end on the other curve is a T-junction: it cuts that curve whatever the angle (step 4 finds the same).
-    // Otherwise the curves cross where b passes from one side of a to the other; at a tangential contact or
-    // along an overlap it stays on one side (or on a), and classification does not change there.
+    // An end on the other curve is a T-junction: it cuts that curve whatever the angle (step 4 finds the
+    // same). Otherwise the curves cross where b passes from one side of a to the other; at a tangential
+    // contact or along an overlap it stays on one side (or on a), and classification does not change there.
     const double probe = 0.1 * std::min(A.s[sa_seg.i + 1] - A.s[sa_seg.i], B.s[sb_seg.i + 1] - B.s[sb_seg.i]);
     if (sol.converged && (end_a || end_b || passes_through(A, sol.sa, B, sol.sb, probe, overlap_band))) {
       record_crossing(A.index, B.index, sol.sa, sol.sb);
     } else {
       excuse_around(A, sol.sa, B, sol.sb);
-      if (!end_a && !end_b && !near_fold(A, x) && !near_fold(B, x)) contacts.push_back(Contact{A.index, B.index, x});
+      if (!end_a && !end_b && !near_fold(A, x) && !near_fold(B, x))
+        contacts.push_back(Contact{A.index, B.index, x});
     }
   }
 
@@ -768,7 +828,7 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
     if (A.degenerate || A.closed) continue;
     for (const double s_end : {0.0, A.L}) {
       const Vec e = A.curve->point(s_end);
-      Box q;
+      PlaneBox q;
       q.add(e);
       q.inflate(join);
       for (int k : grid.query(q)) {
@@ -777,7 +837,8 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
         const double b0 = B.s[seg.i], b1 = B.s[seg.i + 1], h = b1 - b0;
         if (B.index == A.index && std::fabs(0.5 * (b0 + b1) - s_end) <= 2 * h + kTrivialSelf * A.L) continue;
         const double lambda = segment_distance(e, B.p[seg.i], B.p[seg.i + 1]).second;
-        const double lo = B.closed ? b0 - h : std::max(0.0, b0 - h), hi = B.closed ? b1 + h : std::min(B.L, b1 + h);
+        const double lo = B.closed ? b0 - h : std::max(0.0, b0 - h),
+                     hi = B.closed ? b1 + h : std::min(B.L, b1 + h);
         const double t = refine_closest(B, e, b0 + lambda * h, lo, hi);
         if ((B.at(t) - e).norm() > join || B.is_open_end(B.at(t), join)) continue;
         if (B.index == A.index && A.parameter_distance(t, s_end) <= kTrivialSelf * A.L) continue;
@@ -786,9 +847,10 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
     }
   }
 
-  // Step 4, continued: every vertex (an open end, a fold, a cut) cuts every curve that passes through it. Where two
-  // curves (or two passes of one) overlap along a stretch, this aligns their pieces, so that the same arc gives
-  // the same piece and is recognised as a duplicate in step 5; at a crossing it only repeats cuts already made.
+  // Step 4, continued: every vertex (an open end, a fold, a cut) cuts every curve that passes through it.
+  // Where two curves (or two passes of one) overlap along a stretch, this aligns their pieces, so that the
+  // same arc gives the same piece and is recognised as a duplicate in step 5; at a crossing it only repeats
+  // cuts already made.
   {
     std::vector<Vec> vertices;
     for (const Track& track : tracks) {
@@ -807,7 +869,7 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
       if (!seen) distinct.push_back(v);
     }
     for (const Vec& v : distinct) {
-      Box q;
+      PlaneBox q;
       q.add(v);
       q.inflate(join);
       for (int k : grid.query(q)) {
@@ -818,28 +880,6 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
         const double t = refine_closest(B, v, b0 + lambda * (b1 - b0), b0, b1);
         if ((B.at(t) - v).norm() <= join) B.cuts.push_back(t);
       }
-    }
-  }
-
-  // Contacts: one note per pair of curves.
-  {
-    std::map<std::pair<int, int>, std::pair<int, Vec>> by_pair;
-    for (const Contact& c : contacts) {
-      auto key = std::minmax(c.a, c.b);
-      auto it = by_pair.find(key);
-      if (it == by_pair.end()) {
-        by_pair.emplace(key, std::make_pair(1, c.point));
-      } else {
-        ++it->second.first;
-      }
-    }
-    for (const auto& [key, value] : by_pair) {
-      const std::string who = key.first == key.second
-                                  ? tracks[key.first].name() + " touches or overlaps itself"
-                                  : tracks[key.first].name() + " and " + tracks[key.second].name() +
-                                        " touch tangentially or overlap";
-      out.notes.push_back(who + " (" + std::to_string(value.first) + " contact points, e.g. " +
-                          describe(value.second) + "); not cut there");
     }
   }
 
@@ -859,7 +899,8 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
     std::vector<double> merged;
     for (double c : cuts)
       if (merged.empty() || c - merged.back() > kSameParameter * track.L) merged.push_back(c);
-    if (track.closed && merged.size() > 1 && merged.front() + track.L - merged.back() <= kSameParameter * track.L)
+    if (track.closed && merged.size() > 1 &&
+        merged.front() + track.L - merged.back() <= kSameParameter * track.L)
       merged.pop_back();
     track.cuts = merged;
     std::vector<std::pair<double, double>> ranges;
@@ -892,8 +933,9 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
     const Track& track = tracks[piece.track];
     PlanarPiece& result = out.pieces[k];
     result.curve = piece.track;
+    // t0 < t1 <= t0 + L; past the length, t1 is read from the curve's start again.
     result.s_begin = track.wrap(piece.t0);
-    result.s_end = result.s_begin + (piece.t1 - piece.t0);
+    result.s_end = piece.t1 <= track.L ? piece.t1 : piece.t1 - track.L;
     result.begin = piece.points.front();
     result.end = piece.points.back();
   }
@@ -913,18 +955,20 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
   auto near_count = [&](int p, int q) {
     int near = 0;
     for (const Vec& x : test_points[p]) {
-      const double d = closest_on_piece(tracks[pieces[q].track], pieces[q], x, 2 * deviation[q] + overlap).second;
+      const double d =
+          closest_on_piece(tracks[pieces[q].track], pieces[q], x, 2 * deviation[q] + overlap).second;
       if (d <= overlap) ++near;
     }
     return near;
   };
-  std::vector<bool> flipped(n_pieces, false);  // a duplicate that runs against its original
+  std::vector<bool> flipped(n_pieces, false);                  // a duplicate that runs against its original
+  std::map<std::pair<int, int>, std::vector<int>> duplicated;  // curve pair -> duplicate pieces
   for (int k = 0; k < n_pieces; ++k) {
     const PieceData& P = pieces[k];
     for (int j = 0; j < k; ++j) {
       if (out.pieces[j].duplicate_of >= 0) continue;
       const PieceData& Q = pieces[j];
-      Box qb = Q.box;
+      PlaneBox qb = Q.box;
       qb.inflate(overlap);
       if (!qb.overlaps(P.box)) continue;
       const int p_on_q = near_count(k, j);
@@ -935,9 +979,7 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
         const double tm = 0.5 * (P.t0 + P.t1);
         const double tq = closest_on_piece(tracks[Q.track], Q, tracks[P.track].at(tm)).first;
         flipped[k] = tracks[P.track].d(tm).dot(tracks[Q.track].d(tq)) < 0;
-        out.notes.push_back("piece " + std::to_string(k) + " of " + tracks[P.track].name() +
-                            " traces the same plane arc as piece " + std::to_string(j) + " of " +
-                            tracks[Q.track].name() + ": counted once");
+        duplicated[std::minmax(P.track, Q.track)].push_back(k);
         break;
       }
       // Pieces not much larger than the tolerance lie within it of everything near them (a corner): no news.
@@ -951,12 +993,44 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
     }
   }
 
+  for (const auto& [key, list] : duplicated) {
+    std::string which;
+    for (int k : list) which += (which.empty() ? "" : ", ") + std::to_string(k);
+    const std::string who =
+        key.first == key.second
+            ? tracks[key.first].name() + " traces arcs of itself again"
+            : tracks[key.first].name() + " and " + tracks[key.second].name() + " trace the same arcs";
+    out.notes.push_back(who + " (pieces " + which + " repeat earlier ones): each arc is counted once");
+  }
+  // Contacts: one note per pair of curves, unless the pair's overlap was resolved into duplicate pieces.
+  {
+    std::map<std::pair<int, int>, std::pair<int, Vec>> by_pair;
+    for (const Contact& c : contacts) {
+      auto key = std::minmax(c.a, c.b);
+      auto it = by_pair.find(key);
+      if (it == by_pair.end()) {
+        by_pair.emplace(key, std::make_pair(1, c.point));
+      } else {
+        ++it->second.first;
+      }
+    }
+    for (const auto& [key, value] : by_pair) {
+      if (duplicated.count(key)) continue;  // the overlap is explained: its pieces are recognised as one
+      const std::string who = key.first == key.second
+                                  ? tracks[key.first].name() + " touches or overlaps itself"
+                                  : tracks[key.first].name() + " and " + tracks[key.second].name() +
+                                        " touch tangentially or overlap";
+      out.notes.push_back(who + " (" + std::to_string(value.first) + " contact points, e.g. " +
+                          describe(value.second) + "); not cut there");
+    }
+  }
+
   // Step 6: classification by reachability just off both sides, the middle first.
-  // The distance from x (a point of `piece`) to the nearest other curve, up to 4 side offsets: the piece's own
-  // segments are left out, and so are curves within the overlap tolerance (the same arc traced again).
+  // The distance from x (a point of `piece`) to the nearest other curve, up to 4 side offsets: the piece's
+  // own segments are left out, and so are curves within the overlap tolerance (the same arc traced again).
   auto clearance = [&](const PieceData& piece, const Vec& x) {
     double nearest = 4 * options.side_offset * scale;
-    Box q;
+    PlaneBox q;
     q.add(x);
     q.inflate(nearest);
     const Track& own = tracks[piece.track];
@@ -964,8 +1038,8 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
       const Segment& seg = segments[k];
       const Track& B = tracks[seg.track];
       const double b0 = B.s[seg.i], b1 = B.s[seg.i + 1], mid = 0.5 * (b0 + b1);
-      if (B.index == own.index &&
-          ((mid > piece.t0 && mid < piece.t1) || (own.closed && mid + own.L > piece.t0 && mid + own.L < piece.t1)))
+      if (B.index == own.index && ((mid > piece.t0 && mid < piece.t1) ||
+                                   (own.closed && mid + own.L > piece.t0 && mid + own.L < piece.t1)))
         continue;
       const auto [polyline, lambda] = segment_distance(x, B.p[seg.i], B.p[seg.i + 1]);
       if (polyline - 2 * B.dev[seg.i] > nearest) continue;
@@ -986,9 +1060,9 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
     if (out.pieces[k].duplicate_of >= 0) continue;
     const PieceData& piece = pieces[k];
     const Track& track = tracks[piece.track];
-    // Test points at fractions of the piece's length in the plane, not of its parameter: next to a fold the plane
-    // distance grows with the square of the parameter, and a parameter fraction would put a test point almost on
-    // the piece's end, where the offset would reach past the curve that meets it there.
+    // Test points at fractions of the piece's length in the plane, not of its parameter: next to a fold the
+    // plane distance grows with the square of the parameter, and a parameter fraction would put a test point
+    // almost on the piece's end, where the offset would reach past the curve that meets it there.
     std::vector<double> along{0.0};
     for (std::size_t i = 0; i + 1 < piece.points.size(); ++i)
       along.push_back(along.back() + (piece.points[i + 1] - piece.points[i]).norm());
@@ -999,16 +1073,19 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
       const std::size_t i = static_cast<std::size_t>(
           std::upper_bound(along.begin(), along.end(), f * plane_length) - along.begin() - 1);
       const std::size_t j = std::min(i, along.size() - 2);
-      const double w = along[j + 1] > along[j] ? (f * plane_length - along[j]) / (along[j + 1] - along[j]) : 0.0;
+      const double w =
+          along[j + 1] > along[j] ? (f * plane_length - along[j]) / (along[j + 1] - along[j]) : 0.0;
       const double t = piece.params[j] + std::clamp(w, 0.0, 1.0) * (piece.params[j + 1] - piece.params[j]);
-      // The offset stays well below the distance to the piece's ends and to every other curve, so that the test
-      // points are beside this piece and not beyond a curve that meets it at an end or runs close beside it (a
-      // curve that leaves another tangentially is only ~d^2 away from it at a distance d from where it leaves).
+      // The offset stays well below the distance to the piece's ends and to every other curve, so that the
+      // test points are beside this piece and not beyond a curve that meets it at an end or runs close beside
+      // it (a curve that leaves another tangentially is only ~d^2 away from it at a distance d from where it
+      // leaves).
       const double offset = std::min({options.side_offset * scale, 0.1 * std::min(f, 1 - f) * plane_length,
                                       0.25 * clearance(piece, track.at(t))});
       smallest_offset = std::min(smallest_offset, offset);
       Vec d = track.d(t);
-      if (!(d.norm() > 0)) d = track.at(t + 1e-6 * (piece.t1 - piece.t0)) - track.at(t - 1e-6 * (piece.t1 - piece.t0));
+      if (!(d.norm() > 0))
+        d = track.at(t + 1e-6 * (piece.t1 - piece.t0)) - track.at(t - 1e-6 * (piece.t1 - piece.t0));
       if (!(d.norm() > 0)) continue;
       const Vec normal = Vec(-d.y(), d.x()).normalized();
       const Vec x = track.at(t);
@@ -1038,9 +1115,10 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
     }
     result.kind = result.reachable_left != result.reachable_right ? PieceKind::kOuter : PieceKind::kInterior;
     if (!result.reachable_left && !result.reachable_right) {
-      out.notes.push_back("piece " + std::to_string(k) + " of " + track.name() +
-                          " is unreachable on both sides (a curve of zero thickness, or outside the workspace): "
-                          "treated as interior");
+      out.notes.push_back(
+          "piece " + std::to_string(k) + " of " + track.name() +
+          " is unreachable on both sides (a curve of zero thickness, or outside the workspace): "
+          "treated as interior");
     }
   }
   for (int k = 0; k < n_pieces; ++k) {
@@ -1056,8 +1134,12 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
   std::vector<int> outer;
   for (int k = 0; k < n_pieces; ++k)
     if (out.pieces[k].kind == PieceKind::kOuter && out.pieces[k].duplicate_of < 0) outer.push_back(k);
-  auto oriented_begin = [&](int k) { return out.pieces[k].reachable_left ? out.pieces[k].begin : out.pieces[k].end; };
-  auto oriented_end = [&](int k) { return out.pieces[k].reachable_left ? out.pieces[k].end : out.pieces[k].begin; };
+  auto oriented_begin = [&](int k) {
+    return out.pieces[k].reachable_left ? out.pieces[k].begin : out.pieces[k].end;
+  };
+  auto oriented_end = [&](int k) {
+    return out.pieces[k].reachable_left ? out.pieces[k].end : out.pieces[k].begin;
+  };
   // Directions at a vertex: leaving it along a piece, and back along the piece that arrives there.
   auto rho = [&](int k) { return std::min(1e-4 * scale, 0.1 * pieces[k].box.extent()); };
   auto outgoing = [&](int k) {
@@ -1074,8 +1156,8 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
   std::vector<double> integral(n_pieces, 0.0);
   for (int k : outer) {
     // Start from every 64th polyline segment (a quarter of a circle at the default sampling): 8-point
-    // Gauss-Legendre is exact to rounding over such a stretch of a smooth curve, and the bisection adds points
-    // only where it is not (the patch junctions of a branch).
+    // Gauss-Legendre is exact to rounding over such a stretch of a smooth curve, and the bisection adds
+    // points only where it is not (the patch junctions of a branch).
     const PieceData& p = pieces[k];
     const Track& track = tracks[p.track];
     constexpr std::size_t kStride = 64;
@@ -1095,8 +1177,8 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
     }
   }
   std::vector<bool> banned(n_pieces, false);  // dead ends: outer pieces after which no piece goes on
-  // Follows outer pieces from `first` until it is back at `first`'s start; false at a dead end. The pieces of the
-  // chain are marked used while it is built and released when it fails.
+  // Follows outer pieces from `first` until it is back at `first`'s start; false at a dead end. The pieces of
+  // the chain are marked used while it is built and released when it fails.
   auto follow = [&](int first, std::vector<int>& chain, std::vector<double>& gaps) {
     chain.assign(1, first);
     gaps.clear();
@@ -1112,8 +1194,8 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
         if ((used[k] && k != first) || banned[k]) continue;
         if ((oriented_begin(k) - e).norm() > join) continue;
         const Vec d = outgoing(k);
-        // Clockwise angle from `back` to d, in (0, 2 pi]: the first edge clockwise is the next edge of the face
-        // on the left.
+        // Clockwise angle from `back` to d, in (0, 2 pi]: the first edge clockwise is the next edge of the
+        // face on the left.
         double cw = std::atan2(-cross(back, d), back.dot(d));
         if (cw <= 0) cw += 2 * M_PI;
         if (cw < best_angle) {
@@ -1154,8 +1236,8 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
     std::vector<int> chain;
     std::vector<double> gaps;
     bool closed = false;
-    // A dead end (a misclassified piece that dangles from the boundary, or a gap) is left out and the chain is
-    // tried again: the vertices before it choose their next best way on.
+    // A dead end (a misclassified piece that dangles from the boundary, or a gap) is left out and the chain
+    // is tried again: the vertices before it choose their next best way on.
     while (!(closed = follow(first, chain, gaps)) && chain.size() > 1) banned[chain.back()] = true;
     if (!closed) {
       banned[first] = true;
@@ -1176,7 +1258,8 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
       const Vec next_begin = oriented_begin(chain[(i + 1) % chain.size()]);
       loop.signed_area += 0.5 * cross(oriented_end(k) - centre, next_begin - centre);
       const std::size_t n = p.points.size();
-      for (std::size_t j = 0; j + 1 < n; ++j) loop.outline.push_back(reversed ? p.points[n - 1 - j] : p.points[j]);
+      for (std::size_t j = 0; j + 1 < n; ++j)
+        loop.outline.push_back(reversed ? p.points[n - 1 - j] : p.points[j]);
     }
     out.area += loop.signed_area;
     out.loops.push_back(std::move(loop));
@@ -1189,7 +1272,8 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
     out.notes.push_back("outer pieces that do not chain into a closed loop, left out of the area: " + list);
   }
   if (!bridged.empty()) {
-    out.notes.push_back(std::to_string(bridged.size()) + " gap(s) in the loops bridged by straight segments, up to " +
+    out.notes.push_back(std::to_string(bridged.size()) +
+                        " gap(s) in the loops bridged by straight segments, up to " +
                         number(*std::max_element(bridged.begin(), bridged.end())) + " long");
   }
   if (unresolved > 0) {

@@ -1,5 +1,5 @@
-// Inverse kinematics on mechanisms whose workspace is known in closed form: points inside are reached with a v
-// that solves the loop equations, points just outside are not, and the answer does not depend on the run.
+// Inverse kinematics on mechanisms whose workspace is known in closed form: points inside are reached with a
+// v that solves the loop equations, points just outside are not, and the answer does not depend on the run.
 #include "frontier/inverse_kinematics.hpp"
 
 #include <gtest/gtest.h>
@@ -18,8 +18,8 @@ constexpr double kL1 = 1.0, kL2 = 0.6;
 constexpr double kC1 = 0.0, kR1 = M_PI / 2;
 constexpr double kC2 = M_PI / 2, kR2 = M_PI / 3;
 
-// Every side of the RR workspace is tested this far inside and outside: 1e-4 of its size (about 3), the offset
-// the workspace classification uses.
+// Every side of the RR workspace is tested this far inside and outside: 1e-4 of its size (about 3), the
+// offset the workspace classification uses.
 constexpr double kSideOffset = 3e-4;
 constexpr double kTolerance = 1e-10;  // the solver's default |R|_inf
 
@@ -35,7 +35,8 @@ const LoopResidual kRR = [](const double* u, const double* v, double* R) {
   R[1] = u[1] - p.y();
 };
 
-double residual_norm(const LoopResidual& r, const Eigen::VectorXd& u, const Eigen::VectorXd& v, int equations) {
+double residual_norm(const LoopResidual& r, const Eigen::VectorXd& u, const Eigen::VectorXd& v,
+                     int equations) {
   Eigen::VectorXd R(equations);
   r(u.data(), v.data(), R.data());
   return R.lpNorm<Eigen::Infinity>();
@@ -76,8 +77,8 @@ TEST(InverseKinematics, TellsTheInsideFromTheOutsideOfEveryRRSideAtTheClassifica
                         {0.0, M_PI / 6, 1, -1.0},
                         {0.0, 5 * M_PI / 6, 1, 1.0}};
   for (const Side& side : sides) {
-    // Moving along +-dp/dq_joint crosses the side transversally; the map q -> p is one-to-one on the joint box
-    // (sin q2 > 0), so the point just outside has no other preimage.
+    // Moving along +-dp/dq_joint crosses the side transversally; the map q -> p is one-to-one on the joint
+    // box (sin q2 > 0), so the point just outside has no other preimage.
     const Eigen::Vector2d out = side.outward * rr_partial(side.q1, side.q2, side.joint).normalized();
     const Eigen::Vector2d p = rr_point(side.q1, side.q2);
     EXPECT_TRUE(ik.reachable(p - kSideOffset * out)) << "just inside, joint " << side.joint;
@@ -97,8 +98,8 @@ TEST(InverseKinematics, IsDeterministic) {
 }
 
 TEST(InverseKinematics, AHintFromTheNearbyBoundaryPointSavesWork) {
-  // A point just inside the outer arc (q2 at its lower limit, v2 = -pi/2): from that sample's v the solve takes a
-  // few residual evaluations; from the fixed starts it takes more.
+  // A point just inside the outer arc (q2 at its lower limit, v2 = -pi/2): from that sample's v the solve
+  // takes a few residual evaluations; from the fixed starts it takes more.
   int calls = 0;
   const LoopResidual counted = [&calls](const double* u, const double* v, double* R) {
     ++calls;

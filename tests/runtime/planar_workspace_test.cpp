@@ -1,6 +1,8 @@
-// The planar workspace analysis on boundary curves whose region is known in closed form: annulus, union of two
-// disks, disks with chords, touching disks, a figure eight, and the RR arm's annular sector (its sides given as
-// arcs, and as the fold-back closed curves that the continuation traces), with inverse kinematics as the test.
+// The planar workspace analysis on boundary curves whose region is known in closed form: annulus, union of
+// two disks, disks with chords, touching disks, a figure eight, a barrier leaving the boundary tangentially,
+// a dangling outer piece, a traced circle, and the RR arm's annular sector (its sides given as arcs, and as
+// the fold-back closed curves that the continuation traces), with inverse kinematics as the reachability
+// test.
 #include "frontier/planar_workspace.hpp"
 
 #include <gtest/gtest.h>
@@ -21,14 +23,16 @@ using frontier::PlanarWorkspace;
 using frontier::PlanarWorkspaceOptions;
 using Vec = Eigen::Vector2d;
 
-// Areas by adaptive Gauss-Legendre on the exact curves: rounding, accumulated over a few thousand subintervals.
+// Areas by adaptive Gauss-Legendre on the exact curves: rounding, accumulated over a few thousand
+// subintervals.
 constexpr double kArea = 1e-12;
 // The RR area, through inverse-kinematics classification: the issue asks for 1e-6, the quadrature gives more.
 constexpr double kRRArea = 1e-9;
 // Crossing points, refined by Newton on the curves to the options' crossing tolerance (1e-12 of the scale).
 constexpr double kCrossing = 1e-12;
 
-PlanarCurve circle(const Vec& centre, double radius, int id, bool counter_clockwise = true, double start = 0) {
+PlanarCurve circle(const Vec& centre, double radius, int id, bool counter_clockwise = true,
+                   double start = 0) {
   const double sign = counter_clockwise ? 1.0 : -1.0;
   PlanarCurve c;
   c.id = id;
@@ -95,7 +99,9 @@ TEST(PlanarWorkspace, TwoOverlappingDisksGiveTheirUnionWithTheInnerArcsAsBarrier
   // Unit circles around (+-1/2, 0) cross at (0, +-sqrt(3)/2). The union's area is 2 pi minus the lens,
   // 2 acos(1/2) - sqrt(3)/2: 4 pi / 3 + sqrt(3) / 2.
   const std::vector<PlanarCurve> curves{circle({-0.5, 0}, 1, 0), circle({0.5, 0}, 1, 1, true, 1.0)};
-  const auto reachable = [](const Vec& p) { return (p - Vec(-0.5, 0)).norm() < 1 || (p - Vec(0.5, 0)).norm() < 1; };
+  const auto reachable = [](const Vec& p) {
+    return (p - Vec(-0.5, 0)).norm() < 1 || (p - Vec(0.5, 0)).norm() < 1;
+  };
   const PlanarWorkspace w = analyse_planar_workspace(curves, reachable);
   EXPECT_TRUE(w.notes.empty()) << all_notes(w);
   ASSERT_EQ(w.crossings.size(), 2u);
@@ -111,6 +117,12 @@ TEST(PlanarWorkspace, TwoOverlappingDisksGiveTheirUnionWithTheInnerArcsAsBarrier
     if (p.kind == PieceKind::kInterior) {
       EXPECT_TRUE(p.reachable_left && p.reachable_right);  // the arc inside the other disk
       EXPECT_EQ(p.loop, -1);
+    }
+    if (p.kind == PieceKind::kInterior && p.curve == 0) {
+      // Circle 0 starts at (1/2, 0), inside the other disk: its barrier runs through its start, from the
+      // crossing at 5 pi/3 round to the one at pi/3 (GraphEdge's convention, s_begin > s_end).
+      EXPECT_NEAR(p.s_begin, 5 * M_PI / 3, kCrossing);
+      EXPECT_NEAR(p.s_end, M_PI / 3, kCrossing);
     }
   }
   ASSERT_EQ(w.loops.size(), 1u);
@@ -157,7 +169,9 @@ TEST(PlanarWorkspace, AChordThatPokesOutIsUnreachableOnBothSidesOutsideAndSaysSo
 TEST(PlanarWorkspace, TouchingDisksAreNotCutAndEachIsItsOwnLoop) {
   // Unit circles around (+-1, 0) touch at the origin: a tangential contact, noted, not a crossing.
   const std::vector<PlanarCurve> curves{circle({-1, 0}, 1, 0), circle({1, 0}, 1, 1, false, M_PI)};
-  const auto reachable = [](const Vec& p) { return (p - Vec(-1, 0)).norm() < 1 || (p - Vec(1, 0)).norm() < 1; };
+  const auto reachable = [](const Vec& p) {
+    return (p - Vec(-1, 0)).norm() < 1 || (p - Vec(1, 0)).norm() < 1;
+  };
   const PlanarWorkspace w = analyse_planar_workspace(curves, reachable);
   EXPECT_TRUE(w.crossings.empty());
   EXPECT_TRUE(has_note(w, "touch tangentially")) << all_notes(w);
@@ -168,8 +182,8 @@ TEST(PlanarWorkspace, TouchingDisksAreNotCutAndEachIsItsOwnLoop) {
 }
 
 TEST(PlanarWorkspace, AFigureEightCrossesItselfAndEachLobeIsALoop) {
-  // Gerono's lemniscate x = cos t, y = sin t cos t crosses itself at the origin (t = pi/2, 3pi/2). Its right lobe
-  // runs counter-clockwise, its left lobe clockwise; each encloses 1/2 * integral cos^3 = 2/3.
+  // Gerono's lemniscate x = cos t, y = sin t cos t crosses itself at the origin (t = pi/2, 3pi/2). Its right
+  // lobe runs counter-clockwise, its left lobe clockwise; each encloses 1/2 * integral cos^3 = 2/3.
   PlanarCurve eight;
   eight.id = 7;
   eight.length = 2 * M_PI;
@@ -196,9 +210,80 @@ TEST(PlanarWorkspace, AFigureEightCrossesItselfAndEachLobeIsALoop) {
   EXPECT_NEAR(w.area, 4.0 / 3, kArea);
 }
 
-// The planar 2R arm of the issue: l = (1, 0.6), q1 in [a1, b1] = [-pi/2, pi/2], q2 in [a2, b2] = [pi/6, 5pi/6],
-// q_i = c_i + r_i sin v_i. The map q -> p is one-to-one on the joint box (sin q2 > 0), so the workspace is the
-// image of the box, bounded by the images of its four sides, with area (b1 - a1) l1 l2 (cos a2 - cos b2).
+TEST(PlanarWorkspace, ABarrierLeavingTheBoundaryTangentiallyIsTestedCloserThanItsGapToTheBoundary) {
+  // An arc of the circle of radius 1/2 around (1/2, 0) leaves the unit circle tangentially at (1, 0) and runs
+  // 30 degrees into the disk: at angle a along it the boundary is only 1 - cos(a/2) ~ a^2/8 away. With side
+  // tests 0.02 off, the points 5 and 15 degrees along would reach past the boundary and call the barrier
+  // outer; the offset must shrink with the distance to the nearest other curve.
+  PlanarCurve barrier;
+  barrier.id = 1;
+  barrier.length = M_PI / 6;
+  barrier.point = [](double a) { return Vec(0.5 + 0.5 * std::cos(a), 0.5 * std::sin(a)); };
+  barrier.derivative = [](double a) { return Vec(-0.5 * std::sin(a), 0.5 * std::cos(a)); };
+  PlanarWorkspaceOptions options;
+  options.side_offset = 1e-2;  // x the scale 2: 0.02
+  const PlanarWorkspace w = analyse_planar_workspace(
+      {circle({0, 0}, 1, 0), barrier}, [](const Vec& p) { return p.norm() < 1; }, options);
+  EXPECT_FALSE(has_note(w, "reachability changes")) << all_notes(w);
+  ASSERT_EQ(w.pieces.size(), 2u);
+  for (const auto& p : w.pieces) {
+    if (p.curve == 1) {
+      EXPECT_EQ(p.kind, PieceKind::kInterior);
+      EXPECT_TRUE(p.reachable_left && p.reachable_right);
+    }
+  }
+  ASSERT_EQ(w.loops.size(), 1u);
+  EXPECT_NEAR(w.area, M_PI, kArea);
+}
+
+TEST(PlanarWorkspace, ADanglingOuterPieceIsLeftOutAndTheLoopStillCloses) {
+  // A segment from (1, 0) to (1/2, 0) with an unreachable sliver just above it that no curve bounds (an
+  // incomplete boundary, or a misclassified piece): it is outer, and at (1, 0) it is the loop's first choice
+  // (the sharpest left turn). The chain must back out of that dead end and close the circle.
+  const auto reachable = [](const Vec& p) {
+    const bool sliver = p.x() >= 0.5 && p.x() <= 1 && p.y() > 0 && p.y() < 1e-3;
+    return p.norm() < 1 && !sliver;
+  };
+  const PlanarWorkspace w =
+      analyse_planar_workspace({circle({0, 0}, 1, 0), segment({1, 0}, {0.5, 0}, 1)}, reachable);
+  ASSERT_EQ(w.pieces.size(), 2u);
+  EXPECT_EQ(w.pieces[1].kind, PieceKind::kOuter);
+  EXPECT_EQ(w.pieces[1].loop, -1);
+  EXPECT_TRUE(has_note(w, "do not chain")) << all_notes(w);
+  ASSERT_EQ(w.loops.size(), 1u);
+  EXPECT_EQ(w.loops[0].pieces, std::vector<int>{0});
+  EXPECT_NEAR(w.area, M_PI, kArea);
+}
+
+TEST(PlanarWorkspace, ATracedBranchIsACurveOnItsPatches) {
+  // The unit circle traced by continuation: the curve evaluates the patches directly, its breaks are the
+  // patch junctions, and its parameter converts to the branch's arclength. The area is pi to the
+  // continuation's accuracy: |x^2 + y^2 - 1| <= 1e-10 moves the radius by 5e-11, the area by 2 pi times that.
+  constexpr double kTraced = 1e-9;
+  const frontier::Residual r =
+      frontier::Residual::from(2, [](const auto* U, auto* R) { R[0] = U[0] * U[0] + U[1] * U[1] - 1.0; });
+  const frontier::Branch b =
+      frontier::trace_branch(r, Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), frontier::BranchOptions());
+  ASSERT_EQ(b.end, frontier::BranchEnd::kClosed) << b.message;
+  const frontier::BranchPlanarCurve c = frontier::planar_curve(b, 42);
+  EXPECT_TRUE(c.curve.closed);
+  EXPECT_EQ(c.curve.breaks.size(), b.patches.size() - 1);
+  EXPECT_NEAR(c.arclength(c.curve.length), b.length(), kTraced);
+  for (int k = 0; k <= 10; ++k) {
+    const double t = c.curve.length * k / 10;
+    EXPECT_LE((c.curve.point(t) - b.at(c.arclength(t)).head<2>()).norm(), kTraced) << "t = " << t;
+  }
+  const PlanarWorkspace w = analyse_planar_workspace({c.curve}, [](const Vec& p) { return p.norm() < 1; });
+  EXPECT_TRUE(w.notes.empty()) << all_notes(w);
+  ASSERT_EQ(w.loops.size(), 1u);
+  EXPECT_NEAR(w.area, M_PI, kTraced);
+  EXPECT_THROW(frontier::planar_curve(b, 0, 1), std::invalid_argument);  // the plane would be U[1], U[2]
+}
+
+// The planar 2R arm of the issue: l = (1, 0.6), q1 in [a1, b1] = [-pi/2, pi/2], q2 in [a2, b2] = [pi/6,
+// 5pi/6], q_i = c_i + r_i sin v_i. The map q -> p is one-to-one on the joint box (sin q2 > 0), so the
+// workspace is the image of the box, bounded by the images of its four sides, with area (b1 - a1) l1 l2 (cos
+// a2 - cos b2).
 namespace rr {
 constexpr double l1 = 1.0, l2 = 0.6;
 constexpr double a1 = -M_PI / 2, b1 = M_PI / 2, a2 = M_PI / 6, b2 = 5 * M_PI / 6;
@@ -233,9 +318,9 @@ PlanarCurve side(int id, int fixed, double value) {
   return c;
 }
 
-// The same side as the boundary continuation traces it: v_fixed at +-pi/2 (the joint at a limit) while the other
-// input runs once round, so the joint sweeps its range forth and back and the closed curve folds back on itself
-// at both ends of the arc. `inputs` gives v for hints.
+// The same side as the boundary continuation traces it: v_fixed at +-pi/2 (the joint at a limit) while the
+// other input runs once round, so the joint sweeps its range forth and back and the closed curve folds back
+// on itself at both ends of the arc. `inputs` gives v for hints.
 PlanarCurve folded_side(int id, int fixed, double v_fixed) {
   PlanarCurve c;
   c.id = id;
@@ -250,7 +335,8 @@ PlanarCurve folded_side(int id, int fixed, double v_fixed) {
                       : Vec(d_q1(c1 + r1 * std::sin(v), q_fixed) * r1 * std::cos(v));
   };
   c.inputs = [=](double v) {
-    return fixed == 0 ? Eigen::VectorXd(Eigen::Vector2d(v_fixed, v)) : Eigen::VectorXd(Eigen::Vector2d(v, v_fixed));
+    return fixed == 0 ? Eigen::VectorXd(Eigen::Vector2d(v_fixed, v))
+                      : Eigen::VectorXd(Eigen::Vector2d(v, v_fixed));
   };
   return c;
 }
@@ -258,8 +344,8 @@ PlanarCurve folded_side(int id, int fixed, double v_fixed) {
 
 TEST(PlanarWorkspace, RRArmRegionFromItsFourSidesHasTheClosedFormArea) {
   // Two sides are given against the loop's direction, which the analysis must turn round.
-  const std::vector<PlanarCurve> curves{rr::side(0, 0, rr::a1), rr::side(1, 0, rr::b1), rr::side(2, 1, rr::a2),
-                                        rr::side(3, 1, rr::b2)};
+  const std::vector<PlanarCurve> curves{rr::side(0, 0, rr::a1), rr::side(1, 0, rr::b1),
+                                        rr::side(2, 1, rr::a2), rr::side(3, 1, rr::b2)};
   const InverseKinematics ik = rr::solver();
   const PlanarWorkspace w =
       analyse_planar_workspace(curves, [&ik](const Vec& p) { return ik.reachable(Eigen::VectorXd(p)); });
@@ -274,8 +360,9 @@ TEST(PlanarWorkspace, RRArmRegionFromItsFourSidesHasTheClosedFormArea) {
 }
 
 TEST(PlanarWorkspace, RRArmRegionFromFoldBackCurvesCountsEachArcOnce) {
-  // What the continuation gives: each side traced forth and back as one closed curve, plus a corner where both
-  // joints sit at limits and only the impeded direction xi turns (a curve that is one point in the plane).
+  // What the continuation gives: each side traced forth and back as one closed curve, plus a corner where
+  // both joints sit at limits and only the impeded direction xi turns (a curve that is one point in the
+  // plane).
   std::vector<PlanarCurve> curves{rr::folded_side(0, 0, -M_PI / 2), rr::folded_side(1, 0, M_PI / 2),
                                   rr::folded_side(2, 1, -M_PI / 2), rr::folded_side(3, 1, M_PI / 2)};
   PlanarCurve corner;
@@ -292,8 +379,8 @@ TEST(PlanarWorkspace, RRArmRegionFromFoldBackCurvesCountsEachArcOnce) {
     return ik.reachable(Eigen::VectorXd(p), hint);
   });
   EXPECT_GT(hinted, 0);
-  EXPECT_TRUE(has_note(w, "stays at the point")) << all_notes(w);
-  EXPECT_TRUE(has_note(w, "same plane arc")) << all_notes(w);
+  EXPECT_TRUE(has_note(w, "stay at one point")) << all_notes(w);
+  EXPECT_TRUE(has_note(w, "each arc is counted once")) << all_notes(w);
   ASSERT_EQ(w.pieces.size(), 8u);  // each closed curve cut at its two folds
   int duplicates = 0;
   for (const auto& p : w.pieces) {
@@ -309,8 +396,34 @@ TEST(PlanarWorkspace, RRArmRegionFromFoldBackCurvesCountsEachArcOnce) {
   EXPECT_NEAR(w.area, rr::kArea, kRRArea);
 }
 
+TEST(PlanarWorkspace, RRArmRegionWithASideTracedOneAndAHalfTimesFromItsMiddle) {
+  // As a branch that starts from a seed in the middle of the outer arc (q2 at its lower limit) and stops at a
+  // node just past its third fold: v runs over [0, 5 pi/2 + 0.01], so q1 sweeps from 0 to b1, back to a1,
+  // forth to b1 and 0.01^2 r1 / 2 back. Its passes must be cut where the others' ends and folds are, so that
+  // each arc is recognised and counted once; the last fold lies in the curve's last polyline segment.
+  PlanarCurve outer_arc;
+  outer_arc.id = 2;
+  outer_arc.length = 2.5 * M_PI + 0.01;
+  outer_arc.point = [](double v) { return rr::point(rr::c1 + rr::r1 * std::sin(v), rr::a2); };
+  outer_arc.derivative = [](double v) {
+    return Vec(rr::d_q1(rr::c1 + rr::r1 * std::sin(v), rr::a2) * rr::r1 * std::cos(v));
+  };
+  const std::vector<PlanarCurve> curves{rr::side(0, 0, rr::a1), rr::side(1, 0, rr::b1), outer_arc,
+                                        rr::side(3, 1, rr::b2)};
+  const InverseKinematics ik = rr::solver();
+  const PlanarWorkspace w =
+      analyse_planar_workspace(curves, [&ik](const Vec& p) { return ik.reachable(Eigen::VectorXd(p)); });
+  EXPECT_TRUE(has_note(w, "each arc is counted once")) << all_notes(w);
+  EXPECT_FALSE(has_note(w, "do not chain")) << all_notes(w);
+  for (const auto& p : w.pieces) EXPECT_EQ(p.kind, PieceKind::kOuter);
+  ASSERT_EQ(w.loops.size(), 1u);
+  EXPECT_NEAR(w.area, rr::kArea, kRRArea);
+}
+
 TEST(PlanarWorkspace, TheOutlineKeepsTheRegionOnItsLeft) {
-  // The shoelace area of the drawing polygon is the loop's area up to the polygon's chord error.
+  // The shoelace area of the drawing polygon is the loop's area up to the polygon's chord error: 256 chords
+  // of a circle lose (2/3) (pi/256)^2 of its area, 1e-4.
+  constexpr double kOutlineArea = 1e-3;
   const std::vector<PlanarCurve> curves{circle({0, 0}, 2, 0, false), circle({0, 0}, 1, 1)};
   const PlanarWorkspace w =
       analyse_planar_workspace(curves, [](const Vec& p) { return p.norm() > 1 && p.norm() < 2; });
@@ -322,7 +435,7 @@ TEST(PlanarWorkspace, TheOutlineKeepsTheRegionOnItsLeft) {
       const Vec& b = loop.outline[(i + 1) % loop.outline.size()];
       shoelace += 0.5 * (a.x() * b.y() - a.y() * b.x());
     }
-    EXPECT_NEAR(shoelace, loop.signed_area, 1e-3 * std::fabs(loop.signed_area));
+    EXPECT_NEAR(shoelace, loop.signed_area, kOutlineArea * std::fabs(loop.signed_area));
   }
 }
 

@@ -1,22 +1,26 @@
-// Inverse kinematics by the mechanism's own loop equations: is an output point u reachable, and by which inputs v?
+// Inverse kinematics by the mechanism's own loop equations: is an output point u reachable, and by which
+// inputs v?
 //
-// A mechanism is its loop residual R(u, v) = 0 (n_e equations, n_u outputs, n_v inputs). Joint ranges are built
-// into v by the smooth map theta = c + r sin v, so every real v is admissible and u is reachable exactly when
-// R(u, .) has a real zero. This is the independent test that tells the outer boundary from interior barriers
-// (planar_workspace.hpp): it never looks at the boundary equations, so it cannot inherit their mistakes.
+// A mechanism is its loop residual R(u, v) = 0 (n_e equations, n_u outputs, n_v inputs). Joint ranges are
+// built into v by the smooth map theta = c + r sin v, so every real v is admissible and u is reachable
+// exactly when R(u, .) has a real zero. This is the independent test that tells the outer boundary from
+// interior barriers (planar_workspace.hpp): it never looks at the boundary equations, so it cannot inherit
+// their mistakes.
 //
-// The solve is a Levenberg-Marquardt iteration in v, minimum-norm when the mechanism is redundant (n_e < n_v):
-//     dv = -J^T (J J^T + lambda I)^-1 R    (n_e <= n_v),      dv = -(J^T J + lambda I)^-1 J^T R    (n_e > n_v),
-// with J = R_v by central differences (step 6e-6 max(1, |v_j|): truncation and rounding errors both near 1e-11,
-// far below what the iteration needs, since a Jacobian error only slows Newton to linear convergence at that
-// rate). lambda is relative to the mean squared singular value of J, shrinks tenfold after a step that lowers
-// |R| and grows tenfold until one does; near a boundary the smallest singular value tends to 0 and the damping
-// keeps the steps finite.
+// The solve is a Levenberg-Marquardt iteration in v, minimum-norm when the mechanism is redundant (n_e <
+// n_v):
+//     dv = -J^T (J J^T + lambda I)^-1 R    (n_e <= n_v),      dv = -(J^T J + lambda I)^-1 J^T R    (n_e >
+//     n_v),
+// with J = R_v by central differences (step 6e-6 max(1, |v_j|): truncation and rounding errors both near
+// 1e-11, far below what the iteration needs, since a Jacobian error only slows Newton to linear convergence
+// at that rate). lambda is relative to the mean squared singular value of J, shrinks tenfold after a step
+// that lowers |R| and grows tenfold until one does; near a boundary the smallest singular value tends to 0
+// and the damping keeps the steps finite.
 //
 // Starts: the hint (when given) and a few deterministic perturbations of it, then v = 0 (the middle of every
 // joint range), then `starts - 1` pseudo-random points of [-pi, pi]^n_v from a fixed seed (splitmix64, so the
-// answer is the same on every platform). A hint that sits on a singular configuration (a boundary sample) is a
-// stationary point of |R|^2 for an output moved off the boundary along the impeded direction: the gradient
+// answer is the same on every platform). A hint that sits on a singular configuration (a boundary sample) is
+// a stationary point of |R|^2 for an output moved off the boundary along the impeded direction: the gradient
 // J^T R vanishes there, which is why perturbed copies of it are tried too.
 //
 // A point is reported reachable only with a v that satisfies |R(u, v)|_inf <= tolerance: a least-squares
@@ -36,10 +40,10 @@ namespace frontier {
 using LoopResidual = std::function<void(const double* u, const double* v, double* R)>;
 
 struct InverseKinematicsOptions {
-  int starts = 64;           // v = 0 and starts - 1 pseudo-random points of [-pi, pi]^n_v
-  double tolerance = 1e-10;  // |R|_inf for a solution, in the residual's units
-  int max_iterations = 40;   // Jacobian evaluations per start
-  std::uint64_t seed = 1;    // of the pseudo-random starts
+  int starts = 64;             // v = 0 and starts - 1 pseudo-random points of [-pi, pi]^n_v
+  double tolerance = 1e-10;    // |R|_inf for a solution, in the residual's units
+  int max_iterations = 40;     // Jacobian evaluations per start
+  std::uint64_t seed = 1;      // of the pseudo-random starts
   int hint_perturbations = 8;  // perturbed copies of a hint tried after it
   double hint_spread = 0.1;    // size of those perturbations, per input (radians for the sin map)
 };
@@ -71,7 +75,7 @@ class InverseKinematics {
   LoopResidual residual_;
   int outputs_, inputs_, equations_;
   InverseKinematicsOptions options_;
-  std::vector<Eigen::VectorXd> starts_;             // fixed at construction
+  std::vector<Eigen::VectorXd> starts_;              // fixed at construction
   std::vector<Eigen::VectorXd> hint_perturbations_;  // unit-spread offsets added to a hint
 };
 
