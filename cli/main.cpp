@@ -3,9 +3,9 @@
 //
 // Exit codes: 0 done; 1 computed only in part (the partial result is written, the reason is printed);
 // 2 bad command line; 3 a mechanism or parameter problem; 4 the output cannot be written.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -40,7 +40,8 @@ std::pair<std::string, double> parse_parameter(const std::string& text) {
     used = 0;
   }
   if (used != value.size() || value.empty() || !std::isfinite(x)) {
-    throw CLI::ValidationError("--param", "the value of '" + name + "' is not a finite number: '" + value + "'");
+    throw CLI::ValidationError("--param",
+                               "the value of '" + name + "' is not a finite number: '" + value + "'");
   }
   return {name, x};
 }
@@ -109,8 +110,10 @@ int run_boundary(const BoundaryArgs& args) {
   try {
     const nlohmann::json doc = frontier::output::boundary_json(*mechanism, boundary);
     frontier::output::write_file_atomically(dir / "boundary.json", doc.dump(1) + "\n");
-    frontier::output::write_file_atomically(dir / "branches.csv", frontier::output::branches_csv(*mechanism, boundary));
-    if (boundary.planar) frontier::output::write_file_atomically(dir / "boundary.svg", frontier::output::boundary_svg(doc));
+    frontier::output::write_file_atomically(dir / "branches.csv",
+                                            frontier::output::branches_csv(*mechanism, boundary));
+    if (boundary.planar)
+      frontier::output::write_file_atomically(dir / "boundary.svg", frontier::output::boundary_svg(doc));
   } catch (const frontier::output::OutputError& e) {
     fmt::print(stderr, "frontier: error: {}\n", e.what());
     return kOutput;
@@ -120,7 +123,8 @@ int run_boundary(const BoundaryArgs& args) {
   for (const auto& n : boundary.graph.nodes) distinct += n.mirror_of < 0 ? 1 : 0;
   fmt::print("{:<22} {}\n", "mechanism", args.name);
   fmt::print("{:<22} {}\n", "branches", boundary.graph.branches.size());
-  fmt::print("{:<22} {} ({} distinct up to the sign of xi)\n", "bifurcation points", boundary.graph.nodes.size(), distinct);
+  fmt::print("{:<22} {} ({} distinct up to the sign of xi)\n", "bifurcation points",
+             boundary.graph.nodes.size(), distinct);
   fmt::print("{:<22} {}\n", "patches", boundary.patches);
   fmt::print("{:<22} {:.2e} (bound {:.2e})\n", "max residual", boundary.max_residual,
              boundary.anm.tolerance * boundary.scale);
@@ -162,7 +166,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1e-15, 1e-2));
   boundary->add_option("--param", args.params, "Override a parameter: name=value (repeatable)");
   boundary->add_option("--out", args.out, "Output folder (default: out/NAME)");
-  boundary->add_option("--seeds", args.seeds, "Joint-space samples projected onto the boundary as extra starts")
+  boundary
+      ->add_option("--seeds", args.seeds, "Joint-space samples projected onto the boundary as extra starts")
       ->check(CLI::Range(0, 10000));
   boundary->add_flag("--quiet,-q", args.quiet, "No progress on stderr");
 

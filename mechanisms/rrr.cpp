@@ -17,7 +17,8 @@ frontier::MechanismSpec describe() {
   frontier::MechanismSpec m;
   m.description = "planar RRR arm of the paper, l = (4, 2, 1), joints limited to [-pi/3, pi/3]";
   m.outputs = {"x", "y"};
-  for (const char* name : {"theta1", "theta2", "theta3"}) m.joints.push_back(frontier::limited_joint(name, -M_PI / 3, M_PI / 3));
+  for (const char* name : {"theta1", "theta2", "theta3"})
+    m.joints.push_back(frontier::limited_joint(name, -M_PI / 3, M_PI / 3));
   m.parameters = {{"l1", 4.0, "length of the first link"},
                   {"l2", 2.0, "length of the second link"},
                   {"l3", 1.0, "length of the third link"}};

@@ -1,9 +1,10 @@
 // Atomic file writing: temporary file, flush, rename.
 #include "output/atomic_file.hpp"
 
+#include <unistd.h>
+
 #include <fstream>
 #include <system_error>
-#include <unistd.h>
 
 namespace frontier::output {
 

@@ -20,7 +20,7 @@ json vector_json(const Eigen::VectorXd& x) {
 // Samples of a branch between two arclengths, at most `spacing` apart, both ends included; a range with
 // s_end < s_begin wraps through the start of a closed branch.
 std::vector<std::pair<double, Eigen::VectorXd>> samples_between(const Branch& b, double s_begin, double s_end,
-                                                               double spacing) {
+                                                                double spacing) {
   std::vector<std::pair<double, Eigen::VectorXd>> out;
   auto run = [&](double lo, double hi) {
     if (!(std::isfinite(lo) && std::isfinite(hi) && hi >= lo)) return;
@@ -32,7 +32,8 @@ std::vector<std::pair<double, Eigen::VectorXd>> samples_between(const Branch& b,
       out.emplace_back(s, b.at(s));
     }
   };
-  if (s_end >= s_begin) {
+  // On a closed branch a piece from a point back to itself (a curve cut at one point only) is all of it.
+  if (s_end > s_begin || (s_end == s_begin && b.end != BranchEnd::kClosed)) {
     run(s_begin, s_end);
   } else {
     run(s_begin, b.length());
@@ -63,8 +64,8 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
   doc["frontier"] = "0.1.0";
   json joints = json::array();
   for (const Joint& j : spec.joints) {
-    joints.push_back({{"name", j.name}, {"limited", j.limited}, {"lower", j.lower}, {"upper", j.upper},
-                      {"unit", j.unit}});
+    joints.push_back(
+        {{"name", j.name}, {"limited", j.limited}, {"lower", j.lower}, {"upper", j.upper}, {"unit", j.unit}});
   }
   doc["mechanism"] = {{"name", mechanism.name()},
                       {"description", spec.description},
@@ -75,7 +76,8 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
                       {"unknowns", mechanism.unknown_names()},
                       {"equations", mechanism.equation_names()}};
   json parameters = json::object();
-  for (std::size_t i = 0; i < spec.parameters.size(); ++i) parameters[spec.parameters[i].name] = boundary.parameters[i];
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i)
+    parameters[spec.parameters[i].name] = boundary.parameters[i];
   doc["parameters"] = parameters;
   doc["settings"] = {{"order", boundary.anm.order},
                      {"tolerance", boundary.anm.tolerance},
@@ -87,7 +89,10 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
   json points = json::array();
   for (std::size_t k = 0; k < graph.nodes.size(); ++k) {
     const GraphNode& n = graph.nodes[k];
-    json p = {{"id", k}, {"type", to_string(n.type)}, {"corank", n.corank}, {"U", vector_json(n.U)},
+    json p = {{"id", k},
+              {"type", to_string(n.type)},
+              {"corank", n.corank},
+              {"U", vector_json(n.U)},
               {"branches_through", n.tangents.size() / 2}};
     if (n.mirror_of >= 0) p["mirror_of"] = n.mirror_of;
     if (n.perturbation_used) p["perturbation_used"] = true;
@@ -104,7 +109,10 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
     const Branch& b = graph.branches[i];
     if (b.end == BranchEnd::kClosed || b.patches.empty()) continue;
     const int id = static_cast<int>(points.size());
-    points.push_back({{"id", id}, {"type", "end"}, {"reason", to_string(b.end)}, {"U", vector_json(b.patches.back().end())}});
+    points.push_back({{"id", id},
+                      {"type", "end"},
+                      {"reason", to_string(b.end)},
+                      {"U", vector_json(b.patches.back().end())}});
     branch_points[i].push_back(id);
   }
   doc["points"] = points;
@@ -116,7 +124,8 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
     json patches = json::array();
     for (const Patch& p : b.patches) {
       json columns = json::array();
-      for (Eigen::Index k = 0; k < p.coefficients.cols(); ++k) columns.push_back(vector_json(p.coefficients.col(k)));
+      for (Eigen::Index k = 0; k < p.coefficients.cols(); ++k)
+        columns.push_back(vector_json(p.coefficients.col(k)));
       patches.push_back({{"kind", patch_kind(p.kind)}, {"a_max", p.a_max}, {"coefficients", columns}});
     }
     json pieces = json::array();
@@ -127,14 +136,13 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
     };
     bool any = false;
     if (boundary.planar) {
-      const std::vector<double> starts = patch_starts(b);
+      const std::function<double(double)> arclength = planar_curve(b, static_cast<int>(i)).arclength;
       for (const PlanarPiece& piece : boundary.planar->pieces) {
         if (boundary.planar_curves[static_cast<std::size_t>(piece.curve)] != static_cast<int>(i) ||
             piece.duplicate_of >= 0) {
           continue;
         }
-        add_piece(to_string(piece.kind), arclength_at_sigma(b, starts, piece.s_begin),
-                  arclength_at_sigma(b, starts, piece.s_end));
+        add_piece(to_string(piece.kind), arclength(piece.s_begin), arclength(piece.s_end));
         any = true;
       }
     }
@@ -155,7 +163,8 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
     for (const RegionLoop& loop : boundary.planar->loops) {
       json outline = json::array();
       for (const Eigen::Vector2d& q : loop.outline) outline.push_back({q.x(), q.y()});
-      loops.push_back({{"signed_area", loop.signed_area}, {"kind", loop.signed_area > 0 ? "outer" : "hole"},
+      loops.push_back({{"signed_area", loop.signed_area},
+                       {"kind", loop.signed_area > 0 ? "outer" : "hole"},
                        {"outline", outline}});
     }
     doc["workspace"] = {{"area", boundary.planar->area}, {"loops", loops}};

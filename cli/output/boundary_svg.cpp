@@ -27,10 +27,14 @@ double tick_step(double span, int count) {
 std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
   }
   return out;
 }
@@ -62,12 +66,14 @@ std::string boundary_svg(const json& doc) {
   const std::string unit = doc["mechanism"].value("output_unit", "");
   const auto& outputs = doc["mechanism"]["outputs"];
   std::string svg = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" viewBox=\"0 0 {:.0f} {:.0f}\" "
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" viewBox=\"0 0 {:.0f} "
+      "{:.0f}\" "
       "font-family=\"Helvetica, Arial, sans-serif\" font-size=\"13\">\n",
       width, height, width, height);
   svg += fmt::format("<rect width=\"{:.0f}\" height=\"{:.0f}\" fill=\"white\"/>\n", width, height);
-  svg += fmt::format("<text x=\"{:.1f}\" y=\"24\" font-size=\"16\" font-weight=\"bold\">Workspace boundary: {}</text>\n",
-                     kLeft, escape(doc["mechanism"]["name"].get<std::string>()));
+  svg += fmt::format(
+      "<text x=\"{:.1f}\" y=\"24\" font-size=\"16\" font-weight=\"bold\">Workspace boundary: {}</text>\n",
+      kLeft, escape(doc["mechanism"]["name"].get<std::string>()));
   svg += fmt::format("<text x=\"{:.1f}\" y=\"42\" fill=\"#444\">{}</text>\n", kLeft,
                      escape(doc["mechanism"]["description"].get<std::string>()));
 
@@ -87,24 +93,31 @@ std::string boundary_svg(const json& doc) {
 
   // Axes: a frame with ticks and labels.
   const double step = tick_step(std::max(xmax - xmin, ymax - ymin), 8);
-  svg += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"none\" stroke=\"#888\"/>\n",
-                     X(xmin), Y(ymax), k * (xmax - xmin), k * (ymax - ymin));
+  svg += fmt::format(
+      "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"none\" stroke=\"#888\"/>\n",
+      X(xmin), Y(ymax), k * (xmax - xmin), k * (ymax - ymin));
   for (double t = std::ceil(xmin / step) * step; t <= xmax; t += step) {
-    svg += fmt::format("<line x1=\"{0:.1f}\" x2=\"{0:.1f}\" y1=\"{1:.1f}\" y2=\"{2:.1f}\" stroke=\"#eee\"/>\n", X(t), Y(ymin), Y(ymax));
-    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g}</text>\n", X(t), Y(ymin) + 18,
-                       std::fabs(t) < 1e-12 ? 0.0 : t);
+    svg +=
+        fmt::format("<line x1=\"{0:.1f}\" x2=\"{0:.1f}\" y1=\"{1:.1f}\" y2=\"{2:.1f}\" stroke=\"#eee\"/>\n",
+                    X(t), Y(ymin), Y(ymax));
+    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g}</text>\n", X(t),
+                       Y(ymin) + 18, std::fabs(t) < 1e-12 ? 0.0 : t);
   }
   for (double t = std::ceil(ymin / step) * step; t <= ymax; t += step) {
-    svg += fmt::format("<line x1=\"{0:.1f}\" x2=\"{1:.1f}\" y1=\"{2:.1f}\" y2=\"{2:.1f}\" stroke=\"#eee\"/>\n", X(xmin), X(xmax), Y(t));
-    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", X(xmin) - 6, Y(t) + 4,
-                       std::fabs(t) < 1e-12 ? 0.0 : t);
+    svg +=
+        fmt::format("<line x1=\"{0:.1f}\" x2=\"{1:.1f}\" y1=\"{2:.1f}\" y2=\"{2:.1f}\" stroke=\"#eee\"/>\n",
+                    X(xmin), X(xmax), Y(t));
+    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", X(xmin) - 6,
+                       Y(t) + 4, std::fabs(t) < 1e-12 ? 0.0 : t);
   }
   const std::string ux = outputs.size() > 0 ? outputs[0].get<std::string>() : "u1";
   const std::string uy = outputs.size() > 1 ? outputs[1].get<std::string>() : "u2";
-  svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{} [{}]</text>\n", X(0.5 * (xmin + xmax)),
-                     Y(ymin) + 40, escape(ux), escape(unit));
-  svg += fmt::format("<text x=\"{0:.1f}\" y=\"{1:.1f}\" text-anchor=\"middle\" transform=\"rotate(-90 {0:.1f} {1:.1f})\">{2} [{3}]</text>\n",
-                     X(xmin) - 45, Y(0.5 * (ymin + ymax)), escape(uy), escape(unit));
+  svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{} [{}]</text>\n",
+                     X(0.5 * (xmin + xmax)), Y(ymin) + 40, escape(ux), escape(unit));
+  svg += fmt::format(
+      "<text x=\"{0:.1f}\" y=\"{1:.1f}\" text-anchor=\"middle\" transform=\"rotate(-90 {0:.1f} "
+      "{1:.1f})\">{2} [{3}]</text>\n",
+      X(xmin) - 45, Y(0.5 * (ymin + ymax)), escape(uy), escape(unit));
 
   // Curves: interior barriers first, thin; the outer boundary over them, bold.
   for (const char* kind : {"interior", "unclassified", "outer"}) {
@@ -113,9 +126,12 @@ std::string boundary_svg(const json& doc) {
       for (const json& piece : b["pieces"]) {
         if (piece["kind"] != kind) continue;
         std::string pts;
-        for (const json& U : piece["samples"]) pts += fmt::format("{:.2f},{:.2f} ", X(U[0].get<double>()), Y(U[1].get<double>()));
-        svg += fmt::format("<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"{}\" stroke-linejoin=\"round\" points=\"{}\"/>\n",
-                           outer ? "#0b2e59" : "#7a7a7a", outer ? "2.6" : "1.0", pts);
+        for (const json& U : piece["samples"])
+          pts += fmt::format("{:.2f},{:.2f} ", X(U[0].get<double>()), Y(U[1].get<double>()));
+        svg += fmt::format(
+            "<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"{}\" stroke-linejoin=\"round\" "
+            "points=\"{}\"/>\n",
+            outer ? "#0b2e59" : "#7a7a7a", outer ? "2.6" : "1.0", pts);
       }
     }
   }
@@ -132,32 +148,45 @@ std::string boundary_svg(const json& doc) {
     placed.emplace_back(x, y);
     ++number;
     const bool degenerate = p["type"] == "degenerate";
-    svg += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"4\" fill=\"{}\" stroke=\"black\"/>\n", X(x), Y(y),
-                       degenerate ? "#e67e22" : "#e74c3c");
-    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"11\">{}</text>\n", X(x) + 5, Y(y) - 5, number);
+    svg += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"4\" fill=\"{}\" stroke=\"black\"/>\n", X(x),
+                       Y(y), degenerate ? "#e67e22" : "#e74c3c");
+    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"11\">{}</text>\n", X(x) + 5, Y(y) - 5,
+                       number);
   }
 
   // Legend and figures.
   const double lx = X(xmax) + 20;
   double ly = Y(ymax) + 10;
-  svg += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"24\" height=\"12\" fill=\"#d6e6f5\"/>"
-                     "<text x=\"{:.1f}\" y=\"{:.1f}\">reachable</text>\n", lx, ly, lx + 32, ly + 11);
+  svg += fmt::format(
+      "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"24\" height=\"12\" fill=\"#d6e6f5\"/>"
+      "<text x=\"{:.1f}\" y=\"{:.1f}\">reachable</text>\n",
+      lx, ly, lx + 32, ly + 11);
   ly += 24;
-  svg += fmt::format("<line x1=\"{0:.1f}\" x2=\"{1:.1f}\" y1=\"{2:.1f}\" y2=\"{2:.1f}\" stroke=\"#0b2e59\" stroke-width=\"2.6\"/>"
-                     "<text x=\"{3:.1f}\" y=\"{4:.1f}\">outer boundary</text>\n", lx, lx + 24, ly + 6, lx + 32, ly + 10);
+  svg += fmt::format(
+      "<line x1=\"{0:.1f}\" x2=\"{1:.1f}\" y1=\"{2:.1f}\" y2=\"{2:.1f}\" stroke=\"#0b2e59\" "
+      "stroke-width=\"2.6\"/>"
+      "<text x=\"{3:.1f}\" y=\"{4:.1f}\">outer boundary</text>\n",
+      lx, lx + 24, ly + 6, lx + 32, ly + 10);
   ly += 24;
-  svg += fmt::format("<line x1=\"{0:.1f}\" x2=\"{1:.1f}\" y1=\"{2:.1f}\" y2=\"{2:.1f}\" stroke=\"#7a7a7a\" stroke-width=\"1\"/>"
-                     "<text x=\"{3:.1f}\" y=\"{4:.1f}\">interior barrier</text>\n", lx, lx + 24, ly + 6, lx + 32, ly + 10);
+  svg += fmt::format(
+      "<line x1=\"{0:.1f}\" x2=\"{1:.1f}\" y1=\"{2:.1f}\" y2=\"{2:.1f}\" stroke=\"#7a7a7a\" "
+      "stroke-width=\"1\"/>"
+      "<text x=\"{3:.1f}\" y=\"{4:.1f}\">interior barrier</text>\n",
+      lx, lx + 24, ly + 6, lx + 32, ly + 10);
   ly += 24;
-  svg += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"#e74c3c\" stroke=\"black\"/>"
-                     "<text x=\"{:.1f}\" y=\"{:.1f}\">bifurcation point</text>\n", lx + 12, ly + 6, lx + 32, ly + 10);
+  svg += fmt::format(
+      "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"#e74c3c\" stroke=\"black\"/>"
+      "<text x=\"{:.1f}\" y=\"{:.1f}\">bifurcation point</text>\n",
+      lx + 12, ly + 6, lx + 32, ly + 10);
   ly += 36;
   const json& stats = doc["stats"];
-  std::vector<std::string> lines = {fmt::format("{} branches", stats["branches"].get<int>()),
-                                    fmt::format("{} points ({} drawn)", stats["points"].get<int>(), number),
-                                    fmt::format("{} patches, order {}", stats["patches"].get<int>(), doc["settings"]["order"].get<int>()),
-                                    fmt::format("max |R| = {:.1e}", stats["max_residual"].get<double>())};
-  if (doc.contains("workspace")) lines.push_back(fmt::format("area = {:.6f} {}²", doc["workspace"]["area"].get<double>(), unit));
+  std::vector<std::string> lines = {
+      fmt::format("{} branches", stats["branches"].get<int>()),
+      fmt::format("{} points ({} drawn)", stats["points"].get<int>(), number),
+      fmt::format("{} patches, order {}", stats["patches"].get<int>(), doc["settings"]["order"].get<int>()),
+      fmt::format("max |R| = {:.1e}", stats["max_residual"].get<double>())};
+  if (doc.contains("workspace"))
+    lines.push_back(fmt::format("area = {:.6f} {}²", doc["workspace"]["area"].get<double>(), unit));
   for (const std::string& line : lines) {
     svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" fill=\"#333\">{}</text>\n", lx, ly, escape(line));
     ly += 18;

@@ -8,14 +8,13 @@ namespace frontier {
 
 namespace {
 
-std::string count(int n, const char* what) {
-  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
-}
+std::string count(int n, const char* what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); }
 
 }  // namespace
 
 MechanismModel::MechanismModel(std::string name, std::string source, MechanismSpec spec, Sizes sizes,
-                               bool wrt_outputs, DoubleBoundary boundary, TaylorBoundary boundary_series, Loop loop)
+                               bool wrt_outputs, DoubleBoundary boundary, TaylorBoundary boundary_series,
+                               Loop loop)
     : name_(std::move(name)),
       source_(std::move(source)),
       spec_(std::move(spec)),
@@ -35,7 +34,8 @@ MechanismModel::MechanismModel(std::string name, std::string source, MechanismSp
                        " but ResidualW's v has " + std::to_string(sizes_.inputs));
   }
   if (static_cast<int>(spec_.parameters.size()) != sizes_.parameters) {
-    problems.push_back("describe() declares " + count(static_cast<int>(spec_.parameters.size()), "parameter") +
+    problems.push_back("describe() declares " +
+                       count(static_cast<int>(spec_.parameters.size()), "parameter") +
                        " but ResidualW takes " + std::to_string(sizes_.parameters));
   }
   for (const Joint& j : spec_.joints) {
@@ -55,8 +55,8 @@ MechanismModel::MechanismModel(std::string name, std::string source, MechanismSp
     }
   }
   if (!spec_.start.empty() && static_cast<int>(spec_.start.size()) != unknowns()) {
-    problems.push_back("the start point has " + std::to_string(spec_.start.size()) + " values but U = (u, v, xi) has " +
-                       std::to_string(unknowns()));
+    problems.push_back("the start point has " + std::to_string(spec_.start.size()) +
+                       " values but U = (u, v, xi) has " + std::to_string(unknowns()));
   }
   if (spec_.order < 1 || spec_.order > 60) {
     problems.push_back("order " + std::to_string(spec_.order) + " is outside 1..60");
@@ -89,7 +89,8 @@ std::vector<double> MechanismModel::parameters(const std::map<std::string, doubl
   return values;
 }
 
-Residual MechanismModel::boundary(const std::vector<double>& parameters, const std::vector<Slice>& slices) const {
+Residual MechanismModel::boundary(const std::vector<double>& parameters,
+                                  const std::vector<Slice>& slices) const {
   const int directions = wrt_outputs_ ? sizes_.outputs : sizes_.inputs;
   const int base = sizes_.equations + directions + 1;
   const int n = unknowns();
@@ -105,7 +106,8 @@ Residual MechanismModel::boundary(const std::vector<double>& parameters, const s
                          std::to_string(parameters.size()));
   }
   for (const Slice& s : slices) {
-    if (s.a.size() != sizes_.outputs) throw MechanismError("a slice equation must have one coefficient per output");
+    if (s.a.size() != sizes_.outputs)
+      throw MechanismError("a slice equation must have one coefficient per output");
   }
   const int nu = sizes_.outputs;
   auto value = [f = boundary_, parameters, slices, base, nu](const double* U, double* R) {
@@ -129,7 +131,9 @@ Residual MechanismModel::boundary(const std::vector<double>& parameters, const s
 
 std::function<void(const double*, const double*, double*)> MechanismModel::loop(
     const std::vector<double>& parameters) const {
-  return [f = loop_, parameters](const double* u, const double* v, double* RW) { f(u, v, parameters.data(), RW); };
+  return [f = loop_, parameters](const double* u, const double* v, double* RW) {
+    f(u, v, parameters.data(), RW);
+  };
 }
 
 Eigen::VectorXd MechanismModel::joint_coordinates(const Eigen::VectorXd& v) const {

@@ -33,15 +33,16 @@ Eigen::VectorXd sample_inputs(const MechanismModel& m, Samples& rng) {
   Eigen::VectorXd v(m.sizes().inputs);
   for (int i = 0; i < v.size(); ++i) {
     v[i] = m.spec().joints[static_cast<std::size_t>(i)].limited ? rng.uniform(-M_PI / 2, M_PI / 2)
-                                                                 : rng.uniform(-M_PI, M_PI);
+                                                                : rng.uniform(-M_PI, M_PI);
   }
   return v;
 }
 
 // Outputs u with RW(u, v) = 0 by Newton's method in u from `guess` (central differences: the loop equations
 // are cheap, and this only has to find a point, not be exact to rounding; the projection that follows is).
-std::optional<Eigen::VectorXd> solve_outputs(const std::function<void(const double*, const double*, double*)>& loop,
-                                             const Eigen::VectorXd& v, Eigen::VectorXd u, int equations) {
+std::optional<Eigen::VectorXd> solve_outputs(
+    const std::function<void(const double*, const double*, double*)>& loop, const Eigen::VectorXd& v,
+    Eigen::VectorXd u, int equations) {
   if (equations != u.size()) return std::nullopt;
   Eigen::VectorXd R(equations), Rp(equations), Rm(equations);
   for (int it = 0; it < 30; ++it) {
@@ -83,33 +84,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Patch index and parameter a of σ.
-std::pair<std::size_t, double> locate_sigma(const Branch& branch, double sigma) {
-  const std::size_t count = branch.patches.size();
-  const double clamped = std::clamp(sigma, 0.0, static_cast<double>(count));
-  const std::size_t i = std::min(count - 1, static_cast<std::size_t>(clamped));
-  return {i, (clamped - static_cast<double>(i)) * branch.patches[i].a_max};
-}
-
 }  // namespace
-
-Eigen::VectorXd point_at_sigma(const Branch& branch, double sigma) {
-  const auto [i, a] = locate_sigma(branch, sigma);
-  return branch.patches[i].at(a);
-}
-
-std::vector<double> patch_starts(const Branch& branch) {
-  std::vector<double> starts(branch.patches.size() + 1, 0.0);
-  for (std::size_t i = 0; i < branch.patches.size(); ++i) {
-    starts[i + 1] = starts[i] + branch.arclength_in_patch(i, branch.patches[i].a_max);
-  }
-  return starts;
-}
-
-double arclength_at_sigma(const Branch& branch, const std::vector<double>& starts, double sigma) {
-  const auto [i, a] = locate_sigma(branch, sigma);
-  return starts[i] + branch.arclength_in_patch(i, a);
-}
 
 WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const BoundaryRequest& request) {
   WorkspaceBoundary out;
@@ -128,8 +103,8 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
   double extent = 0;
   for (int k = 0; k < std::max(request.sample_seeds, 16); ++k) {
     const Eigen::VectorXd v = sample_inputs(mechanism, rng);
-    const Eigen::VectorXd guess = configurations.empty() ? Eigen::VectorXd(Eigen::VectorXd::Zero(nu))
-                                                         : configurations.back().first;
+    const Eigen::VectorXd guess =
+        configurations.empty() ? Eigen::VectorXd(Eigen::VectorXd::Zero(nu)) : configurations.back().first;
     if (const auto u = solve_outputs(loop, v, guess, ne)) {
       configurations.emplace_back(*u, v);
       extent = std::max(extent, u->lpNorm<Eigen::Infinity>());
@@ -143,7 +118,8 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
 
   std::vector<Seed> seeds;
   auto seed_at = [&](const Eigen::VectorXd& U) {
-    const std::optional<Eigen::VectorXd> t = tangent_at(residual.jacobian(U), Eigen::VectorXd::Zero(U.size()));
+    const std::optional<Eigen::VectorXd> t =
+        tangent_at(residual.jacobian(U), Eigen::VectorXd::Zero(U.size()));
     // A start on a singular point of the curve (a bifurcation) still has directions: the null space.
     Eigen::VectorXd direction = t ? *t : Eigen::VectorXd::Unit(U.size(), 0);
     if (!t) {
@@ -196,8 +172,9 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
       out.max_residual = std::max(out.max_residual, residual(U).lpNorm<Eigen::Infinity>());
     }
     if (b.end == BranchEnd::kFailed || b.end == BranchEnd::kPatchLimit) {
-      out.failure += (out.failure.empty() ? "" : "\n") + std::string("a branch ended early (") + b.message +
-                     "); the graph may be incomplete. Try a lower order or a larger tolerance (--order, --tol).";
+      out.failure +=
+          (out.failure.empty() ? "" : "\n") + std::string("a branch ended early (") + b.message +
+          "); the graph may be incomplete. Try a lower order or a larger tolerance (--order, --tol).";
     }
   }
   for (const std::string& n : out.graph.notes) out.notes.push_back(n);
@@ -209,19 +186,9 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
     const auto t1 = std::chrono::steady_clock::now();
     std::vector<PlanarCurve> curves;
     for (std::size_t i = 0; i < out.graph.branches.size(); ++i) {
-      const Branch* b = &out.graph.branches[i];
-      if (b->patches.empty() || !(b->length() > 0)) continue;  // a start that went nowhere
-      PlanarCurve c;
-      c.id = static_cast<int>(i);
-      c.length = static_cast<double>(b->patches.size());
-      c.closed = b->end == BranchEnd::kClosed;
-      c.point = [b](double sigma) -> Eigen::Vector2d { return point_at_sigma(*b, sigma).head(2); };
-      c.derivative = [b](double sigma) -> Eigen::Vector2d {
-        const auto [k, a] = locate_sigma(*b, sigma);
-        return b->patches[k].a_max * b->patches[k].derivative(a).head(2);
-      };
-      c.inputs = [b, nu, nv](double sigma) -> Eigen::VectorXd { return point_at_sigma(*b, sigma).segment(nu, nv); };
-      curves.push_back(std::move(c));
+      const Branch& b = out.graph.branches[i];
+      if (b.patches.empty() || !(b.length() > 0)) continue;  // a start that went nowhere
+      curves.push_back(planar_curve(b, static_cast<int>(i), 0, nu, nv).curve);
       out.planar_curves.push_back(static_cast<int>(i));
     }
     InverseKinematicsOptions ik_options;
@@ -236,8 +203,9 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
       say("area " + std::to_string(out.planar->area) + " in " + std::to_string(out.planar->loops.size()) +
           " loops");
     } catch (const std::exception& e) {
-      out.failure += (out.failure.empty() ? "" : "\n") + std::string("the outer boundary could not be told from ") +
-                     "interior barriers (" + e.what() + "); the branches are written unclassified";
+      out.failure += (out.failure.empty() ? "" : "\n") +
+                     std::string("the outer boundary could not be told from ") + "interior barriers (" +
+                     e.what() + "); the branches are written unclassified";
     }
     out.seconds_classification = seconds_since(t1);
   }

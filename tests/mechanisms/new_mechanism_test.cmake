@@ -44,6 +44,7 @@ endif()
 
 file(WRITE ${WORK}/src/mechanisms/bad_include.cpp "#include <cmath>\n#include <iostream>\nvoid ResidualW(const double u[1], const double v[1], double RW[1]) { RW[0] = u[0] - v[0]; }\n")
 execute_process(COMMAND ${configure} RESULT_VARIABLE status OUTPUT_QUIET ERROR_VARIABLE err)
-if(status EQUAL 0 OR NOT err MATCHES "bad_include.cpp:2: error: a mechanism file may include only")
+# (CMake wraps the message's lines, so the location and the text are matched apart.)
+if(status EQUAL 0 OR NOT err MATCHES "bad_include.cpp:2:[ \n]+error: a mechanism file may include only")
   message(FATAL_ERROR "a forbidden include was not reported at its line:\n${err}")
 endif()

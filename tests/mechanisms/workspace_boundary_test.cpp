@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "frontier/inverse_kinematics.hpp"
 #include "output/boundary_json.hpp"
 #include "output/boundary_svg.hpp"
 
@@ -46,10 +47,12 @@ TEST(WorkspaceBoundary, RrrGraphCoversTheEdgeOfTheSampledJointSpace) {
   for (int i = 0; i <= kGrid; ++i) {
     for (int j = 0; j <= kGrid; ++j) {
       for (int k = 0; k <= kGrid; ++k) {
-        const double t1 = -a + 2 * a * i / kGrid, t2 = t1 - a + 2 * a * j / kGrid, t3 = t2 - a + 2 * a * k / kGrid;
+        const double t1 = -a + 2 * a * i / kGrid, t2 = t1 - a + 2 * a * j / kGrid,
+                     t3 = t2 - a + 2 * a * k / kGrid;
         const double x = 4 * std::cos(t1) + 2 * std::cos(t2) + std::cos(t3);
         const double y = 4 * std::sin(t1) + 2 * std::sin(t2) + std::sin(t3);
-        hit[static_cast<std::size_t>(static_cast<int>((y - lo) / px) * kPixels + static_cast<int>((x - lo) / px))] = 1;
+        hit[static_cast<std::size_t>(static_cast<int>((y - lo) / px) * kPixels +
+                                     static_cast<int>((x - lo) / px))] = 1;
       }
     }
   }
@@ -63,7 +66,8 @@ TEST(WorkspaceBoundary, RrrGraphCoversTheEdgeOfTheSampledJointSpace) {
       if (!hit[static_cast<std::size_t>(r * kPixels + c)]) continue;
       bool on_edge = false;
       for (int dr = -1; dr <= 1; ++dr) {
-        for (int dc = -1; dc <= 1; ++dc) on_edge = on_edge || !hit[static_cast<std::size_t>((r + dr) * kPixels + c + dc)];
+        for (int dc = -1; dc <= 1; ++dc)
+          on_edge = on_edge || !hit[static_cast<std::size_t>((r + dr) * kPixels + c + dc)];
       }
       if (!on_edge) continue;
       ++edge;
@@ -75,6 +79,70 @@ TEST(WorkspaceBoundary, RrrGraphCoversTheEdgeOfTheSampledJointSpace) {
   }
   EXPECT_GT(edge, 200);
   EXPECT_EQ(missed, 0) << "of " << edge << " edge pixels";
+
+  // Conversely, every sample of the outer boundary lies on the sampled edge, within two pixels of an edge
+  // pixel: nothing inside the sampled region, or outside it, is called the outer boundary.
+  ASSERT_TRUE(b.planar.has_value());
+  std::vector<Eigen::Vector2d> edge_centres;
+  for (int r = 1; r + 1 < kPixels; ++r) {
+    for (int c = 1; c + 1 < kPixels; ++c) {
+      if (!hit[static_cast<std::size_t>(r * kPixels + c)]) continue;
+      bool on_edge = false;
+      for (int dr = -1; dr <= 1; ++dr) {
+        for (int dc = -1; dc <= 1; ++dc)
+          on_edge = on_edge || !hit[static_cast<std::size_t>((r + dr) * kPixels + c + dc)];
+      }
+      if (on_edge) edge_centres.emplace_back(lo + (c + 0.5) * px, lo + (r + 0.5) * px);
+    }
+  }
+  int outer_samples = 0, off_edge = 0;
+  for (const frontier::PlanarPiece& piece : b.planar->pieces) {
+    if (piece.kind != frontier::PieceKind::kOuter || piece.duplicate_of >= 0) continue;
+    const int id = b.planar_curves[static_cast<std::size_t>(piece.curve)];
+    const frontier::PlanarCurve curve =
+        frontier::planar_curve(b.graph.branches[static_cast<std::size_t>(id)], id).curve;
+    // s_end < s_begin: the piece runs through the start of a closed curve.
+    const double span = piece.s_end >= piece.s_begin ? piece.s_end - piece.s_begin
+                                                     : piece.s_end + curve.length - piece.s_begin;
+    for (int k = 0; k <= 20; ++k) {
+      double t = piece.s_begin + span * k / 20;
+      if (t > curve.length) t -= curve.length;
+      const Eigen::Vector2d q = curve.point(t);
+      double best = 1e9;
+      for (const Eigen::Vector2d& e : edge_centres) best = std::min(best, (e - q).norm());
+      ++outer_samples;
+      if (best > 2 * px) ++off_edge;
+    }
+  }
+  EXPECT_GT(outer_samples, 100);
+  EXPECT_EQ(off_edge, 0) << "of " << outer_samples << " outer-boundary samples";
+}
+
+// The area against a Monte-Carlo estimate that uses only inverse kinematics: uniform points in a box around
+// the workspace, each reachable or not; the estimate's standard error is A sqrt(p (1 - p) / N).
+TEST(WorkspaceBoundary, RrrAreaAgreesWithMonteCarlo) {
+  const WorkspaceBoundary& b = rrr();
+  ASSERT_TRUE(b.planar.has_value());
+  const auto& m = frontier::find_mechanism("rrr");
+  const frontier::InverseKinematics ik(m.loop(b.parameters), 2, 3, 2);
+  constexpr int kPoints = 1500;
+  constexpr double kHalf = 7.5;  // the arm reaches 7 at most
+  std::uint64_t state = 12345;
+  auto uniform = [&state] {  // splitmix64: the same points everywhere
+    state += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  int inside = 0;
+  for (int i = 0; i < kPoints; ++i) {
+    const Eigen::Vector2d u(kHalf * (2 * uniform() - 1), kHalf * (2 * uniform() - 1));
+    inside += ik.reachable(Eigen::VectorXd(u)) ? 1 : 0;
+  }
+  const double box = 4 * kHalf * kHalf, p = static_cast<double>(inside) / kPoints;
+  const double estimate = box * p, error = box * std::sqrt(p * (1 - p) / kPoints);
+  EXPECT_NEAR(b.planar->area, estimate, 3 * error) << "Monte-Carlo " << estimate << " ± " << error;
 }
 
 // The 2R arm with both joints limited: an annular sector with two more arcs, whose area is known in closed
@@ -89,8 +157,8 @@ TEST(WorkspaceBoundary, RrAreaIsTheClosedForm) {
     if (piece.kind != frontier::PieceKind::kOuter || piece.duplicate_of >= 0) continue;
     const int id = b.planar_curves[static_cast<std::size_t>(piece.curve)];
     const frontier::Branch& branch = b.graph.branches[static_cast<std::size_t>(id)];
-    const Eigen::VectorXd U = frontier::point_at_sigma(branch, 0.5 * (piece.s_begin + piece.s_end));
-    const Eigen::Vector2d u = U.head(2);
+    const Eigen::Vector2d u =
+        frontier::planar_curve(branch, id).curve.point(0.5 * (piece.s_begin + piece.s_end));
     const double r = u.norm();
     const double inner = std::sqrt(1 + 0.36 + 2 * 0.6 * std::cos(5 * M_PI / 6));
     const double outer = std::sqrt(1 + 0.36 + 2 * 0.6 * std::cos(M_PI / 6));
@@ -114,7 +182,8 @@ TEST(WorkspaceBoundary, JsonDocumentHoldsPointsBranchesAndPieces) {
       const auto& samples = piece["samples"];
       for (std::size_t i = 1; i < samples.size(); ++i) {
         Eigen::VectorXd p(7), q(7);
-        for (int k = 0; k < 7; ++k) p[k] = samples[i - 1][static_cast<std::size_t>(k)], q[k] = samples[i][static_cast<std::size_t>(k)];
+        for (int k = 0; k < 7; ++k)
+          p[k] = samples[i - 1][static_cast<std::size_t>(k)], q[k] = samples[i][static_cast<std::size_t>(k)];
         // Chords are no longer than arcs: the spacing promise in arclength bounds them.
         EXPECT_LE((p - q).norm(), 0.01 * b.scale * (1 + 1e-9));
       }

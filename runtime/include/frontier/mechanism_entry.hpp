@@ -18,8 +18,8 @@ namespace frontier {
 /// `tangent` calls ResidualW_d of the augmented system, `primal` calls ResidualW(u, v, RW[, p]); `sizes` is
 /// the generated ResidualW_sizes: u, v, RW and the parameter array when there is one.
 template <class Tangent, class Primal, std::size_t N>
-MechanismModel make_mechanism_model(std::string name, std::string source, MechanismSpec spec, const int (&sizes)[N],
-                                    bool wrt_outputs, Tangent tangent, Primal primal) {
+MechanismModel make_mechanism_model(std::string name, std::string source, MechanismSpec spec,
+                                    const int (&sizes)[N], bool wrt_outputs, Tangent tangent, Primal primal) {
   static_assert(N == 3 || N == 4, "a residual ResidualW(u, v, RW) or ResidualW(u, v, RW, p)");
   MechanismModel::Sizes s;
   s.outputs = sizes[0];

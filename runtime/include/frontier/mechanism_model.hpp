@@ -67,7 +67,8 @@ class MechanismModel {
   /// curves: a planar workspace takes no slice, a spatial one takes one; anything else is a MechanismError.
   Residual boundary(const std::vector<double>& parameters, const std::vector<Slice>& slices = {}) const;
   /// RW(u, v) for these parameter values: the mechanism's own equations, for inverse kinematics.
-  std::function<void(const double* u, const double* v, double* RW)> loop(const std::vector<double>& parameters) const;
+  std::function<void(const double* u, const double* v, double* RW)> loop(
+      const std::vector<double>& parameters) const;
 
   /// The physical identity of U: joint coordinates θ(v) (cos and sin for a free joint), u, and ξ up to its
   /// sign (the products ξ_i ξ_j).

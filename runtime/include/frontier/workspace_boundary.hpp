@@ -28,7 +28,7 @@ struct BoundaryRequest {
   int sample_seeds = 24;                     // joint-space samples projected onto the boundary system
   std::uint64_t seed = 1;                    // of those samples
   int max_branches = 400;
-  bool classify = true;                      // outer/interior pieces and the region (planar only)
+  bool classify = true;                              // outer/interior pieces and the region (planar only)
   std::function<void(const std::string&)> progress;  // one line at a time, for a person watching
 };
 
@@ -39,8 +39,11 @@ struct WorkspaceBoundary {
   Eigen::VectorXd start;
   BranchGraph graph;
   std::optional<PlanarWorkspace> planar;  // for a mechanism with two outputs
-  std::vector<int> planar_curves;         // the branch of each curve of `planar` (PlanarPiece::curve)
-  double max_residual = 0;                // |R|∞ over samples of every branch, at most 0.01 apart
+  /// The branch of each curve of `planar` (PlanarPiece::curve). The curves are planar_curve(branch): their
+  /// parameter, and the pieces' s_begin and s_end, are the patches' own parameter laid end to end;
+  /// planar_curve(branch).arclength converts to the branch's arclength.
+  std::vector<int> planar_curves;
+  double max_residual = 0;  // |R|∞ over samples of every branch, at most 0.01 apart
   int patches = 0;
   double seconds_graph = 0, seconds_classification = 0;
   std::vector<std::string> notes;
@@ -48,13 +51,6 @@ struct WorkspaceBoundary {
   /// computed before is kept in the other fields.
   std::string failure;
 };
-
-/// The classification parametrises each branch by σ: patch i covers σ ∈ [i, i + 1], so that a point costs
-/// one Horner evaluation and no arclength inversion; PlanarPiece::s_begin and s_end are in σ. These map σ to
-/// the point and to arclength (`starts`: the cumulative arclength of the patches, patch_starts(branch)).
-Eigen::VectorXd point_at_sigma(const Branch& branch, double sigma);
-std::vector<double> patch_starts(const Branch& branch);
-double arclength_at_sigma(const Branch& branch, const std::vector<double>& starts, double sigma);
 
 /// Throws MechanismError for a request the mechanism cannot take (unknown parameter, bad start point);
 /// failures of the continuation are reported in WorkspaceBoundary::failure with the partial result.
