@@ -13,3 +13,7 @@ target_link_libraries(runtime_bench PRIVATE benchmark::benchmark frontier::runti
 
 add_executable(boundary_bench boundary_bench.cpp)
 target_link_libraries(boundary_bench PRIVATE benchmark::benchmark frontier::mechanisms frontier::compile_options)
+
+# Frontier's side of bench/run-peers.
+add_executable(peer_frontier peer_frontier.cpp)
+target_link_libraries(peer_frontier PRIVATE frontier::mechanisms frontier::compile_options)

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 namespace frontier {
 
@@ -110,21 +111,21 @@ Residual MechanismModel::boundary(const std::vector<double>& parameters,
       throw MechanismError("a slice equation must have one coefficient per output");
   }
   const int nu = sizes_.outputs;
-  auto value = [f = boundary_, parameters, slices, base, nu](const double* U, double* R) {
-    f(U, parameters.data(), R);
+  // The slice equations a·u - c, appended after the boundary system, on either scalar type.
+  auto append_slices = [slices, base, nu](const auto* U, auto* R) {
     for (std::size_t k = 0; k < slices.size(); ++k) {
-      double r = -slices[k].c;
+      std::decay_t<decltype(U[0])> r = -slices[k].c;
       for (int i = 0; i < nu; ++i) r += slices[k].a[i] * U[i];
       R[base + static_cast<int>(k)] = r;
     }
   };
-  auto series = [f = boundary_series_, parameters, slices, base, nu](const Taylor* U, Taylor* R) {
+  auto value = [f = boundary_, parameters, append_slices](const double* U, double* R) {
     f(U, parameters.data(), R);
-    for (std::size_t k = 0; k < slices.size(); ++k) {
-      Taylor r = -slices[k].c;
-      for (int i = 0; i < nu; ++i) r += slices[k].a[i] * U[i];
-      R[base + static_cast<int>(k)] = r;
-    }
+    append_slices(U, R);
+  };
+  auto series = [f = boundary_series_, parameters, append_slices](const Taylor* U, Taylor* R) {
+    f(U, parameters.data(), R);
+    append_slices(U, R);
   };
   return Residual(n, value, series);
 }

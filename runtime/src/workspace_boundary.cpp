@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "frontier/inverse_kinematics.hpp"
 
@@ -175,6 +176,24 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
       out.failure +=
           (out.failure.empty() ? "" : "\n") + std::string("a branch ended early (") + b.message +
           "); the graph may be incomplete. Try a lower order or a larger tolerance (--order, --tol).";
+    }
+  }
+  // The engine promises |R| <= bound along every patch; samples between its checks may exceed it a little,
+  // and the first-order method only puts the ends of its steps on the curve.
+  const double bound = out.anm.tolerance * out.scale;
+  if (out.max_residual > bound) {
+    char what_text[160];
+    std::snprintf(what_text, sizeof what_text,
+                  "the largest residual at samples of the branches is %.2e, above the bound %.2e",
+                  out.max_residual, bound);
+    const std::string what = what_text;
+    if (out.max_residual > 100 * bound) {
+      out.failure += (out.failure.empty() ? "" : "\n") + what +
+                     (out.anm.order == 1
+                          ? ": with order 1 only the ends of the steps are on the curve; use order 2 or more"
+                          : ": try a smaller tolerance or a lower order");
+    } else {
+      out.notes.push_back(what + " (between the points where each patch is checked)");
     }
   }
   for (const std::string& n : out.graph.notes) out.notes.push_back(n);

@@ -60,29 +60,7 @@ TEST(WorkspaceBoundary, RrrGraphCoversTheEdgeOfTheSampledJointSpace) {
   for (const auto& branch : b.graph.branches) {
     for (const Eigen::VectorXd& U : branch.samples(0.2 * px)) traced.emplace_back(U[0], U[1]);
   }
-  int edge = 0, missed = 0;
-  for (int r = 1; r + 1 < kPixels; ++r) {
-    for (int c = 1; c + 1 < kPixels; ++c) {
-      if (!hit[static_cast<std::size_t>(r * kPixels + c)]) continue;
-      bool on_edge = false;
-      for (int dr = -1; dr <= 1; ++dr) {
-        for (int dc = -1; dc <= 1; ++dc)
-          on_edge = on_edge || !hit[static_cast<std::size_t>((r + dr) * kPixels + c + dc)];
-      }
-      if (!on_edge) continue;
-      ++edge;
-      const Eigen::Vector2d centre(lo + (c + 0.5) * px, lo + (r + 0.5) * px);
-      double best = 1e9;
-      for (const Eigen::Vector2d& q : traced) best = std::min(best, (q - centre).norm());
-      if (best > 2 * px) ++missed;
-    }
-  }
-  EXPECT_GT(edge, 200);
-  EXPECT_EQ(missed, 0) << "of " << edge << " edge pixels";
-
-  // Conversely, every sample of the outer boundary lies on the sampled edge, within two pixels of an edge
-  // pixel: nothing inside the sampled region, or outside it, is called the outer boundary.
-  ASSERT_TRUE(b.planar.has_value());
+  // The edge: reached pixels with an unreached neighbour.
   std::vector<Eigen::Vector2d> edge_centres;
   for (int r = 1; r + 1 < kPixels; ++r) {
     for (int c = 1; c + 1 < kPixels; ++c) {
@@ -95,6 +73,18 @@ TEST(WorkspaceBoundary, RrrGraphCoversTheEdgeOfTheSampledJointSpace) {
       if (on_edge) edge_centres.emplace_back(lo + (c + 0.5) * px, lo + (r + 0.5) * px);
     }
   }
+  int missed = 0;
+  for (const Eigen::Vector2d& centre : edge_centres) {
+    double best = 1e9;
+    for (const Eigen::Vector2d& q : traced) best = std::min(best, (q - centre).norm());
+    if (best > 2 * px) ++missed;
+  }
+  EXPECT_GT(edge_centres.size(), 200u);
+  EXPECT_EQ(missed, 0) << "of " << edge_centres.size() << " edge pixels";
+
+  // Conversely, every sample of the outer boundary lies on the sampled edge, within two pixels of an edge
+  // pixel: nothing inside the sampled region, or outside it, is called the outer boundary.
+  ASSERT_TRUE(b.planar.has_value());
   int outer_samples = 0, off_edge = 0;
   for (const frontier::PlanarPiece& piece : b.planar->pieces) {
     if (piece.kind != frontier::PieceKind::kOuter || piece.duplicate_of >= 0) continue;

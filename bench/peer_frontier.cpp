@@ -1,0 +1,63 @@
+// Frontier's side of bench/run-peers: the complete boundary graph of a mechanism, repeated, as one JSON
+// object on stdout (median wall and CPU time, branches, distinct points, residuals), so that the script can
+// set it beside AUTO-07p's summary. The graph only: AUTO-07p computes no classification either.
+//
+//   peer_frontier NAME ORDER REPEAT
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <string>
+#include <vector>
+
+#include "frontier/workspace_boundary.hpp"
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: peer_frontier NAME ORDER REPEAT\n");
+    return 2;
+  }
+  const frontier::MechanismModel& m = frontier::find_mechanism(argv[1]);
+  frontier::BoundaryRequest request;
+  request.order = std::stoi(argv[2]);
+  request.classify = false;
+  const int repeat = std::max(1, std::stoi(argv[3]));
+  std::vector<double> wall, cpu;
+  frontier::WorkspaceBoundary b;
+  for (int r = 0; r < repeat; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
+    b = frontier::compute_boundary(m, request);
+    cpu.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
+    wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  // The points each method puts on the curve by construction: the patch starts, each corrected by Newton (for
+  // order 1, the corrected end of the previous step).
+  const frontier::Residual R = m.boundary(b.parameters);
+  double at_steps = 0;
+  for (const frontier::Branch& branch : b.graph.branches) {
+    for (const frontier::Patch& p : branch.patches) {
+      at_steps = std::max(at_steps, R(p.start()).lpNorm<Eigen::Infinity>());
+    }
+  }
+  int distinct = 0;
+  for (const frontier::GraphNode& n : b.graph.nodes) distinct += n.mirror_of < 0 ? 1 : 0;
+  std::printf(
+      "{\"method\": \"Frontier %s\", \"order\": %d, \"repetitions\": %d, \"wall_s_median\": %.6f, "
+      "\"cpu_s_median\": %.6f, \"branches\": %zu, \"points\": %zu, \"points_distinct\": %d, \"patches\": %d, "
+      "\"max_residual_samples\": %.3e, \"max_residual_steps\": %.3e, \"bound\": %.3e}\n",
+      request.order == 1 ? "first order (Euler-Newton)" : "ANM", request.order, repeat, median(wall), median(cpu),
+      b.graph.branches.size(), b.graph.nodes.size(), distinct, b.patches, b.max_residual, at_steps,
+      b.anm.tolerance * b.scale);
+  return 0;
+}
