@@ -1,5 +1,6 @@
 // The cost of the ANM engine: one patch against the order K (the tape makes it O(K²) in the number of
-// operations) and against the size of the system; patches and time per closed loop against K.
+// operations) and against the size of the system; patches and time per closed loop against K, with the plain
+// series and with Padé approximants.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -72,6 +73,35 @@ void BM_CircleLoopAgainstOrder(benchmark::State& state) {
 BENCHMARK(BM_CircleLoopAgainstOrder)
     ->ArgsProduct({{5, 10, 15, 20, 30}, {6, 10, 13}})
     ->Unit(benchmark::kMicrosecond);
+
+// Patches and time per closed loop, Padé approximants off (0) and on (1), against K, at |R| <= 1e-10: the
+// unit circle, and a loop without its symmetry (x² + y² - 1 + 0.1 sin(3x) e^(0.2y) = 0).
+void BM_LoopPade(benchmark::State& state) {
+  const int order = static_cast<int>(state.range(0));
+  const bool pade = state.range(1) != 0;
+  const bool symmetric = state.range(2) == 0;
+  const Residual r =
+      symmetric ? Residual::from(2, [](const auto* U, auto* R) { R[0] = U[0] * U[0] + U[1] * U[1] - 1.0; })
+                : Residual::from(2, [](const auto* U, auto* R) {
+                    R[0] = U[0] * U[0] + U[1] * U[1] - 1.0 + 0.1 * sin(3.0 * U[0]) * exp(0.2 * U[1]);
+                  });
+  const Eigen::Vector2d start = *frontier::project(r, Eigen::Vector2d(1, 0), 1e-14);
+  frontier::BranchOptions options;
+  options.anm.order = order;
+  options.anm.pade = pade;
+  options.max_patches = 10000;
+  std::size_t patches = 0, rational = 0;
+  for (auto _ : state) {
+    const frontier::Branch b = trace_branch(r, start, Eigen::Vector2d(0, 1), options);
+    if (b.end != frontier::BranchEnd::kClosed) state.SkipWithError("the loop did not close");
+    patches = b.patches.size();
+    rational = 0;
+    for (const frontier::Patch& p : b.patches) rational += p.rational();
+  }
+  state.counters["patches"] = static_cast<double>(patches);
+  state.counters["rational"] = static_cast<double>(rational);
+}
+BENCHMARK(BM_LoopPade)->ArgsProduct({{5, 10, 15, 20, 30, 40}, {0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
 
 // The classical first-order method (order 1: Euler predictor, Newton corrector) on the same loop.
 void BM_CircleLoopFirstOrder(benchmark::State& state) {

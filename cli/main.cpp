@@ -1,5 +1,9 @@
-// frontier: the command line. `frontier list` shows the mechanisms compiled in; `frontier boundary NAME`
-// computes a workspace boundary and writes boundary.json, branches.csv and boundary.svg.
+// frontier: the command line.
+//   frontier list                       the mechanisms compiled in
+//   frontier boundary NAME              a planar workspace boundary: boundary.json, branches.csv,
+//   boundary.svg frontier slices NAME --z ... --phi  slices of a spatial workspace: slices.json, slices.csv,
+//   slices.svg frontier singularities NAME         serial and parallel singularities: singularities.json,
+//   .csv, .svg
 //
 // Exit codes: 0 done; 1 computed only in part (the partial result is written, the reason is printed);
 // 2 bad command line; 3 a mechanism or parameter problem; 4 the output cannot be written.
@@ -11,9 +15,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "frontier/mechanism_model.hpp"
+#include "frontier/surface_mesh.hpp"
 #include "frontier/workspace_boundary.hpp"
 #include "output/atomic_file.hpp"
 #include "output/boundary_json.hpp"
@@ -58,7 +64,7 @@ int list_mechanisms() {
   return kOk;
 }
 
-struct BoundaryArgs {
+struct CommonArgs {
   std::string name;
   int order = 0;
   double tolerance = 0;
@@ -68,84 +74,450 @@ struct BoundaryArgs {
   bool quiet = false;
 };
 
-int run_boundary(const BoundaryArgs& args) {
+// The mechanism and the parameter overrides, checked before anything runs; the output folder made ready.
+struct Prepared {
   const frontier::MechanismModel* mechanism = nullptr;
   std::map<std::string, double> overrides;
+  fs::path dir;
+};
+
+std::optional<Prepared> prepare(const CommonArgs& args, int& exit_code) {
+  Prepared p;
   try {
-    mechanism = &frontier::find_mechanism(args.name);
-    for (const std::string& p : args.params) overrides.insert(parse_parameter(p));
-    mechanism->parameters(overrides);  // unknown names fail here, before anything runs
+    p.mechanism = &frontier::find_mechanism(args.name);
+    for (const std::string& text : args.params) p.overrides.insert(parse_parameter(text));
+    p.mechanism->parameters(p.overrides);  // unknown names fail here, before anything runs
   } catch (const frontier::MechanismError& e) {
     fmt::print(stderr, "frontier: error: {}\n", e.what());
-    return kMechanism;
+    exit_code = kMechanism;
+    return std::nullopt;
   } catch (const CLI::ValidationError& e) {
     fmt::print(stderr, "frontier: error: {}\n", e.what());
-    return kUsage;
+    exit_code = kUsage;
+    return std::nullopt;
   }
-  const fs::path dir = args.out.empty() ? fs::path("out") / args.name : fs::path(args.out);
+  p.dir = args.out.empty() ? fs::path("out") / args.name : fs::path(args.out);
   try {
-    frontier::output::prepare_output_directory(dir);
+    frontier::output::prepare_output_directory(p.dir);
   } catch (const frontier::output::OutputError& e) {
     fmt::print(stderr, "frontier: error: {}\n", e.what());
-    return kOutput;
+    exit_code = kOutput;
+    return std::nullopt;
   }
+  return p;
+}
 
+frontier::BoundaryRequest request_for(const CommonArgs& args, const Prepared& p) {
   frontier::BoundaryRequest request;
-  request.parameters = overrides;
+  request.parameters = p.overrides;
   request.order = args.order;
   request.tolerance = args.tolerance;
   request.sample_seeds = args.seeds;
   if (!args.quiet) request.progress = [](const std::string& line) { fmt::print(stderr, "  {}\n", line); };
+  return request;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Notes go to the JSON file in full; a person at the terminal gets the first few.
+void print_notes(const std::vector<std::string>& notes, const fs::path& file) {
+  constexpr std::size_t kNotesShown = 5;
+  for (std::size_t i = 0; i < notes.size() && i < kNotesShown; ++i)
+    fmt::print(stderr, "  note: {}\n", notes[i]);
+  if (notes.size() > kNotesShown)
+    fmt::print(stderr, "  ... {} more notes in {}\n", notes.size() - kNotesShown, file.string());
+}
+
+// Writes every file or reports the first that cannot be written.
+bool write_all(const std::vector<std::pair<fs::path, std::string>>& files) {
+  try {
+    for (const auto& [path, text] : files) frontier::output::write_file_atomically(path, text);
+  } catch (const frontier::output::OutputError& e) {
+    fmt::print(stderr, "frontier: error: {}\n", e.what());
+    return false;
+  }
+  return true;
+}
+
+int distinct_points(const frontier::WorkspaceBoundary& b) {
+  int distinct = 0;
+  for (const auto& n : b.graph.nodes) distinct += n.mirror_of < 0 ? 1 : 0;
+  return distinct;
+}
+
+int run_boundary(const CommonArgs& args) {
+  int code = kOk;
+  const std::optional<Prepared> p = prepare(args, code);
+  if (!p) return code;
+  const frontier::MechanismModel& mechanism = *p->mechanism;
+  if (mechanism.dimension(frontier::Singularity::kSerial) != 1) {
+    fmt::print(stderr,
+               "frontier: error: '{}' has {} outputs: its boundary is a surface; use frontier slices {} (or "
+               "frontier surface {})\n",
+               args.name, mechanism.sizes().outputs, args.name, args.name);
+    return kUsage;
+  }
+  const frontier::BoundaryRequest request = request_for(args, *p);
   const auto t0 = std::chrono::steady_clock::now();
   frontier::WorkspaceBoundary boundary;
   try {
-    if (!args.quiet) fmt::print(stderr, "frontier: boundary of '{}' ({})\n", args.name, mechanism->source());
-    boundary = frontier::compute_boundary(*mechanism, request);
+    if (!args.quiet) fmt::print(stderr, "frontier: boundary of '{}' ({})\n", args.name, mechanism.source());
+    boundary = frontier::compute_boundary(mechanism, request);
   } catch (const frontier::MechanismError& e) {
     fmt::print(stderr, "frontier: error: {}\n", e.what());
     return kMechanism;
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = seconds_since(t0);
 
-  try {
-    const nlohmann::json doc = frontier::output::boundary_json(*mechanism, boundary);
-    frontier::output::write_file_atomically(dir / "boundary.json", doc.dump(1) + "\n");
-    frontier::output::write_file_atomically(dir / "branches.csv",
-                                            frontier::output::branches_csv(*mechanism, boundary));
-    if (boundary.planar)
-      frontier::output::write_file_atomically(dir / "boundary.svg", frontier::output::boundary_svg(doc));
-  } catch (const frontier::output::OutputError& e) {
-    fmt::print(stderr, "frontier: error: {}\n", e.what());
-    return kOutput;
-  }
+  const nlohmann::json doc = frontier::output::boundary_json(mechanism, boundary);
+  std::vector<std::pair<fs::path, std::string>> files = {
+      {p->dir / "boundary.json", doc.dump(1) + "\n"},
+      {p->dir / "branches.csv", frontier::output::branches_csv(mechanism, boundary)}};
+  if (boundary.planar) files.emplace_back(p->dir / "boundary.svg", frontier::output::boundary_svg(doc));
+  if (!write_all(files)) return kOutput;
 
-  int distinct = 0;
-  for (const auto& n : boundary.graph.nodes) distinct += n.mirror_of < 0 ? 1 : 0;
   fmt::print("{:<22} {}\n", "mechanism", args.name);
   fmt::print("{:<22} {}\n", "branches", boundary.graph.branches.size());
   fmt::print("{:<22} {} ({} distinct up to the sign of xi)\n", "bifurcation points",
-             boundary.graph.nodes.size(), distinct);
+             boundary.graph.nodes.size(), distinct_points(boundary));
   fmt::print("{:<22} {}\n", "patches", boundary.patches);
   fmt::print("{:<22} {:.2e} (bound {:.2e})\n", "max residual", boundary.max_residual,
              boundary.anm.tolerance * boundary.scale);
   if (boundary.planar) fmt::print("{:<22} {:.9f}\n", "workspace area", boundary.planar->area);
   fmt::print("{:<22} {:.1f} ms (graph {:.1f} ms, classification {:.1f} ms)\n", "wall time", 1e3 * seconds,
              1e3 * boundary.seconds_graph, 1e3 * boundary.seconds_classification);
-  fmt::print("{:<22} {}\n", "written to", dir.string());
-  // Notes go to boundary.json in full; a person at the terminal gets the first few.
-  constexpr std::size_t kNotesShown = 5;
-  for (std::size_t i = 0; i < boundary.notes.size() && i < kNotesShown; ++i) {
-    fmt::print(stderr, "  note: {}\n", boundary.notes[i]);
-  }
-  if (boundary.notes.size() > kNotesShown) {
-    fmt::print(stderr, "  ... {} more notes in {}\n", boundary.notes.size() - kNotesShown,
-               (dir / "boundary.json").string());
-  }
+  fmt::print("{:<22} {}\n", "written to", p->dir.string());
+  print_notes(boundary.notes, p->dir / "boundary.json");
   if (!boundary.failure.empty()) {
     fmt::print(stderr, "frontier: incomplete: {}\n", boundary.failure);
     return kPartial;
   }
   return kOk;
+}
+
+// One traced system per slice (or a single one without slices), as documents, with the CSV rows of all.
+struct Traced {
+  std::vector<nlohmann::json> docs;
+  std::string csv;
+  std::vector<std::string> notes, failures;
+};
+
+// Traces `kind` on every slice of `slices` (none: the system itself), printing one line a slice.
+std::optional<Traced> trace(const CommonArgs& args, const Prepared& p, frontier::Singularity kind,
+                            const std::vector<frontier::SlicePlane>& slices, int& code) {
+  Traced out;
+  const std::vector<std::optional<frontier::SlicePlane>> planes = [&] {
+    std::vector<std::optional<frontier::SlicePlane>> v(slices.begin(), slices.end());
+    if (v.empty()) v.emplace_back();
+    return v;
+  }();
+  for (const auto& plane : planes) {
+    frontier::BoundaryRequest request = request_for(args, p);
+    request.kind = kind;
+    request.slice = plane;
+    request.progress = nullptr;
+    const auto t0 = std::chrono::steady_clock::now();
+    frontier::WorkspaceBoundary b;
+    try {
+      b = frontier::compute_boundary(*p.mechanism, request);
+    } catch (const frontier::MechanismError& e) {
+      fmt::print(stderr, "frontier: error: {}\n", e.what());
+      code = kMechanism;
+      return std::nullopt;
+    }
+    const std::string label = plane ? plane->label() : std::string(frontier::to_string(kind));
+    if (!args.quiet) {
+      fmt::print(stderr, "  {:<16} {:>3} branches {:>3} points {:>5} patches  max |R| {:.1e}{}  {:.1f} ms\n",
+                 label, b.graph.branches.size(), distinct_points(b), b.patches, b.max_residual,
+                 b.planar ? fmt::format("  area {:.6f}", b.planar->area) : "", 1e3 * seconds_since(t0));
+    }
+    out.docs.push_back(frontier::output::boundary_json(*p.mechanism, b));
+    const std::string rows = frontier::output::branches_csv(*p.mechanism, b);
+    const std::size_t header_end = rows.find('\n') + 1;
+    if (out.csv.empty()) out.csv = "system,slice,level," + rows.substr(0, header_end);
+    const std::string prefix = fmt::format("{},{},{:.17g},", frontier::to_string(kind),
+                                           plane ? plane->family : "none", plane ? plane->level : 0.0);
+    for (std::size_t i = header_end; i < rows.size();) {
+      const std::size_t next = rows.find('\n', i) + 1;
+      out.csv += prefix + rows.substr(i, next - i);
+      i = next;
+    }
+    for (const std::string& n : b.notes) out.notes.push_back(label + ": " + n);
+    if (!b.failure.empty()) out.failures.push_back(label + ": " + b.failure);
+  }
+  return out;
+}
+
+// A list of levels: the values given, or `count` evenly spaced strictly inside [lo, hi].
+std::vector<double> levels(const std::vector<double>& given, int count, double lo, double hi) {
+  if (!given.empty() || count <= 0) return given;
+  std::vector<double> out;
+  for (int i = 0; i < count; ++i) out.push_back(lo + (hi - lo) * (i + 0.5) / count);
+  return out;
+}
+
+struct SliceArgs {
+  std::vector<double> z, phi_degrees;
+  int count = 0;
+};
+
+std::vector<frontier::SlicePlane> slice_planes(const SliceArgs& s, const Prepared& p, bool default_z) {
+  const frontier::MechanismModel& m = *p.mechanism;
+  std::vector<frontier::SlicePlane> planes;
+  std::vector<double> z = s.z;
+  if (z.empty() && s.phi_degrees.empty() && (s.count > 0 || default_z)) {
+    const frontier::OutputRange range = frontier::sampled_output_range(m, m.parameters(p.overrides));
+    z = levels({}, s.count > 0 ? s.count : 6, range.lower[2], range.upper[2]);
+  }
+  for (double level : z) planes.push_back(frontier::z_slice(level, m.spec().outputs));
+  for (double deg : s.phi_degrees) planes.push_back(frontier::phi_slice(deg * M_PI / 180, m.spec().outputs));
+  return planes;
+}
+
+int finish(const Traced& t, const fs::path& json_file) {
+  print_notes(t.notes, json_file);
+  if (!t.failures.empty()) {
+    for (const std::string& f : t.failures) fmt::print(stderr, "frontier: incomplete: {}\n", f);
+    return kPartial;
+  }
+  return kOk;
+}
+
+int run_slices(const CommonArgs& args, const SliceArgs& slice_args) {
+  int code = kOk;
+  const std::optional<Prepared> p = prepare(args, code);
+  if (!p) return code;
+  const frontier::MechanismModel& mechanism = *p->mechanism;
+  if (mechanism.sizes().outputs != 3) {
+    fmt::print(stderr,
+               "frontier: error: slices cut a workspace with three outputs; '{}' has {} (use frontier "
+               "boundary {})\n",
+               args.name, mechanism.sizes().outputs, args.name);
+    return kUsage;
+  }
+  const std::vector<frontier::SlicePlane> planes = slice_planes(slice_args, *p, true);
+  if (!args.quiet)
+    fmt::print(stderr, "frontier: {} slices of '{}' ({})\n", planes.size(), args.name, mechanism.source());
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::optional<Traced> t = trace(args, *p, frontier::Singularity::kSerial, planes, code);
+  if (!t) return code;
+  nlohmann::json doc = {{"frontier", "0.1.0"}, {"slices", t->docs}};
+  std::vector<nlohmann::json> z_docs, phi_docs;
+  for (const nlohmann::json& d : t->docs) (d["slice"]["family"] == "phi" ? phi_docs : z_docs).push_back(d);
+  std::vector<std::pair<fs::path, std::string>> files = {{p->dir / "slices.json", doc.dump(1) + "\n"},
+                                                         {p->dir / "slices.csv", t->csv}};
+  if (!z_docs.empty()) files.emplace_back(p->dir / "slices.svg", frontier::output::slices_svg(z_docs));
+  if (!phi_docs.empty())
+    files.emplace_back(p->dir / "slices_phi.svg", frontier::output::slices_svg(phi_docs));
+  if (!write_all(files)) return kOutput;
+  fmt::print("{:<22} {}\n", "mechanism", args.name);
+  fmt::print("{:<22} {}\n", "slices", planes.size());
+  fmt::print("{:<22} {:.1f} ms\n", "wall time", 1e3 * seconds_since(t0));
+  fmt::print("{:<22} {}\n", "written to", p->dir.string());
+  return finish(*t, p->dir / "slices.json");
+}
+
+int run_singularities(const CommonArgs& args, const SliceArgs& slice_args, const std::string& kind) {
+  int code = kOk;
+  const std::optional<Prepared> p = prepare(args, code);
+  if (!p) return code;
+  const frontier::MechanismModel& mechanism = *p->mechanism;
+  std::vector<frontier::Singularity> kinds;
+  if (kind != "parallel") kinds.push_back(frontier::Singularity::kSerial);
+  if (kind != "serial") kinds.push_back(frontier::Singularity::kParallel);
+  const std::vector<frontier::SlicePlane> planes = slice_planes(slice_args, *p, false);
+  Traced all;
+  nlohmann::json doc = {{"frontier", "0.1.0"}};
+  std::vector<nlohmann::json> firsts(2);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (frontier::Singularity k : kinds) {
+    if (!mechanism.has(k)) {
+      fmt::print(stderr,
+                 "frontier: error: '{}' was built without its {} system (add_workspace_mechanism WRT)\n",
+                 args.name, frontier::to_string(k));
+      return kMechanism;
+    }
+    const bool surfaces = mechanism.dimension(k) == 2;
+    if (surfaces == planes.empty()) {
+      fmt::print(stderr, "frontier: error: the {} singularities of '{}' are {}\n", frontier::to_string(k),
+                 args.name,
+                 surfaces ? "surfaces: give slice levels (--z or --phi, or --count)"
+                          : "curves: slice levels (--z, --phi, --count) apply only to surfaces");
+      return kUsage;
+    }
+    if (!args.quiet)
+      fmt::print(stderr, "frontier: {} singularities of '{}'\n", frontier::to_string(k), args.name);
+    std::optional<Traced> t =
+        trace(args, *p, k, surfaces ? planes : std::vector<frontier::SlicePlane>{}, code);
+    if (!t) return code;
+    doc[frontier::to_string(k)] = t->docs;
+    firsts[k == frontier::Singularity::kSerial ? 0 : 1] = t->docs.front();
+    all.csv += all.csv.empty() ? t->csv : t->csv.substr(t->csv.find('\n') + 1);
+    all.notes.insert(all.notes.end(), t->notes.begin(), t->notes.end());
+    all.failures.insert(all.failures.end(), t->failures.begin(), t->failures.end());
+  }
+  std::vector<std::pair<fs::path, std::string>> files = {{p->dir / "singularities.json", doc.dump(1) + "\n"},
+                                                         {p->dir / "singularities.csv", all.csv}};
+  if (planes.empty())
+    files.emplace_back(p->dir / "singularities.svg",
+                       frontier::output::singularities_svg(firsts[0], firsts[1]));
+  if (!write_all(files)) return kOutput;
+  fmt::print("{:<22} {}\n", "mechanism", args.name);
+  fmt::print("{:<22} {:.1f} ms\n", "wall time", 1e3 * seconds_since(t0));
+  fmt::print("{:<22} {}\n", "written to", p->dir.string());
+  return finish(all, p->dir / "singularities.json");
+}
+
+// The slice at one level as the mesher needs it: outer loops and interior pieces lifted back to 3-D.
+frontier::SliceContours contours(const frontier::WorkspaceBoundary& b) {
+  frontier::SliceContours c;
+  c.level = b.slice->level;
+  if (!b.planar) return c;
+  for (const frontier::RegionLoop& loop : b.planar->loops) {
+    c.loops.emplace_back();
+    for (const Eigen::Vector2d& q : loop.outline) c.loops.back().push_back(b.slice->point(q));
+  }
+  for (const frontier::PlanarPiece& piece : b.planar->pieces) {
+    if (piece.kind != frontier::PieceKind::kInterior || piece.duplicate_of >= 0) continue;
+    c.open_pieces.emplace_back();
+    for (const Eigen::Vector2d& q : frontier::piece_polyline(b, piece, 64))
+      c.open_pieces.back().push_back(b.slice->point(q));
+  }
+  return c;
+}
+
+int run_surface(const CommonArgs& args, int count) {
+  int code = kOk;
+  const std::optional<Prepared> p = prepare(args, code);
+  if (!p) return code;
+  const frontier::MechanismModel& mechanism = *p->mechanism;
+  if (mechanism.sizes().outputs != 3) {
+    fmt::print(
+        stderr,
+        "frontier: error: a boundary surface needs three outputs; '{}' has {} (use frontier boundary {})\n",
+        args.name, mechanism.sizes().outputs, args.name);
+    return kUsage;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  // Every slice computed is kept: the level placement asks for summaries, the mesh uses the same slices.
+  std::map<double, frontier::WorkspaceBoundary> slices;
+  std::vector<std::string> failures;
+  auto slice_at = [&](double level) {
+    frontier::BoundaryRequest request = request_for(args, *p);
+    request.slice = frontier::z_slice(level, mechanism.spec().outputs);
+    request.progress = nullptr;
+    frontier::WorkspaceBoundary& b = slices[level] = frontier::compute_boundary(mechanism, request);
+    frontier::SliceSummary summary;
+    summary.ok = b.failure.empty();
+    if (!b.failure.empty()) failures.push_back(request.slice->label() + ": " + b.failure);
+    if (b.planar) {
+      for (const frontier::RegionLoop& loop : b.planar->loops) {
+        ++summary.loops;
+        for (std::size_t i = 0; i < loop.outline.size(); ++i)
+          summary.perimeter += (loop.outline[(i + 1) % loop.outline.size()] - loop.outline[i]).norm();
+      }
+      summary.area = b.planar->area;
+    }
+    if (!args.quiet)
+      fmt::print(stderr, "  {:<12} {} loops  area {:.6f}\n", request.slice->label(), summary.loops,
+                 summary.area);
+    return summary;
+  };
+  const frontier::OutputRange range =
+      frontier::sampled_output_range(mechanism, mechanism.parameters(p->overrides));
+  // The sampled extent is from inside; the placement looks a little beyond it for the true one.
+  const double margin = 0.05 * (range.upper[2] - range.lower[2]);
+  frontier::LevelOptions level_options;
+  level_options.extent_tolerance = 1e-6;
+  frontier::LevelPlacement placement;
+  try {
+    if (!args.quiet) fmt::print(stderr, "frontier: surface of '{}' from {} z levels\n", args.name, count);
+    placement = frontier::place_levels_report(slice_at, range.lower[2] - margin, range.upper[2] + margin,
+                                              count, level_options);
+  } catch (const frontier::MechanismError& e) {
+    fmt::print(stderr, "frontier: error: {}\n", e.what());
+    return kMechanism;
+  }
+  std::vector<frontier::SliceContours> stack;
+  for (double level : placement.levels) stack.push_back(contours(slices.at(level)));
+  const frontier::SurfaceMesh outer = frontier::loft_outer(stack), interior = frontier::loft_open(stack);
+  const frontier::MeshCheck check = frontier::check_mesh(outer);
+  const double volume = frontier::enclosed_volume(outer), slice_integral = frontier::slice_volume(stack);
+  const double seconds = seconds_since(t0);
+
+  nlohmann::json levels = nlohmann::json::array();
+  for (std::size_t i = 0; i < placement.levels.size(); ++i) {
+    levels.push_back({{"z", placement.levels[i]},
+                      {"loops", placement.summaries[i].loops},
+                      {"area", placement.summaries[i].area}});
+  }
+  std::vector<std::string> notes = placement.notes;
+  notes.insert(notes.end(), outer.notes.begin(), outer.notes.end());
+  notes.insert(notes.end(), interior.notes.begin(), interior.notes.end());
+  nlohmann::json doc = {
+      {"frontier", "0.1.0"},
+      {"mechanism", mechanism.name()},
+      {"levels", levels},
+      {"extent", {placement.lo, placement.hi}},
+      {"volume", volume},
+      {"slice_volume", slice_integral},
+      {"outer",
+       {{"vertices", check.vertices},
+        {"triangles", check.triangles},
+        {"closed_manifold", check.closed_manifold()},
+        {"boundary_edges", check.boundary_edges},
+        {"nonmanifold_edges", check.nonmanifold_edges},
+        {"inconsistent_edges", check.inconsistent_edges}}},
+      {"interior", {{"vertices", interior.vertices.size()}, {"triangles", interior.triangles.size()}}},
+      {"seconds", seconds},
+      {"notes", notes}};
+  if (!failures.empty()) doc["failures"] = failures;
+  frontier::SvgView view;
+  view.title = "Workspace boundary surface: " + mechanism.name();
+  const std::string comment = "frontier surface " + mechanism.name();
+  if (!write_all({{p->dir / "surface.json", doc.dump(1) + "\n"},
+                  {p->dir / "surface.ply", frontier::to_ply(outer, comment + ": outer boundary")},
+                  {p->dir / "surface.obj", frontier::to_obj(outer, comment + ": outer boundary")},
+                  {p->dir / "interior.ply", frontier::to_ply(interior, comment + ": interior sheets")},
+                  {p->dir / "interior.obj", frontier::to_obj(interior, comment + ": interior sheets")},
+                  {p->dir / "surface.svg", frontier::surface_svg(outer, interior, view)}}))
+    return kOutput;
+  fmt::print("{:<22} {}\n", "mechanism", args.name);
+  fmt::print("{:<22} {} in z [{:.6f}, {:.6f}]\n", "levels", placement.levels.size(), placement.lo,
+             placement.hi);
+  fmt::print("{:<22} {} vertices, {} triangles, {}\n", "outer surface", check.vertices, check.triangles,
+             check.closed_manifold() ? "closed manifold" : "NOT a closed manifold");
+  fmt::print("{:<22} {} triangles\n", "interior sheets", interior.triangles.size());
+  fmt::print("{:<22} {:.6f} (slice integral {:.6f})\n", "volume", volume, slice_integral);
+  fmt::print("{:<22} {:.1f} ms\n", "wall time", 1e3 * seconds);
+  fmt::print("{:<22} {}\n", "written to", p->dir.string());
+  print_notes(notes, p->dir / "surface.json");
+  for (const std::string& f : failures) fmt::print(stderr, "frontier: incomplete: {}\n", f);
+  return failures.empty() ? kOk : kPartial;
+}
+
+void add_common_options(CLI::App* command, CommonArgs& args) {
+  command->add_option("name", args.name, "The mechanism (see frontier list)")->required();
+  command->add_option("--order", args.order, "Taylor order K of the patches (default: the mechanism's)")
+      ->check(CLI::Range(1, 60));
+  command->add_option("--tol", args.tolerance, "|R| bound along every patch, times the workspace scale")
+      ->check(CLI::Range(1e-15, 1e-2));
+  command->add_option("--param", args.params, "Override a parameter: name=value (repeatable)");
+  command->add_option("--out", args.out, "Output folder (default: out/NAME)");
+  command->add_option("--seeds", args.seeds, "Joint-space samples projected onto the system as extra starts")
+      ->check(CLI::Range(0, 10000));
+  command->add_flag("--quiet,-q", args.quiet, "No progress on stderr");
+}
+
+void add_slice_options(CLI::App* command, SliceArgs& s) {
+  command->add_option("--z", s.z, "Slice levels z = c, comma separated")->delimiter(',');
+  command
+      ->add_option("--phi", s.phi_degrees, "Slices through the z axis at these angles [deg], comma separated")
+      ->delimiter(',');
+  command->add_option("--count", s.count, "Evenly spaced z levels over the sampled extent")
+      ->check(CLI::Range(1, 1000));
 }
 
 }  // namespace
@@ -157,19 +529,27 @@ int main(int argc, char** argv) {
 
   app.add_subcommand("list", "List the mechanisms compiled into this program");
 
-  BoundaryArgs args;
-  CLI::App* boundary = app.add_subcommand("boundary", "Compute the workspace boundary of a mechanism");
-  boundary->add_option("name", args.name, "The mechanism (see frontier list)")->required();
-  boundary->add_option("--order", args.order, "Taylor order K of the patches (default: the mechanism's)")
-      ->check(CLI::Range(1, 60));
-  boundary->add_option("--tol", args.tolerance, "|R| bound along every patch, times the workspace scale")
-      ->check(CLI::Range(1e-15, 1e-2));
-  boundary->add_option("--param", args.params, "Override a parameter: name=value (repeatable)");
-  boundary->add_option("--out", args.out, "Output folder (default: out/NAME)");
-  boundary
-      ->add_option("--seeds", args.seeds, "Joint-space samples projected onto the boundary as extra starts")
-      ->check(CLI::Range(0, 10000));
-  boundary->add_flag("--quiet,-q", args.quiet, "No progress on stderr");
+  CommonArgs args;
+  SliceArgs slice_args;
+  std::string kind = "both";
+  CLI::App* boundary = app.add_subcommand("boundary", "Compute the workspace boundary of a planar mechanism");
+  add_common_options(boundary, args);
+  CLI::App* slices = app.add_subcommand("slices", "Slices of a spatial workspace (default: 6 z levels)");
+  add_common_options(slices, args);
+  add_slice_options(slices, slice_args);
+  CLI::App* singularities =
+      app.add_subcommand("singularities", "Serial and parallel singularities (R_v or R_u singular)");
+  add_common_options(singularities, args);
+  add_slice_options(singularities, slice_args);
+  singularities->add_option("--kind", kind, "serial, parallel or both")
+      ->check(CLI::IsMember({"serial", "parallel", "both"}));
+
+  int surface_levels = 50;
+  CLI::App* surface =
+      app.add_subcommand("surface", "The boundary surface of a spatial workspace, from z slices");
+  add_common_options(surface, args);
+  surface->add_option("--levels", surface_levels, "Number of z slices, placed where the surface needs them")
+      ->check(CLI::Range(3, 2000));
 
   try {
     app.parse(argc, argv);
@@ -183,6 +563,9 @@ int main(int argc, char** argv) {
   }
   try {
     if (app.got_subcommand("list")) return list_mechanisms();
+    if (app.got_subcommand("slices")) return run_slices(args, slice_args);
+    if (app.got_subcommand("singularities")) return run_singularities(args, slice_args, kind);
+    if (app.got_subcommand("surface")) return run_surface(args, surface_levels);
     return run_boundary(args);
   } catch (const frontier::MechanismError& e) {
     fmt::print(stderr, "frontier: error: {}\n", e.what());

@@ -1,10 +1,14 @@
-# add_workspace_mechanism(NAME name SOURCE file.cpp [FUNCTION ResidualW] [WRT v|u])
+# add_workspace_mechanism(NAME name SOURCE file.cpp [FUNCTION ResidualW] [WRT v u])
 # frontier_mechanism_library(TARGET target)
 #
 # add_workspace_mechanism runs frontier-ad --augment on the mechanism file at build time (again when the file
 # or the transformer changes), writes an entry file that compiles the generated code together with the
 # file's describe(), and records the mechanism; frontier_mechanism_library then builds every recorded
 # mechanism and the registry (registered_mechanisms(), mechanism_model.hpp) into one static library.
+#
+# WRT names the Jacobians of the loop equations whose singularities are traced: v, the serial
+# singularities and the workspace boundary (generated as NAME.hpp), and u, the parallel singularities
+# (NAME_parallel.hpp). Both by default: a serial arm's parallel system simply has no solutions.
 #
 # The entry file includes the mechanism file inside a namespace of its own, after the headers a mechanism
 # file may use, so that two mechanisms never clash at link time; a mechanism file therefore includes only
@@ -16,7 +20,7 @@ set(FRONTIER_MECHANISM_HEADERS cmath math.h algorithm array string vector utilit
 set(_frontier_mechanisms_dir ${CMAKE_CURRENT_LIST_DIR})
 
 function(add_workspace_mechanism)
-  cmake_parse_arguments(ARG "" "NAME;SOURCE;FUNCTION;WRT" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;SOURCE;FUNCTION" "WRT" ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "add_workspace_mechanism: unknown arguments: ${ARG_UNPARSED_ARGUMENTS} "
                         "(expected NAME, SOURCE, FUNCTION, WRT)")
@@ -27,6 +31,10 @@ function(add_workspace_mechanism)
   if(NOT ARG_NAME MATCHES "^[a-z][a-z0-9_]*$")
     message(FATAL_ERROR "add_workspace_mechanism: NAME '${ARG_NAME}' must be lower case letters, digits and _, "
                         "starting with a letter (it becomes a C++ namespace and a command-line word)")
+  endif()
+  if(ARG_NAME MATCHES "_parallel$")
+    message(FATAL_ERROR "add_workspace_mechanism: NAME '${ARG_NAME}' may not end in _parallel (the name of "
+                        "a mechanism's parallel-singularity system)")
   endif()
   if(NOT ARG_SOURCE)
     message(FATAL_ERROR "add_workspace_mechanism(${ARG_NAME}): SOURCE is required")
@@ -39,12 +47,15 @@ function(add_workspace_mechanism)
     set(ARG_FUNCTION ResidualW)
   endif()
   if(NOT ARG_WRT)
-    set(ARG_WRT v)
+    set(ARG_WRT v u)
   endif()
-  if(NOT ARG_WRT MATCHES "^(u|v)$")
-    message(FATAL_ERROR "add_workspace_mechanism(${ARG_NAME}): WRT must be v (workspace boundary, serial "
-                        "singularities) or u (parallel singularities), not '${ARG_WRT}'")
-  endif()
+  foreach(w IN LISTS ARG_WRT)
+    if(NOT w MATCHES "^(u|v)$")
+      message(FATAL_ERROR "add_workspace_mechanism(${ARG_NAME}): WRT takes v (workspace boundary, serial "
+                          "singularities) and u (parallel singularities), not '${w}'")
+    endif()
+  endforeach()
+  list(REMOVE_DUPLICATES ARG_WRT)
   get_property(known GLOBAL PROPERTY FRONTIER_MECHANISM_NAMES)
   if("${ARG_NAME}" IN_LIST known)
     message(FATAL_ERROR "add_workspace_mechanism: a mechanism called '${ARG_NAME}' is already added")
@@ -64,25 +75,37 @@ function(add_workspace_mechanism)
     endif()
   endforeach()
 
+  # One generated header per system; the entry file passes nullptr for a system that is not generated.
   set(dir ${CMAKE_BINARY_DIR}/generated)
-  set(header ${dir}/${ARG_NAME}.hpp)
-  set(augment_wrt)
-  if(ARG_WRT STREQUAL "u")
-    set(augment_wrt WRT u)
-  endif()
-  frontier_ad_generate(OUTPUT ${header} SOURCE ${source} FUNCTION ${ARG_FUNCTION} AUGMENT ${augment_wrt}
-                       NAMESPACE frontier::mechanisms::${ARG_NAME}
-                       CLANG_ARGS -I${PROJECT_SOURCE_DIR}/runtime/include)
-
   set(FRONTIER_NAME ${ARG_NAME})
   set(FRONTIER_FUNCTION ${ARG_FUNCTION})
   set(FRONTIER_SOURCE ${source})
   file(RELATIVE_PATH FRONTIER_SOURCE_RELATIVE "${PROJECT_SOURCE_DIR}" "${source}")
-  if(ARG_WRT STREQUAL "u")
-    set(FRONTIER_WRT_OUTPUTS true)
-  else()
-    set(FRONTIER_WRT_OUTPUTS false)
-  endif()
+  set(FRONTIER_GENERATED_INCLUDES)
+  set(FRONTIER_SERIAL nullptr)
+  set(FRONTIER_PARALLEL nullptr)
+  set(headers)
+  foreach(w IN LISTS ARG_WRT)
+    if(w STREQUAL "v")
+      set(system ${ARG_NAME})
+    else()
+      set(system ${ARG_NAME}_parallel)
+    endif()
+    frontier_ad_generate(OUTPUT ${dir}/${system}.hpp SOURCE ${source} FUNCTION ${ARG_FUNCTION} AUGMENT WRT ${w}
+                         NAMESPACE frontier::mechanisms::${system}
+                         CLANG_ARGS -I${PROJECT_SOURCE_DIR}/runtime/include)
+    list(APPEND headers ${dir}/${system}.hpp)
+    string(APPEND FRONTIER_GENERATED_INCLUDES "#include \"${system}.hpp\"\n")
+    set(FRONTIER_GENERATED frontier::mechanisms::${system})
+    set(FRONTIER_SIZES ${FRONTIER_GENERATED}::${ARG_FUNCTION}_sizes)  # the same in either system
+    # Forwarding references: the scalar outputs (RWtXi, nXi) are references that must reach the caller.
+    set(lambda "[](auto&&... args) -> decltype(${FRONTIER_GENERATED}::${ARG_FUNCTION}_d(std::forward<decltype(args)>(args)...)) {\n        return ${FRONTIER_GENERATED}::${ARG_FUNCTION}_d(std::forward<decltype(args)>(args)...);\n      }")
+    if(w STREQUAL "v")
+      set(FRONTIER_SERIAL "${lambda}")
+    else()
+      set(FRONTIER_PARALLEL "${lambda}")
+    endif()
+  endforeach()
   set(FRONTIER_PREINCLUDES)
   foreach(h IN LISTS FRONTIER_MECHANISM_HEADERS)
     if(h MATCHES "/")
@@ -93,7 +116,7 @@ function(add_workspace_mechanism)
   endforeach()
   configure_file(${_frontier_mechanisms_dir}/templates/mechanism_entry.cpp.in ${dir}/${ARG_NAME}_entry.cpp @ONLY)
   set_property(GLOBAL APPEND PROPERTY FRONTIER_MECHANISM_NAMES ${ARG_NAME})
-  set_property(GLOBAL APPEND PROPERTY FRONTIER_MECHANISM_HEADERS_BUILT ${header})
+  set_property(GLOBAL APPEND PROPERTY FRONTIER_MECHANISM_HEADERS_BUILT ${headers})
   set_property(GLOBAL APPEND PROPERTY FRONTIER_MECHANISM_ENTRIES ${dir}/${ARG_NAME}_entry.cpp)
 endfunction()
 

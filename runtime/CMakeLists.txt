@@ -1,11 +1,14 @@
 # The runtime: Taylor series on a tape, ANM patches and branches; the headers that generated code uses.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
 
 add_library(frontier_runtime STATIC
   src/patch.cpp
+  src/pade.cpp
   src/branch.cpp
   src/bifurcation.cpp
   src/inverse_kinematics.cpp
+  src/surface_mesh.cpp
   src/planar_workspace.cpp
   src/branch_graph.cpp
   src/mechanism_model.cpp
@@ -13,4 +16,4 @@ add_library(frontier_runtime STATIC
 add_library(frontier::runtime ALIAS frontier_runtime)
 target_include_directories(frontier_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(frontier_runtime PUBLIC cxx_std_17)
-target_link_libraries(frontier_runtime PUBLIC Eigen3::Eigen PRIVATE frontier::compile_options)
+target_link_libraries(frontier_runtime PUBLIC Eigen3::Eigen PRIVATE fmt::fmt frontier::compile_options)

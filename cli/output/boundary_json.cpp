@@ -59,7 +59,6 @@ const char* patch_kind(Patch::Kind kind) {
 json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& boundary) {
   const MechanismSpec& spec = mechanism.spec();
   const BranchGraph& graph = boundary.graph;
-  const int nu = mechanism.sizes().outputs;
   json doc;
   doc["frontier"] = "0.1.0";
   json joints = json::array();
@@ -74,7 +73,18 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
                       {"output_unit", spec.output_unit},
                       {"joints", joints},
                       {"unknowns", mechanism.unknown_names()},
-                      {"equations", mechanism.equation_names()}};
+                      {"equations", mechanism.equation_names(boundary.kind)}};
+  doc["system"] = to_string(boundary.kind);
+  if (boundary.slice) {
+    const SlicePlane& p = *boundary.slice;
+    doc["slice"] = {{"family", p.family},
+                    {"level", p.level},
+                    {"label", p.label()},
+                    {"origin", vector_json(p.origin)},
+                    {"e1", vector_json(p.e1)},
+                    {"e2", vector_json(p.e2)},
+                    {"axes", {p.axes[0], p.axes[1]}}};
+  }
   json parameters = json::object();
   for (std::size_t i = 0; i < spec.parameters.size(); ++i)
     parameters[spec.parameters[i].name] = boundary.parameters[i];
@@ -130,9 +140,14 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
     }
     json pieces = json::array();
     auto add_piece = [&](const char* kind, double s0, double s1) {
-      json samples = json::array();
-      for (const auto& [s, U] : samples_between(b, s0, s1, spacing)) samples.push_back(vector_json(U));
-      pieces.push_back({{"kind", kind}, {"s_begin", s0}, {"s_end", s1}, {"samples", samples}});
+      json samples = json::array(), plane = json::array();
+      for (const auto& [s, U] : samples_between(b, s0, s1, spacing)) {
+        samples.push_back(vector_json(U));
+        if (boundary.slice) plane.push_back(vector_json(boundary.plane_point(U)));
+      }
+      json piece = {{"kind", kind}, {"s_begin", s0}, {"s_end", s1}, {"samples", samples}};
+      if (boundary.slice) piece["plane"] = plane;
+      pieces.push_back(piece);
     };
     bool any = false;
     if (boundary.planar) {
@@ -147,7 +162,12 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
       }
     }
     // A branch with no plane image (only ξ moves) or an unclassified one: a single piece of unknown kind.
-    if (!any) add_piece(boundary.planar ? "point" : "unclassified", 0.0, b.length());
+    if (!any) {
+      add_piece(boundary.planar                           ? "point"
+                : boundary.kind == Singularity::kParallel ? "parallel"
+                                                          : "unclassified",
+                0.0, b.length());
+    }
     branches.push_back({{"id", i},
                         {"end", to_string(b.end)},
                         {"message", b.message},
@@ -169,7 +189,6 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
     }
     doc["workspace"] = {{"area", boundary.planar->area}, {"loops", loops}};
   }
-  (void)nu;
   int distinct = 0;
   for (const GraphNode& n : graph.nodes) distinct += n.mirror_of < 0 ? 1 : 0;
   doc["stats"] = {{"branches", graph.branches.size()},

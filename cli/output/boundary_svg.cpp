@@ -1,4 +1,4 @@
-// The SVG figure of a planar workspace boundary.
+// The SVG figures of traced curves: boundary.svg, slices.svg and singularities.svg.
 #include "output/boundary_svg.hpp"
 
 #include <fmt/format.h>
@@ -8,191 +8,223 @@
 #include <limits>
 #include <vector>
 
+#include "output/svg_figure.hpp"
+
 namespace frontier::output {
 
 namespace {
 
 using nlohmann::json;
 
-// A step of 1, 2 or 5 times a power of ten giving about `count` ticks over `span`.
-double tick_step(double span, int count) {
-  const double raw = span / count;
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0}) {
-    if (m * power >= raw) return m * power;
-  }
-  return 10 * power;
+constexpr const char* kOuter = "#0b2e59";
+constexpr const char* kInterior = "#7a7a7a";
+constexpr const char* kParallel = "#c0392b";
+constexpr const char* kRegion = "#d6e6f5";
+constexpr const char* kBifurcation = "#e74c3c";
+constexpr const char* kDegenerate = "#e67e22";
+
+// The plane points of a piece: its slice coordinates when it has them, else the first two unknowns.
+std::vector<Eigen::Vector2d> piece_points(const json& piece) {
+  std::vector<Eigen::Vector2d> out;
+  const bool plane = piece.contains("plane");
+  for (const json& q : plane ? piece["plane"] : piece["samples"])
+    out.emplace_back(q[0].get<double>(), q[1].get<double>());
+  return out;
 }
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
+// The plane point of a graph point of `doc`.
+Eigen::Vector2d point_in_plane(const json& doc, const json& point) {
+  const json& U = point["U"];
+  if (!doc.contains("slice")) return {U[0].get<double>(), U[1].get<double>()};
+  Eigen::Vector3d u, o, e1, e2;
+  for (int i = 0; i < 3; ++i) {
+    u[i] = U[i].get<double>();
+    o[i] = doc["slice"]["origin"][i].get<double>();
+    e1[i] = doc["slice"]["e1"][i].get<double>();
+    e2[i] = doc["slice"]["e2"][i].get<double>();
   }
-  return out;
+  return {e1.dot(u - o), e2.dot(u - o)};
+}
+
+struct Bounds {
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+  void add(const Eigen::Vector2d& p) {
+    xmin = std::min(xmin, p.x()), xmax = std::max(xmax, p.x());
+    ymin = std::min(ymin, p.y()), ymax = std::max(ymax, p.y());
+  }
+  void add(const json& doc) {
+    for (const json& b : doc["branches"])
+      for (const json& piece : b["pieces"])
+        for (const Eigen::Vector2d& p : piece_points(piece)) add(p);
+  }
+};
+
+std::vector<std::vector<Eigen::Vector2d>> region_outlines(const json& doc) {
+  std::vector<std::vector<Eigen::Vector2d>> outlines;
+  if (!doc.contains("workspace")) return outlines;
+  for (const json& loop : doc["workspace"]["loops"]) {
+    outlines.emplace_back();
+    for (const json& q : loop["outline"])
+      outlines.back().emplace_back(q[0].get<double>(), q[1].get<double>());
+  }
+  return outlines;
+}
+
+// Bifurcation and degenerate points of `doc`, numbered once per position in the plane; returns how many.
+int mark_points(PlaneFigure& figure, const json& doc, double span, bool numbered,
+                const std::string& colour = "") {
+  std::vector<Eigen::Vector2d> placed;
+  int number = 0;
+  for (const json& p : doc["points"]) {
+    if (p["type"] == "end" || p.contains("mirror_of")) continue;
+    const Eigen::Vector2d q = point_in_plane(doc, p);
+    if (std::any_of(placed.begin(), placed.end(),
+                    [&](const Eigen::Vector2d& r) { return (r - q).norm() < 1e-6 * span; }))
+      continue;
+    placed.push_back(q);
+    ++number;
+    const std::string fill = !colour.empty()             ? colour
+                             : p["type"] == "degenerate" ? kDegenerate
+                                                         : kBifurcation;
+    figure.marker(q, fill, numbered ? std::to_string(number) : "");
+  }
+  return number;
+}
+
+std::string axis_label(const json& doc, int axis) {
+  const std::string unit = doc["mechanism"].value("output_unit", "");
+  std::string name;
+  if (doc.contains("slice")) {
+    name = doc["slice"]["axes"][axis].get<std::string>();
+  } else {
+    const json& outputs = doc["mechanism"]["outputs"];
+    name = static_cast<int>(outputs.size()) > axis ? outputs[axis].get<std::string>()
+                                                   : "u" + std::to_string(axis + 1);
+  }
+  return unit.empty() ? name : name + " [" + unit + "]";
+}
+
+// Pieces of the given kinds, drawn in one style.
+void draw_pieces(PlaneFigure& figure, const json& doc, const std::vector<std::string>& kinds,
+                 const std::string& stroke, double width) {
+  for (const json& b : doc["branches"]) {
+    for (const json& piece : b["pieces"]) {
+      if (std::find(kinds.begin(), kinds.end(), piece["kind"].get<std::string>()) == kinds.end()) continue;
+      figure.polyline(piece_points(piece), stroke, width);
+    }
+  }
+}
+
+// A colour per level, from blue through green to orange.
+std::string level_colour(std::size_t i, std::size_t n) {
+  static const char* kPalette[] = {"#1f4e9c", "#2a7ab9", "#2f9e8f", "#4caf50",
+                                   "#9bbd3c", "#e0a526", "#e0672b", "#b5312b"};
+  const std::size_t m = sizeof kPalette / sizeof kPalette[0];
+  const std::size_t k = n <= 1 ? 0 : (i * (m - 1) + (n - 1) / 2) / (n - 1);
+  return kPalette[std::min(k, m - 1)];
 }
 
 }  // namespace
 
 std::string boundary_svg(const json& doc) {
-  constexpr double kPlot = 640, kLeft = 70, kTop = 60, kBottom = 60, kRight = 200;
-  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
-  for (const json& b : doc["branches"]) {
-    for (const json& piece : b["pieces"]) {
-      for (const json& U : piece["samples"]) {
-        xmin = std::min(xmin, U[0].get<double>());
-        xmax = std::max(xmax, U[0].get<double>());
-        ymin = std::min(ymin, U[1].get<double>());
-        ymax = std::max(ymax, U[1].get<double>());
-      }
-    }
-  }
-  if (!(xmin <= xmax)) xmin = -1, xmax = 1, ymin = -1, ymax = 1;
-  const double span = std::max({xmax - xmin, ymax - ymin, 1e-9});
-  const double pad = 0.06 * span;
-  xmin -= pad, xmax += pad, ymin -= pad, ymax += pad;
-  const double k = kPlot / std::max(xmax - xmin, ymax - ymin);
-  const double width = kLeft + k * (xmax - xmin) + kRight, height = kTop + k * (ymax - ymin) + kBottom;
-  auto X = [&](double x) { return kLeft + k * (x - xmin); };
-  auto Y = [&](double y) { return kTop + k * (ymax - y); };
+  Bounds box;
+  box.add(doc);
+  const std::string what = doc.contains("slice")
+                               ? "Workspace slice " + doc["slice"]["label"].get<std::string>() + ": "
+                               : "Workspace boundary: ";
+  PlaneFigure figure(box.xmin, box.xmax, box.ymin, box.ymax,
+                     what + doc["mechanism"]["name"].get<std::string>(),
+                     doc["mechanism"]["description"].get<std::string>());
+  figure.region(region_outlines(doc), kRegion);
+  figure.axes(axis_label(doc, 0), axis_label(doc, 1));
+  // Interior barriers first, thin; the outer boundary over them, bold.
+  draw_pieces(figure, doc, {"interior", "unclassified"}, kInterior, 1.0);
+  draw_pieces(figure, doc, {"parallel"}, kParallel, 1.4);
+  draw_pieces(figure, doc, {"outer"}, kOuter, 2.6);
+  const double span = std::max(box.xmax - box.xmin, box.ymax - box.ymin);
+  const int drawn = mark_points(figure, doc, span, true);
 
-  const std::string unit = doc["mechanism"].value("output_unit", "");
-  const auto& outputs = doc["mechanism"]["outputs"];
-  std::string svg = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" viewBox=\"0 0 {:.0f} "
-      "{:.0f}\" "
-      "font-family=\"Helvetica, Arial, sans-serif\" font-size=\"13\">\n",
-      width, height, width, height);
-  svg += fmt::format("<rect width=\"{:.0f}\" height=\"{:.0f}\" fill=\"white\"/>\n", width, height);
-  svg += fmt::format(
-      "<text x=\"{:.1f}\" y=\"24\" font-size=\"16\" font-weight=\"bold\">Workspace boundary: {}</text>\n",
-      kLeft, escape(doc["mechanism"]["name"].get<std::string>()));
-  svg += fmt::format("<text x=\"{:.1f}\" y=\"42\" fill=\"#444\">{}</text>\n", kLeft,
-                     escape(doc["mechanism"]["description"].get<std::string>()));
-
-  // The reachable region: outer loops counter-clockwise, holes clockwise, so the nonzero rule fills it.
-  if (doc.contains("workspace")) {
-    std::string d;
-    for (const json& loop : doc["workspace"]["loops"]) {
-      bool first = true;
-      for (const json& q : loop["outline"]) {
-        d += fmt::format("{}{:.2f},{:.2f} ", first ? "M" : "L", X(q[0].get<double>()), Y(q[1].get<double>()));
-        first = false;
-      }
-      if (!first) d += "Z ";
-    }
-    svg += "<path fill=\"#d6e6f5\" fill-rule=\"nonzero\" stroke=\"none\" d=\"" + d + "\"/>\n";
-  }
-
-  // Axes: a frame with ticks and labels.
-  const double step = tick_step(std::max(xmax - xmin, ymax - ymin), 8);
-  svg += fmt::format(
-      "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"none\" stroke=\"#888\"/>\n",
-      X(xmin), Y(ymax), k * (xmax - xmin), k * (ymax - ymin));
-  for (double t = std::ceil(xmin / step) * step; t <= xmax; t += step) {
-    svg +=
-        fmt::format("<line x1=\"{0:.1f}\" x2=\"{0:.1f}\" y1=\"{1:.1f}\" y2=\"{2:.1f}\" stroke=\"#eee\"/>\n",
-                    X(t), Y(ymin), Y(ymax));
-    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g}</text>\n", X(t),
-                       Y(ymin) + 18, std::fabs(t) < 1e-12 ? 0.0 : t);
-  }
-  for (double t = std::ceil(ymin / step) * step; t <= ymax; t += step) {
-    svg +=
-        fmt::format("<line x1=\"{0:.1f}\" x2=\"{1:.1f}\" y1=\"{2:.1f}\" y2=\"{2:.1f}\" stroke=\"#eee\"/>\n",
-                    X(xmin), X(xmax), Y(t));
-    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", X(xmin) - 6,
-                       Y(t) + 4, std::fabs(t) < 1e-12 ? 0.0 : t);
-  }
-  const std::string ux = outputs.size() > 0 ? outputs[0].get<std::string>() : "u1";
-  const std::string uy = outputs.size() > 1 ? outputs[1].get<std::string>() : "u2";
-  svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{} [{}]</text>\n",
-                     X(0.5 * (xmin + xmax)), Y(ymin) + 40, escape(ux), escape(unit));
-  svg += fmt::format(
-      "<text x=\"{0:.1f}\" y=\"{1:.1f}\" text-anchor=\"middle\" transform=\"rotate(-90 {0:.1f} "
-      "{1:.1f})\">{2} [{3}]</text>\n",
-      X(xmin) - 45, Y(0.5 * (ymin + ymax)), escape(uy), escape(unit));
-
-  // Curves: interior barriers first, thin; the outer boundary over them, bold.
-  for (const char* kind : {"interior", "unclassified", "outer"}) {
-    const bool outer = std::string(kind) == "outer";
-    for (const json& b : doc["branches"]) {
-      for (const json& piece : b["pieces"]) {
-        if (piece["kind"] != kind) continue;
-        std::string pts;
-        for (const json& U : piece["samples"])
-          pts += fmt::format("{:.2f},{:.2f} ", X(U[0].get<double>()), Y(U[1].get<double>()));
-        svg += fmt::format(
-            "<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"{}\" stroke-linejoin=\"round\" "
-            "points=\"{}\"/>\n",
-            outer ? "#0b2e59" : "#7a7a7a", outer ? "2.6" : "1.0", pts);
-      }
-    }
-  }
-
-  // Bifurcation and degenerate points, numbered once per position in the plane.
-  std::vector<std::pair<double, double>> placed;
-  int number = 0;
-  for (const json& p : doc["points"]) {
-    if (p["type"] == "end" || p.contains("mirror_of")) continue;
-    const double x = p["U"][0].get<double>(), y = p["U"][1].get<double>();
-    bool seen = false;
-    for (const auto& [px, py] : placed) seen = seen || std::hypot(px - x, py - y) < 1e-6 * span;
-    if (seen) continue;
-    placed.emplace_back(x, y);
-    ++number;
-    const bool degenerate = p["type"] == "degenerate";
-    svg += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"4\" fill=\"{}\" stroke=\"black\"/>\n", X(x),
-                       Y(y), degenerate ? "#e67e22" : "#e74c3c");
-    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"11\">{}</text>\n", X(x) + 5, Y(y) - 5,
-                       number);
-  }
-
-  // Legend and figures.
-  const double lx = X(xmax) + 20;
-  double ly = Y(ymax) + 10;
-  svg += fmt::format(
-      "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"24\" height=\"12\" fill=\"#d6e6f5\"/>"
-      "<text x=\"{:.1f}\" y=\"{:.1f}\">reachable</text>\n",
-      lx, ly, lx + 32, ly + 11);
-  ly += 24;
-  svg += fmt::format(
-      "<line x1=\"{0:.1f}\" x2=\"{1:.1f}\" y1=\"{2:.1f}\" y2=\"{2:.1f}\" stroke=\"#0b2e59\" "
-      "stroke-width=\"2.6\"/>"
-      "<text x=\"{3:.1f}\" y=\"{4:.1f}\">outer boundary</text>\n",
-      lx, lx + 24, ly + 6, lx + 32, ly + 10);
-  ly += 24;
-  svg += fmt::format(
-      "<line x1=\"{0:.1f}\" x2=\"{1:.1f}\" y1=\"{2:.1f}\" y2=\"{2:.1f}\" stroke=\"#7a7a7a\" "
-      "stroke-width=\"1\"/>"
-      "<text x=\"{3:.1f}\" y=\"{4:.1f}\">interior barrier</text>\n",
-      lx, lx + 24, ly + 6, lx + 32, ly + 10);
-  ly += 24;
-  svg += fmt::format(
-      "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"#e74c3c\" stroke=\"black\"/>"
-      "<text x=\"{:.1f}\" y=\"{:.1f}\">bifurcation point</text>\n",
-      lx + 12, ly + 6, lx + 32, ly + 10);
-  ly += 36;
+  figure.legend_swatch(kRegion, "reachable");
+  figure.legend_line(kOuter, 2.6, "outer boundary");
+  figure.legend_line(kInterior, 1.0, "interior barrier");
+  figure.legend_marker(kBifurcation, "bifurcation point");
+  figure.legend_gap();
   const json& stats = doc["stats"];
-  std::vector<std::string> lines = {
-      fmt::format("{} branches", stats["branches"].get<int>()),
-      fmt::format("{} points ({} drawn)", stats["points"].get<int>(), number),
-      fmt::format("{} patches, order {}", stats["patches"].get<int>(), doc["settings"]["order"].get<int>()),
-      fmt::format("max |R| = {:.1e}", stats["max_residual"].get<double>())};
+  const std::string unit = doc["mechanism"].value("output_unit", "");
+  figure.legend_text(fmt::format("{} branches", stats["branches"].get<int>()));
+  figure.legend_text(fmt::format("{} points ({} drawn)", stats["points"].get<int>(), drawn));
+  figure.legend_text(
+      fmt::format("{} patches, order {}", stats["patches"].get<int>(), doc["settings"]["order"].get<int>()));
+  figure.legend_text(fmt::format("max |R| = {:.1e}", stats["max_residual"].get<double>()));
   if (doc.contains("workspace"))
-    lines.push_back(fmt::format("area = {:.6f} {}²", doc["workspace"]["area"].get<double>(), unit));
-  for (const std::string& line : lines) {
-    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" fill=\"#333\">{}</text>\n", lx, ly, escape(line));
-    ly += 18;
+    figure.legend_text(fmt::format("area = {:.6f} {}²", doc["workspace"]["area"].get<double>(), unit));
+  return figure.str();
+}
+
+std::string slices_svg(const std::vector<json>& docs) {
+  Bounds box;
+  for (const json& d : docs) box.add(d);
+  const json* first = docs.empty() ? nullptr : &docs.front();
+  const std::string family =
+      first && first->contains("slice") ? (*first)["slice"]["family"].get<std::string>() : "";
+  PlaneFigure figure(
+      box.xmin, box.xmax, box.ymin, box.ymax,
+      "Workspace slices" + (first ? ": " + (*first)["mechanism"]["name"].get<std::string>() : ""),
+      family == "phi" ? "planes through the vertical axis, in their (r, z) coordinates"
+                      : "horizontal planes seen from above, projected on (x, y)");
+  if (first) figure.axes(axis_label(*first, 0), axis_label(*first, 1));
+  const double span = std::max(box.xmax - box.xmin, box.ymax - box.ymin);
+  // Interior barriers thin and dashed, outer boundaries bold, each level in its colour; then the points.
+  for (std::size_t i = 0; i < docs.size(); ++i) {
+    const std::string colour = level_colour(i, docs.size());
+    draw_pieces(figure, docs[i], {"interior", "unclassified", "point"}, colour, 0.8);
+    draw_pieces(figure, docs[i], {"outer"}, colour, 2.2);
   }
-  svg += "</svg>\n";
-  return svg;
+  int points = 0;
+  for (const json& d : docs) points += mark_points(figure, d, span, false, kBifurcation);
+  for (std::size_t i = 0; i < docs.size(); ++i) {
+    const json& d = docs[i];
+    std::string text = d["slice"]["label"].get<std::string>();
+    if (d.contains("workspace")) text += fmt::format(": area {:.4f}", d["workspace"]["area"].get<double>());
+    figure.legend_line(level_colour(i, docs.size()), 2.2, text);
+  }
+  figure.legend_gap();
+  figure.legend_marker(kBifurcation, fmt::format("bifurcation points ({})", points));
+  figure.legend_text("bold: outer boundary");
+  figure.legend_text("thin: interior barriers");
+  return figure.str();
+}
+
+std::string singularities_svg(const json& serial, const json& parallel) {
+  Bounds box;
+  if (!serial.is_null()) box.add(serial);
+  if (!parallel.is_null()) box.add(parallel);
+  const json& any = serial.is_null() ? parallel : serial;
+  PlaneFigure figure(box.xmin, box.xmax, box.ymin, box.ymax,
+                     "Singularities: " + any["mechanism"]["name"].get<std::string>(),
+                     any["mechanism"]["description"].get<std::string>());
+  if (!serial.is_null()) figure.region(region_outlines(serial), kRegion);
+  figure.axes(axis_label(any, 0), axis_label(any, 1));
+  const double span = std::max(box.xmax - box.xmin, box.ymax - box.ymin);
+  if (!serial.is_null()) {
+    draw_pieces(figure, serial, {"interior", "unclassified"}, kInterior, 1.0);
+    draw_pieces(figure, serial, {"outer"}, kOuter, 2.6);
+  }
+  if (!parallel.is_null()) draw_pieces(figure, parallel, {"parallel", "unclassified"}, kParallel, 1.6);
+  int points = 0;
+  if (!serial.is_null()) points += mark_points(figure, serial, span, false);
+  if (!parallel.is_null()) points += mark_points(figure, parallel, span, false, kDegenerate);
+  figure.legend_swatch(kRegion, "reachable");
+  figure.legend_line(kOuter, 2.6, "serial: outer boundary");
+  figure.legend_line(kInterior, 1.0, "serial: interior barrier");
+  figure.legend_line(kParallel, 1.6, "parallel singularity");
+  figure.legend_marker(kBifurcation, "bifurcation (serial)");
+  figure.legend_marker(kDegenerate, "bifurcation (parallel)");
+  figure.legend_gap();
+  if (!serial.is_null() && serial.contains("workspace"))
+    figure.legend_text(fmt::format("area = {:.6f}", serial["workspace"]["area"].get<double>()));
+  figure.legend_text(fmt::format("{} points drawn", points));
+  return figure.str();
 }
 
 }  // namespace frontier::output

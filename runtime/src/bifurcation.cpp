@@ -3,6 +3,7 @@
 
 #include <Eigen/Dense>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 
 namespace frontier {
@@ -169,6 +170,57 @@ Eigen::VectorXd refine_bifurcation(const Residual& residual, const Eigen::Vector
     if (step.lpNorm<Eigen::Infinity>() <= 1e-15 * (1 + U.lpNorm<Eigen::Infinity>())) break;
   }
   return U;
+}
+
+std::optional<Eigen::VectorXd> refine_singular_point(const Residual& residual,
+                                                     const Eigen::VectorXd& estimate, int corank,
+                                                     double tolerance) {
+  const Eigen::Index n = estimate.size(), m = n - 1, c = corank;
+  if (c < 1 || c > m) return std::nullopt;
+  Eigen::VectorXd U = estimate;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(residual.jacobian(U), Eigen::ComputeFullU);
+  Eigen::MatrixXd Psi = svd.matrixU().rightCols(c);  // the left singular vectors of the c smallest values
+  const Eigen::Index pairs = c * (c + 1) / 2;
+  const Eigen::Index rows = m + n * c + pairs, cols = n + m * c;
+  double scale = 1.0;  // of J^T ψ: the largest singular value at the estimate, for the convergence test
+  if (svd.singularValues().size() > 0) scale = std::max(1.0, svd.singularValues()[0]);
+  for (int it = 0; it < 30; ++it) {
+    SecondOrder second(residual, U);
+    const Eigen::MatrixXd J = second.jacobian();
+    Eigen::VectorXd G(rows);
+    Eigen::MatrixXd DG = Eigen::MatrixXd::Zero(rows, cols);
+    G.head(m) = residual(U);
+    DG.block(0, 0, m, n) = J;
+    for (Eigen::Index i = 0; i < c; ++i) {
+      G.segment(m + n * i, n) = J.transpose() * Psi.col(i);
+      DG.block(m + n * i, 0, n, n) = second.weighted_hessian(Psi.col(i));
+      DG.block(m + n * i, n + m * i, n, m) = J.transpose();
+    }
+    Eigen::Index row = m + n * c;
+    for (Eigen::Index i = 0; i < c; ++i) {
+      for (Eigen::Index j = i; j < c; ++j, ++row) {
+        G[row] = Psi.col(i).dot(Psi.col(j)) - (i == j ? 1.0 : 0.0);
+        DG.block(row, n + m * i, 1, m) += Psi.col(j).transpose();
+        DG.block(row, n + m * j, 1, m) += Psi.col(i).transpose();
+      }
+    }
+    if (!G.allFinite()) return std::nullopt;
+    const bool converged = G.head(m).lpNorm<Eigen::Infinity>() <= tolerance &&
+                           G.segment(m, n * c).lpNorm<Eigen::Infinity>() <= 1e-12 * scale;
+    const Eigen::VectorXd step = DG.completeOrthogonalDecomposition().solve(-G);
+    if (!step.allFinite()) return std::nullopt;
+    if (converged && step.head(n).lpNorm<Eigen::Infinity>() <= 1e-13 * (1 + U.lpNorm<Eigen::Infinity>())) {
+      return U;
+    }
+    U += step.head(n);
+    for (Eigen::Index i = 0; i < c; ++i) Psi.col(i) += step.segment(n + m * i, m);
+  }
+  // Rounding may keep the last step above the threshold: the point is accepted on its residuals alone.
+  const Eigen::MatrixXd J = residual.jacobian(U);
+  if (residual(U).lpNorm<Eigen::Infinity>() <= tolerance &&
+      (J.transpose() * Psi).lpNorm<Eigen::Infinity>() <= 1e-12 * scale)
+    return U;
+  return std::nullopt;
 }
 
 Eigen::VectorXd locate_bifurcation(const Residual& residual, const CurvePiece& curve,

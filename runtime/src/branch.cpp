@@ -113,7 +113,8 @@ double Branch::arclength_in_patch(std::size_t i, double a) const {
 void Branch::append(Patch p) {
   starts_.push_back(patches.empty() ? 0.0 : starts_.back() + lengths_.back());
   speed2_.resize(patches.size());  // (patches added without append() have no polynomial)
-  speed2_.push_back(squared_speed(p));
+  // A Padé patch's speed is no polynomial: its arclength comes from the derivative itself.
+  speed2_.push_back(p.rational() ? std::vector<double>() : squared_speed(p));
   patches.push_back(std::move(p));
   lengths_.push_back(arclength_in_patch(patches.size() - 1, patches.back().a_max));
 }
@@ -258,6 +259,23 @@ Patch first_order_step(const Residual& residual, const Eigen::VectorXd& U, const
   throw std::runtime_error("the first-order corrector does not converge even with the smallest step");
 }
 
+// Shortens a series patch until the Newton correction of its end, which moves the next patch's start onto
+// the curve, moves it by at most `max_gap`. The residual check alone does not bound that distance: near a
+// singular point |J| is small (∝ the distance to a simple bifurcation point, to its cube at a point of
+// fourth-order contact), a point within ε/|J| of the curve meets the residual tolerance ε, and the branch
+// would jump there from one patch to the next, the jump missing from its length (the pitchfork's 8.6e-8 at
+// K = 10, in the patches just past the bridge over each node). A patch whose end is a singular point, or
+// where Newton fails, is left to the caller.
+void limit_gap(const Residual& residual, Patch& p, double max_gap, double eps) {
+  for (int shrink = 0; shrink < 30; ++shrink) {
+    const Eigen::VectorXd E = p.end();
+    const Eigen::VectorXd tE = p.derivative(p.a_max).normalized();
+    Eigen::VectorXd C = E;
+    if (!correct(residual, C, tE, eps) || (C - E).norm() <= max_gap) return;
+    p.a_max *= 0.7;
+  }
+}
+
 // Records a crossing located on `piece` (the last patch of the branch) between a = lo and a = hi.
 Crossing crossing_on(const Residual& residual, const Branch& branch, const Patch& piece, double lo, double hi,
                      double eps) {
@@ -289,17 +307,21 @@ class CorankMonitor {
   CorankMonitor(const Residual& residual, const BranchOptions& options)
       : residual_(residual), options_(options) {}
 
-  // Samples the last patch of `branch` (its middle and end; its start is the previous end). Returns a
-  // crossing of co-rank >= 2 when one is found between the last three samples.
+  // Samples the last patch of `branch` (at a quarter, half, three quarters and its end; its start is the
+  // previous end). Returns a crossing of co-rank >= 2 when one is found between the last three samples.
+  // Four samples, not two: a high-order patch is long, and with only its middle a point between the
+  // middle and an end sits between samples that decrease monotonically towards it, which no local minimum
+  // reveals (the curved co-rank-2 test at K = 10 and 30).
   std::optional<Crossing> after_append(const Branch& branch) {
     if (!options_.detect_corank || residual_.unknowns() < 3) return std::nullopt;
     const std::size_t i = branch.patches.size() - 1;
     const Patch& p = branch.patches[i];
     if (samples_.empty()) add(branch, i, 0.0);
-    add(branch, i, 0.5 * p.a_max);
-    std::optional<Crossing> found = check(branch);
-    add(branch, i, p.a_max);
-    if (!found) found = check(branch);
+    std::optional<Crossing> found;
+    for (int j = 1; j <= kSamplesPerPatch; ++j) {
+      add(branch, i, p.a_max * j / kSamplesPerPatch);
+      if (!found) found = check(branch);
+    }
     return found;
   }
 
@@ -324,8 +346,12 @@ class CorankMonitor {
     const std::size_t n = samples_.size();
     if (n < 3) return std::nullopt;
     const Sample &left = samples_[n - 3], &mid = samples_[n - 2], &right = samples_[n - 1];
+    // A candidate: a local minimum below the candidate level, or a sharp dip (where J vanishes to first
+    // order the test function is V-shaped, and its samples fall by a factor towards the point whatever
+    // the scale; the level alone depends on where the samples happen to fall).
+    const bool dip = mid.value <= kDip * std::min(left.value, right.value);
     if (!(mid.value <= left.value && mid.value <= right.value) ||
-        relative(mid.value) > options_.corank_candidate || mid.patch == reported_patch_)
+        (relative(mid.value) > options_.corank_candidate && !dip) || mid.patch == reported_patch_)
       return std::nullopt;
     double best_value = std::numeric_limits<double>::infinity(), best_a = mid.a;
     std::size_t best_patch = mid.patch;
@@ -356,11 +382,27 @@ class CorankMonitor {
     } else {
       minimise(right.patch, 0.0, right.a);
     }
-    if (relative(best_value) > options_.corank_zero) return std::nullopt;
-    reported_patch_ = best_patch;
     const Patch& p = branch.patches[best_patch];
     Crossing c;
     c.U = p.at(best_a);
+    // The minimum along the patch is only as close to the point as the patch is to the curve, which near a
+    // point where J vanishes to first order is the square root of the tolerance: Gauss-Newton on the
+    // extended system of the co-rank the singular values suggest (those within 10x of the second smallest)
+    // brings it to the point itself. A minimum that refines nowhere near it, and is not at zero already,
+    // is no singular point.
+    const Eigen::JacobiSVD<Eigen::MatrixXd> estimate_svd(residual_.jacobian(c.U));
+    int suggested = 0;
+    for (Eigen::Index k = 0; k < estimate_svd.singularValues().size(); ++k)
+      suggested += estimate_svd.singularValues()[k] <= 10 * best_value;
+    std::optional<Eigen::VectorXd> refined;
+    for (int corank = std::max(2, suggested); !refined && corank >= 2; --corank)
+      refined = refine_singular_point(residual_, c.U, corank, kRefinedResidual * options_.anm.scale);
+    if (refined && (*refined - c.U).norm() <= kRefinedDistance * options_.anm.scale) {
+      c.U = *refined;
+    } else if (relative(best_value) > options_.corank_zero) {
+      return std::nullopt;
+    }
+    reported_patch_ = best_patch;
     c.tangent = p.derivative(best_a).normalized();
     double s = 0.0;
     for (std::size_t k = 0; k < best_patch; ++k) s += branch.patch_length(k);
@@ -373,6 +415,13 @@ class CorankMonitor {
     c.corank = std::max(2, zero);
     return c;
   }
+
+  // A co-rank point is refined to this residual (times the scale), and accepted only this close to the
+  // minimum along the patch that started the refinement: farther, Gauss-Newton went to another point.
+  static constexpr double kRefinedResidual = 1e-12;
+  static constexpr double kRefinedDistance = 1e-2;
+  static constexpr int kSamplesPerPatch = 4;
+  static constexpr double kDip = 0.75;
 
   const Residual& residual_;
   const BranchOptions& options_;
@@ -395,7 +444,7 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
     return branch;
   }
   // A branch that leaves a node closes when it comes back to the node itself.
-  const Eigen::VectorXd start = lead_in ? Eigen::VectorXd(lead_in->start()) : U;
+  const Eigen::VectorXd start_point = lead_in ? Eigen::VectorXd(lead_in->start()) : U;
   const double closure = options.closure_distance * options.anm.scale;
   double step = options.anm.first_order_step * options.anm.scale;  // first-order method only
   CorankMonitor corank(residual, options);
@@ -414,6 +463,8 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
       branch.message = e.what();
       return branch;
     }
+    if (p.kind == Patch::Kind::kSeries && options.max_gap > 0)
+      limit_gap(residual, p, options.max_gap * options.anm.scale, eps);
     Eigen::VectorXd start_tangent = branch.patches.empty() ? p.tangent() : branch.patches.front().tangent();
 
     // Leaving the box: cut at the crossing.
@@ -471,44 +522,58 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
     }
 
     const double jump = options.jump_radius * options.anm.scale;
+    // Steps over a singular point ahead of the patch, at distance d0 past a_cut: the patch is cut at a_cut,
+    // and a Hermite bridge joins P = U(a_cut) to Q, the point P + 2 d0 t_P corrected onto the curve, when
+    // det [J; t^T] changes sign between them (a simple bifurcation point between). The crossing is located
+    // on the bridge. Returns false when it does not apply; `stop` when the branch ends there.
+    bool stop = false;
+    auto step_over = [&](double a_cut, double d0) {
+      const Eigen::VectorXd P = p.at(a_cut);
+      const Eigen::VectorXd tP = p.derivative(a_cut).normalized();
+      Eigen::VectorXd Q = P + 2 * d0 * tP;
+      if (!correct(residual, Q, tP, eps)) return false;
+      const double det_P = bordered_determinant(residual, P, tP);
+      const double det_Q = bordered_determinant(residual, Q, tP);
+      if (sign_of(det_P) == sign_of(det_Q)) return false;
+      const std::optional<Eigen::VectorXd> tQ = tangent_at(residual.jacobian(Q), tP);
+      if (!tQ) return false;
+      p.a_max = a_cut;
+      branch.append(std::move(p));
+      Patch bridge = hermite_bridge(residual, P, tP, Q, *tQ);
+      bridge.kind = Patch::Kind::kBridge;
+      bridge.determinant = det_P;
+      branch.append(bridge);
+      Crossing c = crossing_on(residual, branch, branch.patches.back(), 0.0, bridge.a_max, eps);
+      branch.crossings.push_back(c);
+      if (options.on_crossing && !options.on_crossing(c)) {
+        branch.end = BranchEnd::kReachedTraced;
+        branch.message = "reached a bifurcation point from which this direction is already traced";
+        stop = true;
+      }
+      U = Q;
+      t = *tQ;
+      return true;
+    };
     // A bifurcation point ahead: step over it.
     if (const std::optional<double> alpha = geometric_series_ratio(p);
         alpha && *alpha > 0 && *alpha <= p.a_max + jump) {
       const double d0 = std::min(jump, 0.5 * *alpha);
-      const double a_cut = std::min(p.a_max, std::max(0.0, *alpha - d0));
-      const Eigen::VectorXd P = p.at(a_cut);
-      const Eigen::VectorXd tP = p.derivative(a_cut).normalized();
-      Eigen::VectorXd Q = P + 2 * d0 * tP;
-      if (correct(residual, Q, tP, eps)) {
-        const double det_P = bordered_determinant(residual, P, tP);
-        const double det_Q = bordered_determinant(residual, Q, tP);
-        if (sign_of(det_P) != sign_of(det_Q)) {
-          const std::optional<Eigen::VectorXd> tQ = tangent_at(residual.jacobian(Q), tP);
-          if (tQ) {
-            p.a_max = a_cut;
-            branch.append(std::move(p));
-            Patch bridge = hermite_bridge(residual, P, tP, Q, *tQ);
-            bridge.kind = Patch::Kind::kBridge;
-            bridge.determinant = det_P;
-            branch.append(bridge);
-            Crossing c = crossing_on(residual, branch, branch.patches.back(), 0.0, bridge.a_max, eps);
-            branch.crossings.push_back(c);
-            if (options.on_crossing && !options.on_crossing(c)) {
-              branch.end = BranchEnd::kReachedTraced;
-              branch.message = "reached a bifurcation point from which this direction is already traced";
-              return branch;
-            }
-            U = Q;
-            t = *tQ;
-            continue;
-          }
-        }
+      if (step_over(std::min(p.a_max, std::max(0.0, *alpha - d0)), d0)) {
+        if (stop) return branch;
+        continue;
       }
     }
 
     // Closure: the patch passes back through the start point, in the start direction.
     // (Not on the first patch, which starts at the start point.)
     // The start is looked for only when it can be within the patch's reach of its first point.
+    // With periodic unknowns (a joint that turns freely), the start is looked for in the period of the
+    // patch: U and U + k period are the same point.
+    Eigen::VectorXd start = start_point;
+    for (Eigen::Index i = 0; i < options.periods.size() && i < start.size(); ++i) {
+      const double T = options.periods[i];
+      if (T > 0) start[i] += T * std::round((p.start()[i] - start[i]) / T);
+    }
     if (n > 0 && branch.length() > 10 * closure &&
         (p.start() - start).norm() <= p.reach() + std::max(closure, 1e-2 * p.a_max * p.a_max)) {
       const double best_a = p.closest_parameter(start, 0.0, p.a_max, 64);
@@ -524,6 +589,21 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
         branch.message = "closed on itself";
         return branch;
       }
+    }
+
+    // A patch that ends exactly on a singular point (a straight branch: its series is exact, and its range,
+    // unbounded, is cut at a = 1, which may fall on the point): no patch can start there. The patch is cut
+    // short of the point and bridged over it like a point seen ahead.
+    if (p.kind == Patch::Kind::kSeries && !tangent_at(residual.jacobian(p.end()), p.derivative(p.a_max))) {
+      const double d0 = std::min(jump, 0.5 * p.a_max);
+      if (step_over(p.a_max - d0, d0)) {
+        if (stop) return branch;
+        continue;
+      }
+      branch.append(std::move(p));
+      branch.end = BranchEnd::kFailed;
+      branch.message = "a patch ends on a singular point that could not be stepped over";
+      return branch;
     }
 
     U = p.end();

@@ -1,8 +1,10 @@
 // Graph exploration: a work queue of starts over bifurcation points and seeds.
 #include "frontier/branch_graph.hpp"
 
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <random>
 #include <stdexcept>
@@ -130,6 +132,12 @@ constexpr double kIdentitySpacing = 0.005;
 constexpr double kIdentityProbeSpacing = 0.05;
 constexpr double kIdentityDistance = 1e-4;
 
+std::string scientific(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2e", x);
+  return text;
+}
+
 int best_match(const GraphNode& node, const Eigen::VectorXd& direction) {
   int best = -1;
   double best_dot = -2.0;
@@ -138,6 +146,88 @@ int best_match(const GraphNode& node, const Eigen::VectorXd& direction) {
     if (d > best_dot) best_dot = d, best = static_cast<int>(j);
   }
   return best;
+}
+
+// The directions of the branches leaving the singular point Ub, by the random-perturbation fallback
+// (GraphOptions::perturbation_radius). Empty when no perturbed curve leads out.
+std::vector<Eigen::VectorXd> perturbed_tangents(const Residual& residual, const Eigen::VectorXd& Ub,
+                                                const GraphOptions& options, double* epsilon_used) {
+  const Eigen::Index n = Ub.size();
+  const double scale = options.branch.anm.scale;
+  const double eps = options.branch.anm.tolerance * scale;
+  double rho = options.perturbation_radius * scale;
+  std::mt19937 random(options.perturbation_seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  auto random_unit = [&](Eigen::Index size) {
+    Eigen::VectorXd v(size);
+    for (Eigen::Index i = 0; i < size; ++i) v[i] = normal(random);
+    return Eigen::VectorXd(v.normalized());
+  };
+  // ε from the size of R on the sphere of radius rho: small against it, so that the perturbed curves stay
+  // close to the true ones where they leave the cube, large against the tolerance.
+  // Where R vanishes to a high order at Ub (|R| ~ r^4 at the four lines' crossing of the tests) that level
+  // may be below the tolerance: the radius doubles until ε stands well above it.
+  double epsilon = 0.0;
+  for (int grow = 0; grow <= 4; ++grow, rho *= 2) {
+    double level = 0.0;
+    for (int i = 0; i < 16; ++i)
+      level = std::max(level, residual(Ub + rho * random_unit(n)).lpNorm<Eigen::Infinity>());
+    epsilon = 1e-3 * level;
+    if (epsilon > 100 * eps) break;
+  }
+  if (epsilon_used) *epsilon_used = epsilon;
+  if (!(epsilon > 100 * eps)) return {};
+
+  BranchOptions inside = options.branch;
+  inside.box = Box{Ub.array() - rho, Ub.array() + rho};
+  inside.max_patches = 200;
+  inside.detect_corank = false;
+  inside.on_crossing = nullptr;
+  std::vector<Eigen::VectorXd> exits;  // unit directions from Ub to the exits projected back
+  for (int trial = 0; trial < options.perturbation_trials; ++trial) {
+    const Eigen::VectorXd q = random_unit(n - 1);
+    const Eigen::VectorXd offset = random_unit(n);
+    for (double sign : {1.0, -1.0}) {
+      const Residual perturbed = residual.shifted(sign * epsilon * q);
+      // From a point half-way to the cube's surface: at Ub itself J may vanish and Gauss-Newton not move.
+      const std::optional<Eigen::VectorXd> start = project(perturbed, Ub + 0.5 * rho * offset, eps);
+      if (!start || !inside.box->contains(*start)) continue;
+      const std::optional<Eigen::VectorXd> t0 = tangent_at(perturbed.jacobian(*start), Eigen::VectorXd());
+      if (!t0) continue;
+      for (double direction : {1.0, -1.0}) {
+        const Branch b = trace_branch(perturbed, *start, direction * *t0, inside);
+        if (b.end != BranchEnd::kLeftBox) continue;
+        const std::optional<Eigen::VectorXd> Y = project(residual, b.patches.back().end(), 1e-3 * eps);
+        if (!Y || (*Y - Ub).norm() < 0.5 * rho) continue;
+        const Eigen::VectorXd d = (*Y - Ub).normalized();
+        bool known = false;
+        for (const Eigen::VectorXd& e : exits) known = known || e.dot(d) > 1 - 1e-4;
+        if (!known) exits.push_back(d);
+      }
+    }
+  }
+
+  // Each exit direction d(r) = (Y - Ub)/|Y - Ub| of the branch point Y at distance r is t + r c + O(r²):
+  // points at radii shrinking by 4 (Newton on the branch across the direction), then Richardson
+  // extrapolation of the last two, (4 d(r/4) - d(r)) / 3 = t + O(r²).
+  std::vector<Eigen::VectorXd> tangents;
+  for (const Eigen::VectorXd& exit : exits) {
+    Eigen::VectorXd d = exit, previous = exit;
+    double r = rho;
+    int refined = 0;
+    for (int j = 0; j < 7; ++j) {
+      r *= 0.25;
+      Eigen::VectorXd P = Ub + r * d;
+      if (!correct(residual, P, d, 1e-3 * eps, 30)) break;
+      const Eigen::VectorXd next = (P - Ub).normalized();
+      if (next.dot(d) < 0.99) break;  // Newton went to another branch: keep what was found
+      previous = d;
+      d = next;
+      ++refined;
+    }
+    tangents.push_back(refined >= 2 ? Eigen::VectorXd(((4 * d - previous) / 3).normalized()) : d);
+  }
+  return tangents;
 }
 
 }  // namespace
@@ -167,10 +257,21 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     const BifurcationAnalysis analysis = analyse_bifurcation(residual, U);
     node.corank = analysis.corank;
     node.tangents = analysis.tangents;
-    node.perturbation_used = analysis.perturbation_used;
     node.type = analysis.corank >= 2 ? NodeType::kDegenerate : NodeType::kBifurcation;
-    node.traced.assign(node.tangents.size(), false);
     const int id = static_cast<int>(graph.nodes.size());
+    if (analysis.corank >= 1 && (node.tangents.empty() || options.force_perturbation)) {
+      double epsilon = 0.0;
+      node.tangents = perturbed_tangents(residual, U, options, &epsilon);
+      node.perturbation_used = true;
+      graph.notes.push_back(
+          "node " + std::to_string(id) + " (co-rank " + std::to_string(node.corank) + "): " +
+          (options.force_perturbation && !analysis.tangents.empty()
+               ? std::string("the bifurcation equation's tangents set aside (option)")
+               : std::string("no branch tangents from the bifurcation equation")) +
+          "; " + std::to_string(node.tangents.size()) +
+          " found by the random-perturbation fallback (epsilon = " + scientific(epsilon) + ")");
+    }
+    node.traced.assign(node.tangents.size(), false);
     if (node.tangents.empty()) {
       graph.notes.push_back(
           "node " + std::to_string(id) + " (co-rank " + std::to_string(node.corank) +
@@ -189,17 +290,73 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
         }
       }
     }
+    // Where ξ is free on a sphere of dimension two or more at one configuration (three legs of a mechanism
+    // singular at once), the solutions there are a surface, not curves: every point of it is singular, and
+    // branches that only turn ξ would cross one another without end. There the null space of J holds two
+    // or more directions that leave the configuration where it is; the tangents along which only the
+    // auxiliary unknowns move are then not followed.
+    if (options.configuration && node.mirror_of < 0) {
+      const Eigen::VectorXd c = options.configuration(U);
+      const double h = options.start_offset * scale;
+      auto moves = [&](const Eigen::VectorXd& t) { return (options.configuration(U + h * t) - c) / h; };
+      const Eigen::MatrixXd J = residual.jacobian(U);
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
+      const Eigen::VectorXd& sigma = svd.singularValues();
+      const double small = 1e-7 * std::max(1.0, sigma.size() > 0 ? sigma[0] : 0.0);
+      Eigen::Index nullity = J.cols() - J.rows();
+      for (Eigen::Index i = 0; i < sigma.size(); ++i) nullity += sigma[i] <= small ? 1 : 0;
+      const Eigen::MatrixXd N = svd.matrixV().rightCols(nullity);
+      Eigen::MatrixXd M(c.size(), nullity);
+      for (Eigen::Index k = 0; k < nullity; ++k) M.col(k) = moves(N.col(k));
+      Eigen::JacobiSVD<Eigen::MatrixXd> moved(M);
+      Eigen::Index rank = 0;
+      for (Eigen::Index i = 0; i < moved.singularValues().size(); ++i)
+        rank += moved.singularValues()[i] > 1e-3 ? 1 : 0;
+      if (nullity - rank >= 2) {
+        node.on_surface = true;
+        // Every point of that surface is a node for the detectors, and the branches leaving one lead to
+        // others: past kSurfaceNodes explored nodes at one configuration, the next are its mirrors.
+        constexpr int kSurfaceNodes = 4;
+        int explored = 0;
+        for (std::size_t k = 0; k < graph.nodes.size(); ++k) {
+          const GraphNode& other = graph.nodes[k];
+          if (!other.on_surface || other.mirror_of >= 0) continue;
+          if ((options.configuration(other.U) - c).norm() > options.node_distance * scale) continue;
+          if (++explored >= kSurfaceNodes) {
+            node.mirror_of = static_cast<int>(k);
+            node.traced.assign(node.tangents.size(), true);
+            break;
+          }
+        }
+        int skipped = 0;
+        for (std::size_t j = 0; j < node.tangents.size(); ++j) {
+          if (moves(node.tangents[j]).norm() < 1e-3) {
+            node.traced[j] = true;
+            ++skipped;
+          }
+        }
+        graph.notes.push_back("node " + std::to_string(id) +
+                              ": the auxiliary unknowns are free on a surface at " + "this configuration; " +
+                              std::to_string(skipped) + " directions that move only them are not followed");
+      }
+    }
     graph.nodes.push_back(node);
     for (std::size_t j = 0; node.mirror_of < 0 && j < graph.nodes.back().tangents.size(); ++j) {
+      if (graph.nodes.back().traced[j]) continue;
       queue.push_back(Start{id, static_cast<int>(j), U, graph.nodes.back().tangents[j], false});
     }
     return id;
   };
 
   while (!queue.empty()) {
-    if (static_cast<int>(graph.branches.size()) >= options.max_branches) {
-      graph.notes.push_back("stopped at the branch limit (" + std::to_string(options.max_branches) +
-                            ") with " + std::to_string(queue.size()) + " starts left in the queue");
+    if (static_cast<int>(graph.branches.size()) >= options.max_branches ||
+        static_cast<int>(graph.nodes.size()) >= options.max_nodes) {
+      graph.stopped = "stopped at the " +
+                      (static_cast<int>(graph.branches.size()) >= options.max_branches
+                           ? "branch limit (" + std::to_string(options.max_branches) + ")"
+                           : "node limit (" + std::to_string(options.max_nodes) + ")") +
+                      " with " + std::to_string(queue.size()) + " starts left in the queue";
+      graph.notes.push_back(graph.stopped);
       break;
     }
     const Start start = queue.front();
@@ -240,6 +397,12 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       if (k < 0) k = add_node(c.U);
       met.emplace_back(k, c.s);
       GraphNode& node = graph.nodes[static_cast<std::size_t>(k)];
+      // A branch that wanders on a surface of auxiliary unknowns (ξ on a sphere) ends at its first node.
+      if (node.on_surface) {
+        const double h = options.start_offset * scale;
+        if ((options.configuration(c.U + h * c.tangent) - options.configuration(c.U)).norm() < 1e-3 * h)
+          return false;
+      }
       if (node.tangents.empty()) return true;
       const int out = best_match(node, c.tangent), in = best_match(node, -c.tangent);
       const bool already = node.traced[static_cast<std::size_t>(out)];

@@ -13,19 +13,24 @@ std::string count(int n, const char* what) { return std::to_string(n) + " " + wh
 
 }  // namespace
 
+const char* to_string(Singularity kind) { return kind == Singularity::kSerial ? "serial" : "parallel"; }
+
 MechanismModel::MechanismModel(std::string name, std::string source, MechanismSpec spec, Sizes sizes,
-                               bool wrt_outputs, DoubleBoundary boundary, TaylorBoundary boundary_series,
-                               Loop loop)
+                               System serial, System parallel, Loop loop)
     : name_(std::move(name)),
       source_(std::move(source)),
       spec_(std::move(spec)),
       sizes_(sizes),
-      wrt_outputs_(wrt_outputs),
-      boundary_(std::move(boundary)),
-      boundary_series_(std::move(boundary_series)),
+      serial_(std::move(serial)),
+      parallel_(std::move(parallel)),
       loop_(std::move(loop)) {
   const std::string where = source_ + ": mechanism '" + name_ + "': ";
   std::vector<std::string> problems;
+  if (!serial_ && !parallel_) problems.push_back("neither a serial nor a parallel system was generated");
+  if (!spec_.start.empty() && !serial_) {
+    problems.push_back(
+        "a start point is declared, but the serial (WRT v) system it belongs to is not generated");
+  }
   if (static_cast<int>(spec_.outputs.size()) != sizes_.outputs) {
     problems.push_back("describe() names " + count(static_cast<int>(spec_.outputs.size()), "output") +
                        " but ResidualW's u has " + std::to_string(sizes_.outputs));
@@ -90,17 +95,27 @@ std::vector<double> MechanismModel::parameters(const std::map<std::string, doubl
   return values;
 }
 
-Residual MechanismModel::boundary(const std::vector<double>& parameters,
-                                  const std::vector<Slice>& slices) const {
-  const int directions = wrt_outputs_ ? sizes_.outputs : sizes_.inputs;
+int MechanismModel::dimension(Singularity kind) const {
+  return (kind == Singularity::kSerial ? sizes_.outputs : sizes_.inputs) - 1;
+}
+
+Residual MechanismModel::boundary(const std::vector<double>& parameters, const std::vector<Slice>& slices,
+                                  Singularity kind) const {
+  const System& system = this->system(kind);
+  if (!system) {
+    throw MechanismError("'" + name_ + "' has no " + to_string(kind) + "-singularity system: add it with " +
+                         "add_workspace_mechanism(... WRT " + (kind == Singularity::kSerial ? "v" : "u") +
+                         ")");
+  }
+  const int directions = kind == Singularity::kParallel ? sizes_.outputs : sizes_.inputs;
   const int base = sizes_.equations + directions + 1;
   const int n = unknowns();
-  if (n - base - static_cast<int>(slices.size()) != 1) {
-    const int dimension = n - base;
-    throw MechanismError("the boundary system of '" + name_ + "' has solutions of dimension " +
-                         std::to_string(dimension) + "; " + std::to_string(slices.size()) +
-                         " slice equation(s) do not cut it into curves" +
-                         (dimension == 2 ? " (a spatial workspace: use slices or a surface)" : ""));
+  if (dimension(kind) != 1 + static_cast<int>(slices.size())) {
+    throw MechanismError(
+        "the " + std::string(to_string(kind)) + "-singularity system of '" + name_ +
+        "' has solutions of dimension " + std::to_string(dimension(kind)) + "; " +
+        std::to_string(slices.size()) + " slice equation(s) do not cut it into curves" +
+        (dimension(kind) == 2 ? " (its solutions are surfaces: use slices or a surface)" : ""));
   }
   if (static_cast<int>(parameters.size()) != sizes_.parameters) {
     throw MechanismError("'" + name_ + "' takes " + count(sizes_.parameters, "parameter") + ", got " +
@@ -119,11 +134,11 @@ Residual MechanismModel::boundary(const std::vector<double>& parameters,
       R[base + static_cast<int>(k)] = r;
     }
   };
-  auto value = [f = boundary_, parameters, append_slices](const double* U, double* R) {
+  auto value = [f = system.value, parameters, append_slices](const double* U, double* R) {
     f(U, parameters.data(), R);
     append_slices(U, R);
   };
-  auto series = [f = boundary_series_, parameters, append_slices](const Taylor* U, Taylor* R) {
+  auto series = [f = system.series, parameters, append_slices](const Taylor* U, Taylor* R) {
     f(U, parameters.data(), R);
     append_slices(U, R);
   };
@@ -170,6 +185,12 @@ Eigen::VectorXd MechanismModel::identity(const Eigen::VectorXd& U) const {
   return id;
 }
 
+Eigen::VectorXd MechanismModel::configuration(const Eigen::VectorXd& U) const {
+  const int ne = sizes_.equations;
+  const Eigen::VectorXd id = identity(U);
+  return id.head(id.size() - ne * (ne + 1) / 2);
+}
+
 Box MechanismModel::box(double margin) const {
   const int n = unknowns();
   Box box{Eigen::VectorXd::Constant(n, -std::numeric_limits<double>::infinity()),
@@ -182,6 +203,14 @@ Box MechanismModel::box(double margin) const {
   return box;
 }
 
+Eigen::VectorXd MechanismModel::periods() const {
+  Eigen::VectorXd T = Eigen::VectorXd::Zero(unknowns());
+  for (int i = 0; i < sizes_.inputs; ++i) {
+    if (!spec_.joints[static_cast<std::size_t>(i)].limited) T[sizes_.outputs + i] = 2 * M_PI;
+  }
+  return T;
+}
+
 std::vector<std::string> MechanismModel::unknown_names() const {
   std::vector<std::string> names = spec_.outputs;
   for (const Joint& j : spec_.joints) names.push_back("v_" + j.name);
@@ -189,10 +218,10 @@ std::vector<std::string> MechanismModel::unknown_names() const {
   return names;
 }
 
-std::vector<std::string> MechanismModel::equation_names() const {
+std::vector<std::string> MechanismModel::equation_names(Singularity kind) const {
   std::vector<std::string> names;
   for (int i = 0; i < sizes_.equations; ++i) names.push_back("RW[" + std::to_string(i) + "]");
-  if (wrt_outputs_) {
+  if (kind == Singularity::kParallel) {
     for (const std::string& o : spec_.outputs) names.push_back("(R_u^T xi)_" + o);
   } else {
     for (const Joint& j : spec_.joints) names.push_back("(R_v^T xi)_" + j.name);
@@ -206,7 +235,7 @@ Eigen::VectorXd MechanismModel::checked_start(const std::vector<double>& paramet
   const Eigen::VectorXd U = Eigen::Map<const Eigen::VectorXd>(spec_.start.data(), unknowns());
   const int equations = static_cast<int>(equation_names().size());
   Eigen::VectorXd R(equations);
-  boundary_(U.data(), parameters.data(), R.data());
+  serial_.value(U.data(), parameters.data(), R.data());
   Eigen::Index worst = 0;
   const double norm = R.cwiseAbs().maxCoeff(&worst);
   if (!(norm <= tolerance)) {

@@ -1,4 +1,4 @@
-// ANM patches: series coefficients, validity range, Newton correction.
+// ANM patches: series coefficients, validity range (polynomial or Padé), Newton correction.
 #include "frontier/patch.hpp"
 
 #include <Eigen/Dense>
@@ -8,9 +8,66 @@
 #include <stdexcept>
 #include <vector>
 
+#include "frontier/pade.hpp"
+
 namespace frontier {
 
+namespace {
+
+// Q(a), Q'(a), Q''(a) of a scalar polynomial, by Horner's scheme.
+void scalar_horner(const Eigen::VectorXd& q, double a, double& v, double& d, double& d2) {
+  v = d = d2 = 0.0;
+  for (Eigen::Index k = q.size() - 1; k >= 0; --k) {
+    d2 = d2 * a + 2.0 * d;
+    d = d * a + v;
+    v = v * a + q[k];
+  }
+}
+
+// The Padé form: U = U_0 + W, W = N/Q, W' = (N' - W Q')/Q, W'' = (N'' - 2 W' Q' - W Q'')/Q.
+void evaluate_rational(const Patch& p, double a, double* U, double* dU, double* d2U) {
+  const Eigen::Index n = p.numerator.rows(), K = p.numerator.cols() - 1;
+  const double* c = p.numerator.data();
+  // W, W', W'' start as N, N', N'' (Horner on the numerator's columns).
+  for (Eigen::Index i = 0; i < n; ++i) U[i] = c[K * n + i];
+  double stack_d[16], stack_d2[16];
+  std::vector<double> heap;
+  double* d = stack_d;
+  double* d2 = stack_d2;
+  if (n > 16) {
+    heap.resize(static_cast<std::size_t>(2 * n));
+    d = heap.data();
+    d2 = heap.data() + n;
+  }
+  std::fill(d, d + n, 0.0);
+  std::fill(d2, d2 + n, 0.0);
+  for (Eigen::Index k = K - 1; k >= 0; --k) {
+    const double* ck = c + k * n;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      d2[i] = d2[i] * a + 2.0 * d[i];
+      d[i] = d[i] * a + U[i];
+      U[i] = U[i] * a + ck[i];
+    }
+  }
+  double q, qd, qd2;
+  scalar_horner(p.denominator, a, q, qd, qd2);
+  const double* U0 = p.coefficients.data();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double w = U[i] / q;
+    const double wd = (d[i] - w * qd) / q;
+    if (d2U) d2U[i] = (d2[i] - 2.0 * wd * qd - w * qd2) / q;
+    if (dU) dU[i] = wd;
+    U[i] = U0[i] + w;
+  }
+}
+
+}  // namespace
+
 void Patch::evaluate(double a, double* U, double* dU, double* d2U) const {
+  if (rational()) {
+    evaluate_rational(*this, a, U, dU, d2U);
+    return;
+  }
   // Horner's scheme on the columns of the coefficient matrix (column-major: column k is contiguous), with
   // the first and second derivatives carried along the same recurrence.
   const Eigen::Index n = coefficients.rows(), K = coefficients.cols() - 1;
@@ -43,12 +100,14 @@ Eigen::VectorXd Patch::derivative(double a) const {
 }
 
 double Patch::reach() const {
+  const Eigen::MatrixXd& c = rational() ? numerator : coefficients;
   double r = 0.0, power = 1.0;
-  for (Eigen::Index k = 1; k < coefficients.cols(); ++k) {
+  for (Eigen::Index k = 1; k < c.cols(); ++k) {
     power *= a_max;
-    r += power * coefficients.col(k).norm();
+    r += power * c.col(k).norm();
   }
-  return r;
+  // |N(a)/Q(a)| <= Σ a^k |N_k| / min Q on [0, a_max].
+  return rational() ? r / denominator_floor : r;
 }
 
 double Patch::closest_parameter(const Eigen::VectorXd& point, double lo, double hi, int scan) const {
@@ -199,6 +258,62 @@ std::optional<Eigen::VectorXd> project(const Residual& residual, const Eigen::Ve
   return std::nullopt;
 }
 
+namespace {
+
+// A lower bound of the polynomial q on [0, h]: the smallest of `samples` + 1 equally spaced values minus half
+// the spacing times a bound of |q'| on the interval.
+double polynomial_floor(const Eigen::VectorXd& q, double h, int samples) {
+  double slope = 0.0, power = 1.0;
+  for (Eigen::Index i = 1; i < q.size(); ++i) {
+    slope += static_cast<double>(i) * std::fabs(q[i]) * power;
+    power *= h;
+  }
+  double smallest = std::numeric_limits<double>::infinity(), v, d, d2;
+  for (int j = 0; j <= samples; ++j) {
+    scalar_horner(q, h * j / samples, v, d, d2);
+    smallest = std::min(smallest, v);
+  }
+  return smallest - 0.5 * (h / samples) * slope;
+}
+
+// Replaces the polynomial of `patch` by its Padé approximant where that reaches farther: the range starts at
+// pade_max_growth times the polynomial's, capped at pade_pole_margin times the first positive real root of
+// the denominator, and shrinks by 0.85 until the residual at twice as many points as the polynomial's check
+// meets the tolerance; below the polynomial's range the polynomial is kept.
+void try_pade(const Residual& residual, Patch& patch, const AnmOptions& options, double eps) {
+  const std::optional<PadeApproximant> pade = pade_approximant(patch.coefficients);
+  if (!pade) return;
+  const double pole = smallest_positive_real_root(pade->denominator);
+  const double polynomial = patch.residual_max <= eps ? patch.a_max : 0.0;
+  double a = std::min(options.pade_max_growth * patch.a_max, options.pade_pole_margin * pole);
+  Patch candidate = patch;
+  candidate.numerator = pade->numerator;
+  candidate.denominator = pade->denominator;
+  const int n = static_cast<int>(patch.coefficients.rows());
+  Eigen::VectorXd point(n), R(n - 1);
+  const int checks = 2 * options.residual_checks;
+  for (int shrink = 0; a > polynomial && shrink <= options.max_shrinks; ++shrink, a *= 0.85) {
+    double worst = 0.0;
+    // From the far end: a range that is too long nearly always fails there first, after one evaluation.
+    for (int i = checks; i >= 1 && worst <= eps; --i) {
+      candidate.evaluate(a * i / checks, point.data());
+      residual.evaluate(point.data(), R.data());
+      worst = R.allFinite() ? std::max(worst, R.lpNorm<Eigen::Infinity>())
+                            : std::numeric_limits<double>::infinity();
+    }
+    if (worst > eps) continue;
+    const double floor = polynomial_floor(pade->denominator, a, 256);
+    if (!(floor > 0)) continue;
+    candidate.a_max = a;
+    candidate.residual_max = worst;
+    candidate.denominator_floor = std::min(1.0, floor);
+    patch = std::move(candidate);
+    return;
+  }
+}
+
+}  // namespace
+
 Patch compute_patch(const Residual& residual, const Eigen::VectorXd& U0,
                     const Eigen::VectorXd& previous_tangent, const AnmOptions& options) {
   const int n = residual.unknowns();
@@ -287,6 +402,7 @@ Patch compute_patch(const Residual& residual, const Eigen::VectorXd& U0,
     a *= 0.7;
   }
   patch.a_max = a;
+  if (options.pade && K >= 3) try_pade(residual, patch, options, eps);
   if (patch.residual_max > eps) {
     throw std::runtime_error("no patch meets the tolerance here (the residual stays at " +
                              std::to_string(patch.residual_max) + ")");

@@ -550,10 +550,23 @@ Vec leaving_direction(const Track& track, const PieceData& piece, bool at_start,
 BranchPlanarCurve planar_curve(const Branch& branch, int id, int first_output, int first_input, int inputs) {
   if (branch.patches.empty()) throw std::invalid_argument("planar_curve: the branch has no patches");
   const int n = static_cast<int>(branch.patches.front().coefficients.rows());
-  if (first_output < 0 || first_output + 2 > n || inputs < 0 ||
-      (inputs > 0 && (first_input < 0 || first_input + inputs > n))) {
-    throw std::invalid_argument("planar_curve: expected outputs and inputs inside the " + std::to_string(n) +
+  if (first_output < 0 || first_output + 2 > n) {
+    throw std::invalid_argument("planar_curve: expected outputs inside the " + std::to_string(n) +
                                 " unknowns of the branch");
+  }
+  Eigen::MatrixXd plane = Eigen::MatrixXd::Zero(2, n);
+  plane(0, first_output) = plane(1, first_output + 1) = 1;
+  return planar_curve(branch, id, plane, Eigen::Vector2d::Zero(), first_input, inputs);
+}
+
+BranchPlanarCurve planar_curve(const Branch& branch, int id, const Eigen::MatrixXd& plane,
+                               const Eigen::Vector2d& offset, int first_input, int inputs) {
+  if (branch.patches.empty()) throw std::invalid_argument("planar_curve: the branch has no patches");
+  const int n = static_cast<int>(branch.patches.front().coefficients.rows());
+  if (plane.rows() != 2 || plane.cols() != n || inputs < 0 ||
+      (inputs > 0 && (first_input < 0 || first_input + inputs > n))) {
+    throw std::invalid_argument("planar_curve: expected a 2 x " + std::to_string(n) +
+                                " projection and inputs inside the unknowns of the branch");
   }
   // Where each patch starts, in t and in arclength.
   auto starts = std::make_shared<std::vector<double>>();
@@ -576,13 +589,13 @@ BranchPlanarCurve planar_curve(const Branch& branch, int id, int first_output, i
   out.curve.id = id;
   out.curve.length = t;
   out.curve.closed = branch.end == BranchEnd::kClosed;
-  out.curve.point = [b, locate, first_output](double x) -> Eigen::Vector2d {
+  out.curve.point = [b, locate, plane, offset](double x) -> Eigen::Vector2d {
     const auto [i, a] = locate(x);
-    return b->patches[i].at(a).segment<2>(first_output);
+    return plane * b->patches[i].at(a) + offset;
   };
-  out.curve.derivative = [b, locate, first_output](double x) -> Eigen::Vector2d {
+  out.curve.derivative = [b, locate, plane](double x) -> Eigen::Vector2d {
     const auto [i, a] = locate(x);
-    return b->patches[i].derivative(a).segment<2>(first_output);
+    return plane * b->patches[i].derivative(a);
   };
   if (inputs > 0) {
     out.curve.inputs = [b, locate, first_input, inputs](double x) -> Eigen::VectorXd {

@@ -1,10 +1,13 @@
 // compute_boundary: scale, starts and seeds, the branch graph, and the planar classification.
 #include "frontier/workspace_boundary.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "frontier/inverse_kinematics.hpp"
 
@@ -65,18 +68,22 @@ std::optional<Eigen::VectorXd> solve_outputs(
   return std::nullopt;
 }
 
-// R_v at (u, v) by central differences, for the normal of a sample.
-Eigen::MatrixXd input_jacobian(const std::function<void(const double*, const double*, double*)>& loop,
-                               const Eigen::VectorXd& u, const Eigen::VectorXd& v, int equations) {
-  Eigen::MatrixXd J(equations, v.size());
+// R_v (or, for the parallel system, R_u) at (u, v) by central differences, for the normal of a sample.
+Eigen::MatrixXd loop_jacobian(const std::function<void(const double*, const double*, double*)>& loop,
+                              const Eigen::VectorXd& u, const Eigen::VectorXd& v, int equations,
+                              Singularity kind) {
+  const bool outputs = kind == Singularity::kParallel;
+  const Eigen::Index n = outputs ? u.size() : v.size();
+  Eigen::MatrixXd J(equations, n);
   Eigen::VectorXd Rp(equations), Rm(equations);
-  for (int j = 0; j < v.size(); ++j) {
-    Eigen::VectorXd vp = v, vm = v;
-    vp[j] += 1e-6;
-    vm[j] -= 1e-6;
-    loop(u.data(), vp.data(), Rp.data());
-    loop(u.data(), vm.data(), Rm.data());
-    J.col(j) = (Rp - Rm) / 2e-6;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    Eigen::VectorXd up = u, um = u, vp = v, vm = v;
+    const double h = 1e-6 * (outputs ? std::max(1.0, std::fabs(u[j])) : 1.0);
+    (outputs ? up : vp)[j] += h;
+    (outputs ? um : vm)[j] -= h;
+    loop(up.data(), vp.data(), Rp.data());
+    loop(um.data(), vm.data(), Rm.data());
+    J.col(j) = (Rp - Rm) / (2 * h);
   }
   return J;
 }
@@ -87,13 +94,123 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
+MechanismModel::Slice SlicePlane::equation() const {
+  return MechanismModel::Slice{normal, normal.dot(origin)};
+}
+
+Eigen::Vector2d SlicePlane::coordinates(const Eigen::Vector3d& u) const {
+  return {e1.dot(u - origin), e2.dot(u - origin)};
+}
+
+Eigen::Vector3d SlicePlane::point(const Eigen::Vector2d& st) const {
+  return origin + st[0] * e1 + st[1] * e2;
+}
+
+std::string SlicePlane::label() const {
+  if (family == "phi") return fmt::format("phi = {:g} deg", level * 180 / M_PI);
+  return fmt::format("{} = {:g}", family, level);
+}
+
+namespace {
+
+std::string output_name(const std::vector<std::string>& outputs, std::size_t i, const char* fallback) {
+  return i < outputs.size() ? outputs[i] : fallback;
+}
+
+}  // namespace
+
+SlicePlane z_slice(double z, const std::vector<std::string>& outputs) {
+  SlicePlane p;
+  p.family = output_name(outputs, 2, "z");
+  p.level = z;
+  p.origin = Eigen::Vector3d(0, 0, z);
+  p.axes[0] = output_name(outputs, 0, "x");
+  p.axes[1] = output_name(outputs, 1, "y");
+  return p;
+}
+
+SlicePlane phi_slice(double phi, const std::vector<std::string>& outputs) {
+  SlicePlane p;
+  p.family = "phi";
+  p.level = phi;
+  p.e1 = Eigen::Vector3d(std::cos(phi), std::sin(phi), 0);
+  p.e2 = Eigen::Vector3d::UnitZ();
+  p.normal = Eigen::Vector3d(-std::sin(phi), std::cos(phi), 0);
+  p.axes[0] = "r";
+  p.axes[1] = output_name(outputs, 2, "z");
+  return p;
+}
+
+OutputRange sampled_output_range(const MechanismModel& mechanism, const std::vector<double>& parameters,
+                                 int samples, std::uint64_t seed) {
+  const auto loop = mechanism.loop(parameters);
+  const int nu = mechanism.sizes().outputs, ne = mechanism.sizes().equations;
+  OutputRange range{Eigen::VectorXd::Constant(nu, std::numeric_limits<double>::infinity()),
+                    Eigen::VectorXd::Constant(nu, -std::numeric_limits<double>::infinity())};
+  Samples rng(seed);
+  Eigen::VectorXd guess = Eigen::VectorXd::Zero(nu);
+  for (int k = 0; k < samples; ++k) {
+    if (const auto u = solve_outputs(loop, sample_inputs(mechanism, rng), guess, ne)) {
+      range.lower = range.lower.cwiseMin(*u);
+      range.upper = range.upper.cwiseMax(*u);
+      guess = *u;
+    }
+  }
+  return range;
+}
+
+Eigen::Vector2d WorkspaceBoundary::plane_point(const Eigen::VectorXd& U) const {
+  if (slice) return slice->coordinates(U.head<3>());
+  return U.head<2>();
+}
+
+BranchPlanarCurve figure_curve(const WorkspaceBoundary& boundary, int branch, int first_input, int inputs) {
+  const Branch& b = boundary.graph.branches.at(static_cast<std::size_t>(branch));
+  const Eigen::Index n = b.patches.empty() ? 0 : b.patches.front().coefficients.rows();
+  Eigen::MatrixXd plane = Eigen::MatrixXd::Zero(2, n);
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();
+  if (boundary.slice) {
+    plane.block<1, 3>(0, 0) = boundary.slice->e1.transpose();
+    plane.block<1, 3>(1, 0) = boundary.slice->e2.transpose();
+    offset = boundary.slice->coordinates(Eigen::Vector3d::Zero());
+  } else if (n >= 2) {
+    plane(0, 0) = plane(1, 1) = 1;
+  }
+  return planar_curve(b, branch, plane, offset, first_input, inputs);
+}
+
+std::vector<Eigen::Vector2d> piece_polyline(const WorkspaceBoundary& boundary, const PlanarPiece& piece,
+                                            int points) {
+  const int branch = boundary.planar_curves.at(static_cast<std::size_t>(piece.curve));
+  const BranchPlanarCurve c = figure_curve(boundary, branch);
+  // s_begin > s_end (or equal, on a closed curve) runs through the curve's start.
+  double span = piece.s_end - piece.s_begin;
+  if (span <= 0) span += c.curve.length;
+  std::vector<Eigen::Vector2d> out;
+  for (int i = 0; i < points; ++i) {
+    double t = piece.s_begin + span * i / (points - 1);
+    if (t > c.curve.length) t -= c.curve.length;
+    out.push_back(c.curve.point(t));
+  }
+  return out;
+}
+
 WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const BoundaryRequest& request) {
   WorkspaceBoundary out;
   auto say = [&](const std::string& line) {
     if (request.progress) request.progress(line);
   };
   out.parameters = mechanism.parameters(request.parameters);
-  const Residual residual = mechanism.boundary(out.parameters);
+  out.kind = request.kind;
+  out.slice = request.slice;
+  if (request.slice && mechanism.sizes().outputs != 3) {
+    throw MechanismError("a slice cuts a workspace with three outputs; '" + mechanism.name() + "' has " +
+                         std::to_string(mechanism.sizes().outputs));
+  }
+  std::vector<MechanismModel::Slice> slices;
+  if (request.slice) slices.push_back(request.slice->equation());
+  const Residual residual = mechanism.boundary(out.parameters, slices, request.kind);
+  const bool serial = request.kind == Singularity::kSerial;
   const auto loop = mechanism.loop(out.parameters);
   const MechanismModel::Sizes& sizes = mechanism.sizes();
   const int nu = sizes.outputs, nv = sizes.inputs, ne = sizes.equations;
@@ -129,41 +246,105 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
     }
     seeds.push_back(Seed{U, direction});
   };
-  if (!mechanism.spec().start.empty()) {
+  if (!mechanism.spec().start.empty() && serial && !request.slice) {
     Eigen::VectorXd U = mechanism.checked_start(out.parameters, 1e-8 * out.scale);
     correct(residual, U, Eigen::VectorXd::Unit(U.size(), 0), eps);
     out.start = U;
     seed_at(U);
   }
-  int projected = 0;
-  for (std::size_t k = 0; k < configurations.size() && static_cast<int>(k) < request.sample_seeds; ++k) {
-    const auto& [u, v] = configurations[k];
+  int projected = 0, shot = 0;
+  // A configuration (u, v) made a point of the system: ξ the left singular vector of the smallest singular
+  // value of R_v (the direction in which the outputs move least) or of R_u, then projected.
+  auto project_configuration = [&](const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
     Eigen::VectorXd U(mechanism.unknowns());
     U.head(nu) = u;
     U.segment(nu, nv) = v;
-    // ξ: the direction in which the outputs move least, the left singular vector of R_v's smallest value.
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(input_jacobian(loop, u, v, ne), Eigen::ComputeFullU);
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(loop_jacobian(loop, u, v, ne, request.kind), Eigen::ComputeFullU);
     U.tail(ne) = svd.matrixU().col(ne - 1);
-    if (const auto on = project(residual, U, eps)) {
+    const auto on = project(residual, U, eps);
+    if (on) {
       if (out.start.size() == 0) out.start = *on;
       seed_at(*on);
-      ++projected;
+    }
+    return on.has_value();
+  };
+  for (std::size_t k = 0; k < configurations.size() && static_cast<int>(k) < request.sample_seeds; ++k) {
+    projected += project_configuration(configurations[k].first, configurations[k].second) ? 1 : 0;
+  }
+  // Rays: from a reachable point of the plane, bisection on reachability (inverse kinematics) along evenly
+  // spaced directions finds points where reachability changes, which are on the boundary. Joint-space
+  // samples project onto whichever singular curve is nearest in (u, v, ξ), and may all miss a component
+  // (the five-bar's outer circles, from a few dozen samples); every ray ends on the boundary of the region
+  // it starts in, so the outer boundary is always seeded.
+  InverseKinematicsOptions ik_options;
+  ik_options.tolerance = 1e-10 * out.scale;
+  const InverseKinematics ik(loop, nu, nv, ne, ik_options);
+  if (serial && (nu == 2 || request.slice) && request.ray_seeds > 0) {
+    // The bisection only needs to come near the boundary: the projection puts the point on it. Few starts
+    // keep the unreachable half of the steps cheap; a point wrongly taken as unreachable only moves the
+    // seed along the ray.
+    InverseKinematicsOptions ray_options = ik_options;
+    ray_options.starts = 4;
+    ray_options.hint_perturbations = 4;
+    ray_options.max_iterations = 20;
+    const InverseKinematics ray_ik(loop, nu, nv, ne, ray_options);
+    // The plane's coordinates of u, and back.
+    auto to_u = [&](const Eigen::Vector2d& p) -> Eigen::VectorXd {
+      return request.slice ? Eigen::VectorXd(request.slice->point(p)) : Eigen::VectorXd(p);
+    };
+    auto to_plane = [&](const Eigen::VectorXd& u) -> Eigen::Vector2d {
+      return request.slice ? request.slice->coordinates(u.head<3>()) : Eigen::Vector2d(u.head<2>());
+    };
+    std::optional<std::pair<Eigen::Vector2d, Eigen::VectorXd>> centre;  // a reachable point and its v
+    for (std::size_t k = 0; k < configurations.size() && !centre; ++k) {
+      const Eigen::Vector2d p = to_plane(configurations[k].first);
+      if (auto v = ray_ik.solve(to_u(p), &configurations[k].second)) centre.emplace(p, *v);
+    }
+    const double reach = 4 * out.scale + (centre ? centre->first.norm() : 0.0);
+    for (int r = 0; centre && r < request.ray_seeds; ++r) {
+      const double angle = 2 * M_PI * (r + 0.5) / request.ray_seeds;
+      const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
+      double lo = 0, hi = reach;
+      Eigen::VectorXd v_lo = centre->second;
+      if (ray_ik.reachable(to_u(centre->first + hi * d), &v_lo)) continue;  // the region does not end on it
+      while (hi - lo > 1e-2 * out.scale) {
+        const double mid = 0.5 * (lo + hi);
+        if (auto v = ray_ik.solve(to_u(centre->first + mid * d), &v_lo)) {
+          lo = mid;
+          v_lo = *v;
+        } else {
+          hi = mid;
+        }
+      }
+      shot += project_configuration(to_u(centre->first + lo * d), v_lo) ? 1 : 0;
     }
   }
   if (seeds.empty()) {
+    if (!serial || request.slice) {
+      // Not an error: a serial arm has no parallel singularities, and a slice may miss the workspace.
+      out.notes.push_back(fmt::format(
+          "no joint-space sample projects onto the {} system{}: it has no solutions near them, and most "
+          "likely none at all{}",
+          to_string(request.kind), request.slice ? " of the slice " + request.slice->label() : "",
+          request.slice ? " (the slice misses the workspace)" : ""));
+      say(out.notes.back());
+      return out;
+    }
     throw MechanismError("no start point for '" + mechanism.name() +
                          "': none is declared and no joint-space sample projects onto the boundary system; "
                          "declare one in describe()");
   }
-  say("scale " + std::to_string(out.scale) + ", " + std::to_string(seeds.size()) + " starts (" +
-      std::to_string(projected) + " projected from joint-space samples)");
+  say(fmt::format("scale {:g}, {} starts ({} projected from joint-space samples, {} from rays)", out.scale,
+                  seeds.size(), projected, shot));
 
   // The graph.
   GraphOptions options;
   options.branch.anm = out.anm;
   options.branch.box = mechanism.box();
+  options.branch.periods = mechanism.periods();
   options.max_branches = request.max_branches;
   options.identity = [&mechanism](const Eigen::VectorXd& U) { return mechanism.identity(U); };
+  options.configuration = [&mechanism](const Eigen::VectorXd& U) { return mechanism.configuration(U); };
   const auto t0 = std::chrono::steady_clock::now();
   out.graph = explore(residual, seeds, options);
   out.seconds_graph = seconds_since(t0);
@@ -196,25 +377,31 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
       out.notes.push_back(what + " (between the points where each patch is checked)");
     }
   }
+  if (!out.graph.stopped.empty()) {
+    out.failure +=
+        std::string(out.failure.empty() ? "" : "\n") + "the graph was " + out.graph.stopped +
+        ": it is incomplete" +
+        (request.slice ? " (a slice through a degenerate configuration, where the boundary surfaces "
+                         "are singular all along it, can do this: try a level a little off it)"
+                       : "");
+  }
   for (const std::string& n : out.graph.notes) out.notes.push_back(n);
   say(std::to_string(out.graph.branches.size()) + " branches, " + std::to_string(out.graph.nodes.size()) +
       " points, " + std::to_string(out.patches) + " patches");
 
   // Outer boundary and interior barriers.
-  if (nu == 2 && request.classify) {
+  if (serial && (nu == 2 || request.slice) && request.classify) {
     const auto t1 = std::chrono::steady_clock::now();
     std::vector<PlanarCurve> curves;
     for (std::size_t i = 0; i < out.graph.branches.size(); ++i) {
       const Branch& b = out.graph.branches[i];
       if (b.patches.empty() || !(b.length() > 0)) continue;  // a start that went nowhere
-      curves.push_back(planar_curve(b, static_cast<int>(i), 0, nu, nv).curve);
+      curves.push_back(figure_curve(out, static_cast<int>(i), nu, nv).curve);
       out.planar_curves.push_back(static_cast<int>(i));
     }
-    InverseKinematicsOptions ik_options;
-    ik_options.tolerance = 1e-10 * out.scale;
-    const InverseKinematics ik(loop, nu, nv, ne, ik_options);
-    PlanarReachability reachable = [&ik](const Eigen::Vector2d& p, const Eigen::VectorXd* hint) {
-      return ik.reachable(Eigen::VectorXd(p), hint);
+    const std::optional<SlicePlane> slice = request.slice;
+    PlanarReachability reachable = [&ik, slice](const Eigen::Vector2d& p, const Eigen::VectorXd* hint) {
+      return ik.reachable(slice ? Eigen::VectorXd(slice->point(p)) : Eigen::VectorXd(p), hint);
     };
     try {
       out.planar = analyse_planar_workspace(curves, reachable);

@@ -12,3 +12,5 @@ add_test(NAME new_mechanism_is_picked_up
                  -DFRONTIER_AD=$<TARGET_FILE:frontier-ad> -DGENERATOR=${CMAKE_GENERATOR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/new_mechanism_test.cmake)
 set_tests_properties(new_mechanism_is_picked_up PROPERTIES TIMEOUT 900)
+frontier_add_test(fivebar_test SOURCES fivebar_test.cpp LIBRARIES frontier::mechanisms)
+frontier_add_test(orthoglide_test SOURCES orthoglide_test.cpp LIBRARIES frontier::mechanisms)

@@ -70,20 +70,46 @@ TEST(Mechanisms, ParametersReachTheResidual) {
 
 // Route 1: the Jacobian from the Taylor tape over the generated tangent code; route 2: central differences
 // of the same system in double. Agreement to the finite-difference error O(h²) + O(ε/h).
+// Every system of every mechanism (serial and parallel; a spatial one cut by a slice).
 TEST(Mechanisms, BoundaryJacobianMatchesFiniteDifferences) {
   for (const MechanismModel& m : frontier::registered_mechanisms()) {
-    const frontier::Residual R = m.boundary(m.parameters());
-    Eigen::VectorXd U = Eigen::VectorXd::LinSpaced(m.unknowns(), -0.7, 0.9);
-    const Eigen::MatrixXd J = R.jacobian(U);
-    constexpr double h = 1e-6;
-    for (int j = 0; j < m.unknowns(); ++j) {
-      Eigen::VectorXd Up = U, Um = U;
-      Up[j] += h;
-      Um[j] -= h;
-      const Eigen::VectorXd fd = (R(Up) - R(Um)) / (2 * h);
-      EXPECT_LE((fd - J.col(j)).lpNorm<Eigen::Infinity>(), 1e-7) << m.name() << " column " << j;
+    for (frontier::Singularity kind : {frontier::Singularity::kSerial, frontier::Singularity::kParallel}) {
+      if (!m.has(kind)) continue;
+      std::vector<MechanismModel::Slice> slices;
+      if (m.dimension(kind) == 2) slices.push_back({Eigen::VectorXd::Unit(m.sizes().outputs, 0), 0.3});
+      const frontier::Residual R = m.boundary(m.parameters(), slices, kind);
+      Eigen::VectorXd U = Eigen::VectorXd::LinSpaced(m.unknowns(), -0.7, 0.9);
+      const Eigen::MatrixXd J = R.jacobian(U);
+      constexpr double h = 1e-6;
+      for (int j = 0; j < m.unknowns(); ++j) {
+        Eigen::VectorXd Up = U, Um = U;
+        Up[j] += h;
+        Um[j] -= h;
+        const Eigen::VectorXd fd = (R(Up) - R(Um)) / (2 * h);
+        EXPECT_LE((fd - J.col(j)).lpNorm<Eigen::Infinity>(), 1e-7)
+            << m.name() << " (" << frontier::to_string(kind) << ") column " << j;
+      }
     }
   }
+}
+
+// The parallel system is RW = 0, (R_u)^T xi = 0, xi.xi = 1: for the five-bar, whose rows of R_u are
+// 2 (P - B_i), checked against that closed form at an arbitrary point.
+TEST(Mechanisms, ParallelSystemIsTheOutputJacobianTransposedTimesXi) {
+  const MechanismModel& m = frontier::find_mechanism("fivebar");
+  const frontier::Residual R = m.boundary(m.parameters(), {}, frontier::Singularity::kParallel);
+  Eigen::VectorXd U(6);
+  U << 0.3, 1.7, 0.4, 2.1, 0.6, -0.8;
+  const double d = 1.0, a = 2.0;
+  const Eigen::Vector2d P(U[0], U[1]);
+  const Eigen::Vector2d B1(-d / 2 + a * std::cos(U[2]), a * std::sin(U[2]));
+  const Eigen::Vector2d B2(d / 2 + a * std::cos(U[3]), a * std::sin(U[3]));
+  const Eigen::Vector2d expected = 2 * (U[4] * (P - B1) + U[5] * (P - B2));
+  const Eigen::VectorXd r = R(U);
+  EXPECT_NEAR(r[2], expected[0], 1e-14);
+  EXPECT_NEAR(r[3], expected[1], 1e-14);
+  EXPECT_NEAR(r[4], U[4] * U[4] + U[5] * U[5] - 1, 1e-14);
+  EXPECT_EQ(m.equation_names(frontier::Singularity::kParallel)[2], "(R_u^T xi)_x");
 }
 
 TEST(Mechanisms, IdentityIgnoresTheSignOfXiAndTheMirrorOfV) {
@@ -101,6 +127,9 @@ TEST(Mechanisms, SpatialCutWithoutSlicesIsAClearError) {
   const MechanismModel& m = frontier::find_mechanism("rrr");
   MechanismModel::Slice slice{Eigen::Vector2d(1, 0), 3.0};
   EXPECT_THROW(m.boundary(m.parameters(), {slice}), MechanismError);  // a planar workspace takes none
+  const MechanismModel& spatial = frontier::find_mechanism("orthoglide");
+  EXPECT_THROW(spatial.boundary(spatial.parameters()), MechanismError);  // surfaces need one
+  EXPECT_EQ(spatial.boundary(spatial.parameters(), {{Eigen::Vector3d(0, 0, 1), 0.4}}).equations(), 8);
 }
 
 }  // namespace

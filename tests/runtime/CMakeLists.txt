@@ -6,3 +6,6 @@ frontier_add_test(branch_graph_test SOURCES branch_graph_test.cpp LIBRARIES fron
 frontier_add_test(graph_known_answers_test SOURCES graph_known_answers_test.cpp LIBRARIES frontier::runtime)
 frontier_add_test(inverse_kinematics_test SOURCES inverse_kinematics_test.cpp LIBRARIES frontier::runtime)
 frontier_add_test(planar_workspace_test SOURCES planar_workspace_test.cpp LIBRARIES frontier::runtime)
+frontier_add_test(pade_test SOURCES pade_test.cpp LIBRARIES frontier::runtime)
+frontier_add_test(surface_mesh_test SOURCES surface_mesh_test.cpp LIBRARIES frontier::runtime)
+frontier_add_test(rrr_graph_orders_test SOURCES rrr_graph_orders_test.cpp LIBRARIES frontier::runtime)

@@ -110,4 +110,39 @@ TEST(Bifurcation, CorankTwoPointHasEveryBranchTangent) {
   }
 }
 
+// The curved version of the lines above: cubic terms bend the four branches, the origin stays a point where
+// J = 0. From an estimate 1e-3 away (where |R| is about 1e-6: R is quadratic there) Gauss-Newton on the
+// extended system of co-rank 2 lands on the origin to rounding.
+Residual curved_cones() {
+  return Residual::from(3, [](const auto* U, auto* R) {
+    R[0] = U[0] * U[0] - U[1] * U[1] + 0.5 * U[2] * U[2] * U[2];
+    R[1] = U[1] * U[1] - U[2] * U[2] + 0.5 * U[0] * U[0] * U[0];
+  });
+}
+
+TEST(Bifurcation, CorankTwoPointRefinedByGaussNewton) {
+  const Residual r = curved_cones();
+  const Eigen::Vector3d estimate(1e-3, -0.7e-3, 0.4e-3);
+  ASSERT_GT(r(estimate).lpNorm<Eigen::Infinity>(), 1e-8);
+  const std::optional<Eigen::VectorXd> U = frontier::refine_singular_point(r, estimate, 2);
+  ASSERT_TRUE(U.has_value());
+  EXPECT_LE(U->norm(), kLocation);
+  EXPECT_LE(r(*U).lpNorm<Eigen::Infinity>(), 1e-12);
+  // Co-rank 1 on the same estimate has its own solutions (a curve of them: wherever one singular value of
+  // J vanishes) but none is asked for here; co-rank 3 does not exist for 2 equations.
+  EXPECT_FALSE(frontier::refine_singular_point(r, estimate, 3).has_value());
+}
+
+// From a regular point 0.5 from the origin the refinement either fails or finds the one co-rank-2 point
+// there is: it never returns the regular start (or any other point) as one.
+TEST(Bifurcation, RegularPointIsNoCorankTwoPoint) {
+  const Residual r = curved_cones();
+  const std::optional<Eigen::VectorXd> start = frontier::project(r, Eigen::Vector3d(0.3, 0.3, 0.3), 1e-14);
+  ASSERT_TRUE(start.has_value());
+  const std::optional<Eigen::VectorXd> U = frontier::refine_singular_point(r, *start, 2);
+  if (U) {
+    EXPECT_LE(U->norm(), kLocation) << "a co-rank-2 point where there is none";
+  }
+}
+
 }  // namespace

@@ -140,4 +140,29 @@ TEST(Branch, FirstOrderMethodFollowsTheSameCircle) {
             3 * trace_branch(r, Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), anm).patches.size());
 }
 
+// y (x² + y² - 1) = 0 from the origin along the x axis: the axis is a straight line, its series is exact and
+// its range unbounded, cut at a = 1, exactly at the pitchfork point (1, 0), where no patch can start (J = 0
+// in the tangent direction). It used to end the branch as failed; now the patch is cut short of the point and
+// bridged over it, the crossing is located, and the axis is followed on to the box.
+TEST(Branch, StraightBranchEndingOnASingularPointStepsOverIt) {
+  const Residual r =
+      Residual::from(2, [](const auto* U, auto* R) { R[0] = U[1] * (U[0] * U[0] + U[1] * U[1] - 1.0); });
+  for (int order : {10, 20, 30}) {
+    BranchOptions options;
+    options.anm.order = order;
+    options.box = frontier::Box{Eigen::Vector2d(-2, -2), Eigen::Vector2d(2, 2)};
+    const Branch b = trace_branch(r, Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), options);
+    ASSERT_EQ(b.end, BranchEnd::kLeftBox) << "K = " << order << ": " << b.message;
+    ASSERT_EQ(b.crossings.size(), 1u);
+    EXPECT_NEAR(b.crossings[0].U[0], 1.0, 1e-10);
+    EXPECT_NEAR(b.crossings[0].U[1], 0.0, 1e-10);
+    EXPECT_NEAR(b.crossings[0].s, 1.0, 1e-10);
+    int bridges = 0;
+    for (const auto& p : b.patches) bridges += p.kind == frontier::Patch::Kind::kBridge;
+    EXPECT_EQ(bridges, 1);
+    EXPECT_NEAR(b.length(), 2.0, 1e-10);
+    for (const Eigen::VectorXd& U : b.samples(0.001)) EXPECT_LE(std::fabs(r(U)[0]), kTolerance);
+  }
+}
+
 }  // namespace

@@ -1,9 +1,15 @@
-// The branch graph on problems whose every curve, crossing and count is known in closed form: a pitchfork, a
-// co-rank-2 point, the step-over bridge, deduplication by identity, seeding from samples; each for the orders
-// K = 10, 20, 30, which must all give the same graph.
+// The branch graph on problems whose every curve, crossing and count is known in closed form: the unit
+// circle, two crossing circles, a lemniscate, a pitchfork, a co-rank-2 point, the step-over bridge,
+// deduplication by identity, seeding from samples; each for the orders K = 10, 20, 30 and with Padé
+// approximants off and on, which must all give the same graph (the same counts, nodes within kLocation of the
+// analytic points, and the same residual bound at dense samples).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "frontier/bifurcation.hpp"
 #include "frontier/branch_graph.hpp"
@@ -46,15 +52,82 @@ frontier::Box square(int n, double half) {
   return frontier::Box{Eigen::VectorXd::Constant(n, -half), Eigen::VectorXd::Constant(n, half)};
 }
 
-// The order K: every test below runs for each.
-class KnownGraph : public ::testing::TestWithParam<int> {
+// The order K and Padé off or on: every test below runs for each.
+class KnownGraph : public ::testing::TestWithParam<std::tuple<int, bool>> {
  protected:
+  static int order() { return std::get<0>(GetParam()); }
   GraphOptions options() const {
     GraphOptions o;
-    o.branch.anm.order = GetParam();
+    o.branch.anm.order = order();
+    o.branch.anm.pade = std::get<1>(GetParam());
     return o;
   }
 };
+
+std::string name_of(const ::testing::TestParamInfo<std::tuple<int, bool>>& info) {
+  return "K" + std::to_string(std::get<0>(info.param)) + (std::get<1>(info.param) ? "Pade" : "Series");
+}
+
+// x² + y² = 1: one closed branch of length 2π, no node.
+TEST_P(KnownGraph, UnitCircleIsOneClosedBranch) {
+  const Residual r =
+      Residual::from(2, [](const auto* U, auto* R) { R[0] = U[0] * U[0] + U[1] * U[1] - 1.0; });
+  const BranchGraph g = explore(r, {Seed{Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1)}}, options());
+  for (const std::string& n : g.notes) ADD_FAILURE() << n;
+  ASSERT_EQ(g.branches.size(), 1u);
+  EXPECT_TRUE(g.nodes.empty());
+  EXPECT_EQ(g.branches[0].end, frontier::BranchEnd::kClosed);
+  EXPECT_NEAR(total_length(g), 2 * M_PI, kLength);
+  int rational = 0;
+  for (const auto& p : g.branches[0].patches) rational += p.rational();
+  if (std::get<1>(GetParam())) {
+    EXPECT_GE(rational, 1) << "Padé on: no patch took the rational form";
+  } else {
+    EXPECT_EQ(rational, 0);
+  }
+  EXPECT_LE(worst_residual(r, g), kTolerance);
+}
+
+// Radius √2 around (±1, 0): two points (0, ±1) where four arcs meet, each arc found once.
+TEST_P(KnownGraph, TwoCrossingCircles) {
+  const Residual r = Residual::from(2, [](const auto* U, auto* R) {
+    const auto a = (U[0] - 1.0) * (U[0] - 1.0) + U[1] * U[1] - 2.0;
+    const auto b = (U[0] + 1.0) * (U[0] + 1.0) + U[1] * U[1] - 2.0;
+    R[0] = a * b;
+  });
+  const BranchGraph g =
+      explore(r, {Seed{Eigen::Vector2d(1 + std::sqrt(2.0), 0), Eigen::Vector2d(0, 1)}}, options());
+  for (const std::string& n : g.notes) ADD_FAILURE() << n;
+  ASSERT_EQ(g.nodes.size(), 2u);
+  for (const auto& node : g.nodes) {
+    EXPECT_EQ(node.type, NodeType::kBifurcation);
+    EXPECT_NEAR(node.U[0], 0.0, kLocation);
+    EXPECT_NEAR(std::fabs(node.U[1]), 1.0, kLocation);
+    EXPECT_EQ(node.tangents.size(), 4u);
+    for (bool traced : node.traced) EXPECT_TRUE(traced);
+  }
+  EXPECT_EQ(g.edges.size(), 4u);
+  EXPECT_NEAR(total_length(g), 2 * 2 * M_PI * std::sqrt(2.0), kLength);
+  EXPECT_LE(worst_residual(r, g), kTolerance);
+}
+
+// (x² + y²)² = 2 (x² - y²): one crossing at the origin with four tangents, two lobes of total length
+// 4 K(1/√2) √2 = 7.416298709205487 (K the complete elliptic integral of the first kind).
+TEST_P(KnownGraph, LemniscateHasOneNodeAndTwoLobes) {
+  const Residual r = Residual::from(2, [](const auto* U, auto* R) {
+    const auto q = U[0] * U[0] + U[1] * U[1];
+    R[0] = q * q - 2.0 * (U[0] * U[0] - U[1] * U[1]);
+  });
+  const BranchGraph g =
+      explore(r, {Seed{Eigen::Vector2d(std::sqrt(2.0), 0), Eigen::Vector2d(0, 1)}}, options());
+  for (const std::string& n : g.notes) ADD_FAILURE() << n;
+  ASSERT_EQ(g.nodes.size(), 1u);
+  EXPECT_LE(g.nodes[0].U.norm(), kLocation);
+  EXPECT_EQ(g.nodes[0].tangents.size(), 4u);
+  for (bool traced : g.nodes[0].traced) EXPECT_TRUE(traced);
+  EXPECT_NEAR(total_length(g), 7.416298709205487, kLength);
+  EXPECT_LE(worst_residual(r, g), kTolerance);
+}
 
 // y (x² + y² - 1) = 0 in [-2, 2]²: the x axis, invariant under y -> -y, and the unit circle, whose two halves
 // are exchanged by it, meet at (±1, 0) — a pitchfork at each. Three pieces of the axis and two half circles.
@@ -76,10 +149,29 @@ TEST_P(KnownGraph, PitchforkOfAxisAndCircle) {
   EXPECT_NE(g.nodes[0].U[0], g.nodes[1].U[0]);
   // (-2,-1), (-1,1), (1,2) on the axis, the middle one cut in two by the seed; the two half circles.
   EXPECT_EQ(g.edges.size(), 6u);
-  // Known shortfall, not yet explained: at K = 10 the edges miss 8.6e-8 of the length (the arclengths of
-  // the crossings on the half circles?). Measured, not hidden: K = 10 is held to 1e-7 until it is found.
-  EXPECT_NEAR(total_length(g), 4.0 + 2 * M_PI, GetParam() >= 20 ? kLength : 1e-7);
+  // At K = 10 the edges used to miss 8.6e-8 of the length: near each node |J| is small, so the patches just
+  // past the bridge met the residual tolerance up to 8e-7 off the circle, and the correction of each patch
+  // end onto the curve left a gap that no patch length counts. BranchOptions::max_gap now shortens such
+  // patches; every order is held to the quadrature's kLength.
+  EXPECT_NEAR(total_length(g), 4.0 + 2 * M_PI, kLength);
   EXPECT_LE(worst_residual(r, g), kTolerance);
+}
+
+// Why the pitchfork's length at K = 10 needs BranchOptions::max_gap: without it the patches next to the nodes
+// end up to 8e-7 off the circle within the residual tolerance (|J| ∝ the distance to the node), and the
+// corrections to the next starts leave gaps that the edges' lengths miss (8.6e-8 in all, measured).
+TEST(PitchforkGaps, LengthIsExactOnlyWithTheGapCheck) {
+  const Residual r =
+      Residual::from(2, [](const auto* U, auto* R) { R[0] = U[1] * (U[0] * U[0] + U[1] * U[1] - 1.0); });
+  GraphOptions o;
+  o.branch.anm.order = 10;
+  o.branch.box = square(2, 2.0);
+  const std::vector<Seed> seeds = {Seed{Eigen::Vector2d(0.3, 0), Eigen::Vector2d(1, 0)}};
+  const double with_check = total_length(explore(r, seeds, o)) - (4.0 + 2 * M_PI);
+  o.branch.max_gap = 0;
+  const double without = total_length(explore(r, seeds, o)) - (4.0 + 2 * M_PI);
+  EXPECT_LE(std::fabs(with_check), kLength);
+  EXPECT_GT(std::fabs(without), kLength);
 }
 
 // Two circles crossing at right angles at (0, ±1): the crossings are stepped over by Hermite bridges (the
@@ -143,6 +235,121 @@ TEST_P(KnownGraph, CorankTwoPointFoundAlongABranch) {
   for (const auto& e : g.edges) from_node += (e.from == 0) + (e.to == 0);
   EXPECT_EQ(from_node, 8);
   EXPECT_NEAR(total_length(g), 8 * std::sqrt(3.0), kLength);
+  EXPECT_LE(worst_residual(r, g), kTolerance);
+}
+
+// The curved version: x² - y² + z³/2 = 0, y² - z² + x³/2 = 0 in [-0.5, 0.5]³. Four curved branches through
+// the origin, where J = 0. The monitor's minimum along a patch is only near the point; Gauss-Newton on the
+// co-rank-2 extended system puts the node on it, and all eight directions are followed.
+TEST_P(KnownGraph, CurvedCorankTwoPointIsRefinedOntoThePoint) {
+  const Residual r = Residual::from(3, [](const auto* U, auto* R) {
+    R[0] = U[0] * U[0] - U[1] * U[1] + 0.5 * U[2] * U[2] * U[2];
+    R[1] = U[1] * U[1] - U[2] * U[2] + 0.5 * U[0] * U[0] * U[0];
+  });
+  GraphOptions o = options();
+  o.branch.box = square(3, 0.5);
+  o.branch.detect_corank = true;
+  const std::optional<Eigen::VectorXd> seed = frontier::project(r, Eigen::Vector3d(0.2, 0.2, 0.2), 1e-14);
+  ASSERT_TRUE(seed.has_value());
+  const BranchGraph g = explore(r, {Seed{*seed, Eigen::Vector3d(1, 1, 1)}}, o);
+  for (const std::string& n : g.notes) ADD_FAILURE() << n;
+  ASSERT_EQ(g.nodes.size(), 1u);
+  EXPECT_EQ(g.nodes[0].type, NodeType::kDegenerate);
+  EXPECT_EQ(g.nodes[0].corank, 2);
+  EXPECT_LE(g.nodes[0].U.norm(), kLocation);
+  EXPECT_LE(r(g.nodes[0].U).lpNorm<Eigen::Infinity>(), 1e-12);
+  EXPECT_EQ(g.nodes[0].tangents.size(), 8u);
+  for (bool traced : g.nodes[0].traced) EXPECT_TRUE(traced);
+  EXPECT_EQ(g.edges.size(), 9u);
+  int from_node = 0;
+  for (const auto& e : g.edges) from_node += (e.from == 0) + (e.to == 0);
+  EXPECT_EQ(from_node, 8);
+  EXPECT_LE(worst_residual(r, g), kTolerance);
+}
+
+// Notes that a node's tangents came from the perturbation fallback are expected; any other note fails.
+int perturbation_notes(const BranchGraph& g) {
+  int count = 0;
+  for (const std::string& n : g.notes) {
+    if (n.find("random-perturbation fallback") != std::string::npos) {
+      ++count;
+    } else {
+      ADD_FAILURE() << n;
+    }
+  }
+  return count;
+}
+
+// Two crossing circles with the bifurcation equation's tangents set aside (GraphOptions::force_perturbation):
+// the random-perturbation fallback alone must give both nodes their four tangents, to the accuracy that the
+// bridges off the nodes need (their residual is checked at dense samples like every other piece), and the
+// same graph as the bifurcation equation gives.
+TEST_P(KnownGraph, PerturbationFallbackFindsEveryBranchOfTwoCircles) {
+  const Residual r = Residual::from(2, [](const auto* U, auto* R) {
+    const auto a = (U[0] - 1.0) * (U[0] - 1.0) + U[1] * U[1] - 2.0;
+    const auto b = (U[0] + 1.0) * (U[0] + 1.0) + U[1] * U[1] - 2.0;
+    R[0] = a * b;
+  });
+  GraphOptions o = options();
+  o.force_perturbation = true;
+  const BranchGraph g = explore(r, {Seed{Eigen::Vector2d(1 + std::sqrt(2.0), 0), Eigen::Vector2d(0, 1)}}, o);
+  EXPECT_EQ(perturbation_notes(g), 2);
+  ASSERT_EQ(g.nodes.size(), 2u);
+  for (const auto& node : g.nodes) {
+    EXPECT_TRUE(node.perturbation_used);
+    EXPECT_NEAR(node.U[0], 0.0, kLocation);
+    EXPECT_NEAR(std::fabs(node.U[1]), 1.0, kLocation);
+    ASSERT_EQ(node.tangents.size(), 4u);
+    // The circles cross at right angles along the diagonals: every tangent is (±1, ±1)/√2, to the
+    // O(r²) of the Richardson extrapolation at r = 1e-2 / 4^7 (and the Newton solves at those radii).
+    for (const Eigen::VectorXd& t : node.tangents) {
+      EXPECT_NEAR(std::fabs(t[0]), M_SQRT1_2, 1e-8);
+      EXPECT_NEAR(std::fabs(t[1]), M_SQRT1_2, 1e-8);
+    }
+    for (bool traced : node.traced) EXPECT_TRUE(traced);
+  }
+  EXPECT_EQ(g.edges.size(), 4u);
+  EXPECT_NEAR(total_length(g), 2 * 2 * M_PI * std::sqrt(2.0), kLength);
+  EXPECT_LE(worst_residual(r, g), kTolerance);
+}
+
+// x y (x² - y²) = 0 in [-1, 1]²: four lines through the origin, where R vanishes to fourth order, so that the
+// bifurcation equation's quadratic form is identically zero and gives no tangent. det [J; t^T] ∝ s³ along
+// each line changes sign there, so the node is found; its eight directions come from the fallback.
+TEST_P(KnownGraph, PerturbationFallbackAtAPointOfFourthOrderContact) {
+  const Residual r =
+      Residual::from(2, [](const auto* U, auto* R) { R[0] = U[0] * U[1] * (U[0] * U[0] - U[1] * U[1]); });
+  GraphOptions o = options();
+  o.branch.box = square(2, 1.0);
+  const BranchGraph g = explore(r, {Seed{Eigen::Vector2d(0.5, 0), Eigen::Vector2d(1, 0)}}, o);
+  EXPECT_EQ(perturbation_notes(g), 1);
+  ASSERT_EQ(g.nodes.size(), 1u);
+  EXPECT_TRUE(g.nodes[0].perturbation_used);
+  EXPECT_LE(g.nodes[0].U.norm(), kLocation);
+  ASSERT_EQ(g.nodes[0].tangents.size(), 8u);
+  std::vector<int> directions(8, 0);  // of the eight rays at multiples of 45°
+  for (const Eigen::VectorXd& t : g.nodes[0].tangents) {
+    const double angle = std::atan2(t[1], t[0]) / (M_PI / 4);
+    const long k = std::lround(angle);
+    EXPECT_NEAR(angle, static_cast<double>(k), 1e-9);
+    ++directions[static_cast<std::size_t>((k + 8) % 8)];
+  }
+  for (int d : directions) EXPECT_EQ(d, 1);
+  for (bool traced : g.nodes[0].traced) EXPECT_TRUE(traced);
+  EXPECT_EQ(g.edges.size(), 9u);  // eight rays, the seed cutting its own in two
+  // Every ray ends where the line leaves the box, at (±1, 0), (0, ±1) or (±1, ±1), and the rays' lengths
+  // add up to 4 + 4√2. The length is the sharper test here: |J| ~ r³ near the node, so points up to ε/|J|
+  // off the line (1e-5 at r = 3e-3) meet the residual tolerance ε, and without BranchOptions::max_gap the
+  // first patches off the node ended that far from where the next one started, 2e-6 to 5e-5 of length lost.
+  EXPECT_NEAR(total_length(g), 4 + 4 * std::sqrt(2.0), kLength);
+  for (const auto& b : g.branches) {
+    ASSERT_EQ(b.end, frontier::BranchEnd::kLeftBox) << b.message;
+    const Eigen::VectorXd end = b.patches.back().end();
+    EXPECT_NEAR(end.lpNorm<Eigen::Infinity>(), 1.0, kLocation);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_NEAR(std::fabs(end[i]) * (1 - std::fabs(end[i])), 0.0, kLocation) << end.transpose();
+    }
+  }
   EXPECT_LE(worst_residual(r, g), kTolerance);
 }
 
@@ -213,13 +420,9 @@ TEST_P(KnownGraph, DisconnectedComponentFromOneStartAndSamples) {
   EXPECT_LE(worst_residual(r, g), kTolerance);
 }
 
-INSTANTIATE_TEST_SUITE_P(Orders, HighOrder, ::testing::Values(20, 30),
-                         [](const ::testing::TestParamInfo<int>& order) {
-                           return "K" + std::to_string(order.param);
-                         });
-INSTANTIATE_TEST_SUITE_P(Orders, KnownGraph, ::testing::Values(10, 20, 30),
-                         [](const ::testing::TestParamInfo<int>& order) {
-                           return "K" + std::to_string(order.param);
-                         });
+INSTANTIATE_TEST_SUITE_P(Orders, HighOrder, ::testing::Combine(::testing::Values(20, 30), ::testing::Bool()),
+                         name_of);
+INSTANTIATE_TEST_SUITE_P(Orders, KnownGraph,
+                         ::testing::Combine(::testing::Values(10, 20, 30), ::testing::Bool()), name_of);
 
 }  // namespace

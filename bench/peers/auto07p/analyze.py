@@ -33,14 +33,27 @@ TYPE_NAMES = {0: "", 1: "BP", 2: "LP", 3: "HB", 4: "RG", -4: "UZ", 9: "EP", -9: 
 
 
 # ------------------------------------------------------------------------------------------------ identity
+# Where the joint variables v and the multipliers xi are among the unknowns, per problem (driver.py's
+# PROBLEMS); set from the runs' settings in main().
+LAYOUTS = {"rrr": dict(nx=7, v=(2, 3, 4), xi=(5, 6)), "orthoglide": dict(nx=9, v=(3, 4, 5), xi=(6, 7, 8))}
+NX, V, XI0 = 7, (2, 3, 4), 5
+
+
+def set_problem(name):
+    global NX, V, XI0
+    layout = LAYOUTS[name]
+    NX, V, XI0 = layout["nx"], layout["v"], layout["xi"][0]
+
+
 def identity(x):
-    """Physical identity of X = (u1, u2, v1, v2, v3, xi1, xi2): the joint angles enter through sin v."""
-    return (x[0], x[1], math.sin(x[2]), math.sin(x[3]), math.sin(x[4]), x[5], x[6])
+    """Physical identity of X = (u, v, xi) (RRR: (u1, u2, v1, v2, v3, xi1, xi2)): the joint variables enter
+    through sin v."""
+    return tuple(math.sin(c) if k in V else c for k, c in enumerate(x))
 
 
 def flip(y):
     """The same identity with -xi."""
-    return y[:5] + (-y[5], -y[6])
+    return tuple(y[:XI0]) + tuple(-c for c in y[XI0:])
 
 
 def dist(a, b):
@@ -113,7 +126,7 @@ def chart_direction(x_end, x_next, x_node):
     limit (cos v_j ~ 0) is fixed by both maps: its sign is ambiguous, flagged with None."""
     d = [q - p for p, q in zip(x_end, x_next)]
     signs = []
-    for j in range(2, 5):
+    for j in V:
         v, vn = x_end[j], x_node[j]
         shift = lambda w: abs(math.remainder(w - vn, 2 * math.pi))  # noqa: E731
         same, mirrored = shift(v), shift(math.pi - v)
@@ -121,11 +134,11 @@ def chart_direction(x_end, x_next, x_node):
             signs.append(None)
         else:
             signs.append(1.0 if same <= mirrored else -1.0)
-    s_xi = 1.0 if dist(x_end[5:], x_node[5:]) <= dist(x_end[5:], [-c for c in x_node[5:]]) else -1.0
-    out = [d[0], d[1]] + [d[2 + j] * (signs[j] if signs[j] is not None else 1.0) for j in range(3)]
-    out += [d[5] * s_xi, d[6] * s_xi]
+    s_xi = 1.0 if dist(x_end[XI0:], x_node[XI0:]) <= dist(x_end[XI0:], [-c for c in x_node[XI0:]]) else -1.0
+    out = list(d[:V[0]]) + [d[k] * (signs[j] if signs[j] is not None else 1.0) for j, k in enumerate(V)]
+    out += [c * s_xi for c in d[XI0:]]
     norm = math.sqrt(sum(c * c for c in out)) or 1.0
-    return [c / norm for c in out], [j for j in range(3) if signs[j] is None]
+    return [c / norm for c in out], [V[j] for j in range(len(V)) if signs[j] is None]
 
 
 def opposite_score(end_a, end_b):
@@ -134,8 +147,8 @@ def opposite_score(end_a, end_b):
     (da, amb_a), (db, amb_b) = end_a, end_b
     ambiguous = set(amb_a) | set(amb_b)
     total = 0.0
-    for k in range(7):
-        if k - 2 in ambiguous:
+    for k in range(NX):
+        if k in ambiguous:
             total -= abs(da[k] * db[k])
         else:
             total += da[k] * db[k]
@@ -300,8 +313,17 @@ def analyze(data, node_tolerance, pair_cosine, corner_degrees):
         off = [y for y, e in zip(ys, on) if e is None]
         piece["edge"] = -1
         if off:
+            # once per course: an open piece whose midpoint lies on an open piece kept before is a copy
+            mid = midpoint(piece["xs"])
+            copy = next((u for u in uncovered if on_polyline(u["index"], mid, node_tolerance) is not None), None)
+            if copy is not None:
+                copy["copies"] += 1
+                continue
+            index = SegmentIndex(0.25)
+            for a, b in zip(ys, ys[1:]):
+                index.add(a, b, len(uncovered))
             uncovered.append(dict(run=piece["run"], points=len(ys), off_edges=len(off),
-                                  length=polyline_length(piece["xs"])))
+                                  length=polyline_length(piece["xs"]), index=index, copies=1))
 
     # Branches: pair the edge ends with opposite tangents at every node; the components are the curves.
     ends_at = {}
@@ -372,6 +394,8 @@ def main():
 
     with open(args.runs) as f:
         data = json.load(f)
+    problem = data["settings"].get("problem", "rrr")
+    set_problem(problem)
     result = analyze(data, args.node_tolerance, args.pair_cosine, args.corner_degrees)
     runs, nodes, edges = result["runs"], result["nodes"], result["edges"]
 
@@ -390,9 +414,10 @@ def main():
     res_bps = evaluate(args.evaluator, [n["x"] for n in nodes if n["kind"] == "bp"],
                        os.path.join(workdir, "points_bp.txt"), sigma_min=True)
 
+    names = ("u1,u2,v1,v2,v3,xi1,xi2" if problem == "rrr" else "x,y,z,v1,v2,v3,xi1,xi2,xi3")
     if args.csv:
         with open(args.csv, "w") as f:
-            f.write("branch,u1,u2,v1,v2,v3,xi1,xi2,point,type,edge,curve\n")
+            f.write("branch,%s,point,type,edge,curve\n" % names)
             for r_id, run in enumerate(runs):
                 for i, (x, ty) in enumerate(zip(run["points"], run["types"])):
                     edge = result["edge_of_point"].get((r_id, i), -1)
@@ -401,7 +426,7 @@ def main():
                                                      TYPE_NAMES.get(ty, str(ty)), edge, curve))
     if args.nodes_csv:
         with open(args.nodes_csv, "w") as f:
-            f.write("node,kind,u1,u2,v1,v2,v3,xi1,xi2,edge_ends,labelled,passed\n")
+            f.write("node,kind,%s,edge_ends,labelled,passed\n" % names)
             for k, n in enumerate(nodes):
                 f.write("%d,%s,%s,%d,%d,%d\n" % (k, n["kind"], ",".join("%.17g" % c for c in n["x"]),
                                                  result["node_degree"].get(k, 0), n["labelled"], n["passed"]))
@@ -435,9 +460,15 @@ def main():
         cpu_exe_s=data["cpu_exe_s"],  # the AUTO executables (and the exetime wrapper)
         exe_wall_s=data["exe_wall_s"],
         auto_reported_total_time_s=data["auto_reported_total_time_s"],
-        notes=data["notes"] + ["off-edge piece: run %(run)d, %(off_edges)d of %(points)d points, length %(length).3g" % u
-                               for u in result["uncovered"]],
+        branch_points_not_switched=data.get("branch_points_not_switched", 0),
+        notes=data["notes"] + ["off-edge piece: run %(run)d, %(off_edges)d of %(points)d points, length %(length).3g, "
+                               "traced %(copies)d times" % u for u in result["uncovered"]],
     )
+    if problem == "orthoglide":
+        # the slice equation, z - c = 0, is not in Frontier's boundary system: checked here
+        level = data["settings"]["z"]
+        summary["z"] = level
+        summary["max_slice_residual"] = max((abs(x[2] - level) for r in runs for x in r["computed"]), default=0.0)
     json.dump(summary, sys.stdout, indent=1)
     sys.stdout.write("\n")
 

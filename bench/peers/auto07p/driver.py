@@ -1,6 +1,10 @@
 #!/usr/bin/env python3
 """driver.py: traces the RRR boundary graph with AUTO-07p, through AUTO's own Python interface.
 
+With --problem orthoglide --z c it traces the Orthoglide slice z = c (orthoglide.f90) the same way: the
+start of STPNT, both directions, switching at every new branch point; the level goes to AUTO as PAR(10)
+and, for STPNT, as the environment variable ORTHOGLIDE_Z.
+
 It starts from the fully extended arm (the STPNT of rrr.f90), continues in both directions, and switches
 branches (ISW=-1) at every branch point (BP) AUTO reports, in both directions, recursively, until no run
 reports a branch point that was not seen before. Branch points are told apart by their physical identity
@@ -32,38 +36,51 @@ AUTO_DIR = os.environ.get("AUTO_DIR", "/usr/lib/auto-07p")
 # AUTO's numeric type of a branch point in the b-file (parseB.type_translation_dict)
 TY_BP = 1
 
+# The problems: AUTO's equation file, its state dimension NDIM, the number of unknowns (PAR(1) and the
+# state), where the joint variables v and the multipliers xi are among the unknowns, and which monitor
+# parameters UZSTOP watches (the v's).
+PROBLEMS = {
+    "rrr": dict(e="rrr", ndim=6, nx=7, v=(2, 3, 4), xi=(5, 6), uz=(3, 4, 5)),
+    # a z-slice of the Orthoglide, z = c = PAR(10) (orthoglide.f90)
+    "orthoglide": dict(e="orthoglide", ndim=8, nx=9, v=(3, 4, 5), xi=(6, 7, 8), uz=(4, 5, 6)),
+}
+PROBLEM = PROBLEMS["rrr"]
+
 
 def identity(x):
-    """The physical identity of a point X = (u1, u2, v1, v2, v3, xi1, xi2): joint angles through sin v."""
-    return [x[0], x[1], math.sin(x[2]), math.sin(x[3]), math.sin(x[4]), x[5], x[6]]
+    """The physical identity of a point X = (u, v, xi) (RRR: (u1, u2, v1, v2, v3, xi1, xi2)): the joint
+    variables through sin v (RRR: theta = pi/3 sin v; Orthoglide: rho = 1 + sin v)."""
+    return [math.sin(c) if k in PROBLEM["v"] else c for k, c in enumerate(x)]
 
 
 def identity_distance(a, b):
     """Distance of two identities, xi up to its sign."""
+    k0 = PROBLEM["xi"][0]
     d_plus = sum((p - q) ** 2 for p, q in zip(a, b))
-    d_minus = sum((p - q) ** 2 for p, q in zip(a[:5], b[:5])) + (a[5] + b[5]) ** 2 + (a[6] + b[6]) ** 2
+    d_minus = sum((p - q) ** 2 for p, q in zip(a[:k0], b[:k0])) + sum((p + q) ** 2 for p, q in zip(a[k0:], b[k0:]))
     return math.sqrt(min(d_plus, d_minus))
 
 
 def read_bfile(path):
-    """The branches of an AUTO b-file (fort.7), each a list of rows (TY, LAB, [PAR(1)..PAR(7)]), one row
-    per continuation step.
+    """The branches of an AUTO b-file (fort.7), each a list of rows (TY, LAB, [PAR(1)..PAR(nx)]), one row
+    per continuation step (RRR: nx = 7).
 
     rrr.f90's PVLS keeps PAR(2..7) = (u2, v1, v2, v3, xi1, xi2), so PAR(1..7) is the whole point. The
     columns are BR PT TY LAB PAR(1) L2-NORM PAR(2) ... PAR(7); header lines have BR = 0 and separate the
     branches of one run (there are several only with AUTO's own branch switching, MXBF > 0)."""
     branches, in_header = [], True
+    nx = PROBLEM["nx"]
     with open(path) as f:
         for line in f:
             fields = line.split()
-            if len(fields) < 12 or fields[0] == "0":
+            if len(fields) < nx + 5 or fields[0] == "0":
                 in_header = True
                 continue
             if in_header:
                 branches.append([])
                 in_header = False
             ty, lab = int(fields[2]), int(fields[3])
-            values = [float(fields[4])] + [float(v) for v in fields[6:12]]
+            values = [float(fields[4])] + [float(v) for v in fields[6:nx + 5]]
             branches[-1].append((ty, lab, values))
     return branches
 
@@ -77,7 +94,7 @@ def read_dump(path):
     with open(path) as f:
         for line in f:
             x = [float(v) for v in line.split()]
-            if len(x) == 7 and (not points or x != points[-1]):
+            if len(x) == PROBLEM["nx"] and (not points or x != points[-1]):
                 points.append(x)
     return points
 
@@ -130,7 +147,10 @@ def read_total_times(path):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--workdir", required=True, help="directory holding rrr.f90 (and its build)")
+    parser.add_argument("--workdir", required=True, help="directory holding rrr.f90 or orthoglide.f90 (and its build)")
+    parser.add_argument("--problem", choices=sorted(PROBLEMS), default="rrr",
+                        help="rrr (the planar arm) or orthoglide (a z-slice, level --z)")
+    parser.add_argument("--z", type=float, default=0.0, help="the level c of the Orthoglide slice z = c")
     parser.add_argument("--output", help="JSON file for the runs (not written with --build-only)")
     parser.add_argument("--build-only", action="store_true", help="compile rrr.exe through AUTO and stop")
     parser.add_argument("--exetime", help="exetime wrapper: log the wall time of every AUTO executable")
@@ -152,6 +172,8 @@ def main():
                              "one run per direction from the start")
     parser.add_argument("--max-runs", type=int, default=400, help="bound on the number of AUTO runs")
     args = parser.parse_args()
+    global PROBLEM
+    PROBLEM = PROBLEMS[args.problem]
 
     wall_start = time.perf_counter()
     cpu_start = os.times()
@@ -184,14 +206,20 @@ def main():
 
     window = math.pi / 2 + args.margin
     constants = dict(
-        e="rrr", NDIM=6, IPS=0,  # an algebraic problem: no stability, no Hopf points
-        ICP=[1, 2, 3, 4, 5, 6, 7],  # PAR(1) = u1 is free; PAR(2..7) are the monitors set in PVLS
+        e=PROBLEM["e"], NDIM=PROBLEM["ndim"], IPS=0,  # an algebraic problem: no stability, no Hopf points
+        # PAR(1) (RRR: u1, Orthoglide: x) is free; PAR(2..nx) are the monitors set in PVLS
+        ICP=list(range(1, PROBLEM["nx"] + 1)),
         JAC=1, ISP=2, ILP=0,  # analytic Jacobian; detect branch points; folds in u1 mean nothing here
         MXBF=args.native_mxbf, NPR=0, IID=args.iid,
         NMX=args.nmx, DS=args.ds, DSMIN=args.dsmin, DSMAX=args.dsmax, IADS=1,
         EPSL=args.eps, EPSU=args.eps, EPSS=args.epss, ITNW=args.itnw, ITMX=args.itmx,
-        UZSTOP={3: [-window, window], 4: [-window, window], 5: [-window, window]},
+        UZSTOP={k: [-window, window] for k in PROBLEM["uz"]},
     )
+    if args.problem == "orthoglide":
+        # the level of the slice; AUTO sets the constant PAR only after STPNT, which reads it from the
+        # environment to compute its start
+        constants["PAR"] = {10: args.z}
+        os.environ["ORTHOGLIDE_Z"] = repr(args.z)
 
     if args.build_only:
         try:
@@ -201,6 +229,7 @@ def main():
         return
 
     runs, branch_points, notes = [], [], []
+    not_switched = []  # branch points left in the queue when --max-runs stopped the recursion
     queue = []  # (index into branch_points) waiting for a branch switch
     os.makedirs("runs", exist_ok=True)
 
@@ -231,7 +260,7 @@ def main():
             if os.path.exists(name):
                 os.replace(name, os.path.join("runs", "%s.%d" % (kept, run_id)))
         for solution in found:
-            x = [solution["PAR(1)"]] + [solution.coordarray[i][0] for i in range(6)]
+            x = [solution["PAR(1)"]] + [solution.coordarray[i][0] for i in range(PROBLEM["ndim"])]
             ident = identity(x)
             known = next((k for k, bp in enumerate(branch_points)
                           if identity_distance(ident, bp["identity"]) < args.bp_tolerance), None)
@@ -250,6 +279,7 @@ def main():
             if len(runs) + 2 > args.max_runs:
                 notes.append("stopped at --max-runs %d with %d branch points not switched at"
                              % (args.max_runs, len(queue)))
+                not_switched = list(queue)
                 break
             bp = queue.pop(0)  # breadth first: the order, and so the result, depends on nothing but AUTO
             for sign in (+1, -1):
@@ -302,6 +332,7 @@ def main():
         auto_runs=len(runs),
         runs=records,
         branch_points=branch_points,
+        branch_points_not_switched=len(not_switched),  # > 0: the --max-runs cap was hit
         notes=notes,
     )
     with open(args.output, "w") as f:

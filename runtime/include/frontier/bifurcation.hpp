@@ -46,6 +46,16 @@ Eigen::VectorXd locate_bifurcation(const Residual& residual, const CurvePiece& c
 /// Gauss-Newton on the extended system from an estimate of a simple bifurcation point.
 Eigen::VectorXd refine_bifurcation(const Residual& residual, const Eigen::VectorXd& estimate);
 
+/// A point of co-rank `corank` >= 1 (J has `corank` left null vectors) from an estimate: Gauss-Newton, with
+/// minimum-norm steps, on R(U) = 0, J(U)^T ψ_i = 0, ψ_i · ψ_j = δ_ij (i <= j), the ψ_i started at the left
+/// singular vectors of the smallest singular values. The system is overdetermined for corank >= 2 (such
+/// points are isolated on a curve only because the curves are special), and its solution is a whole
+/// orthogonal family Ψ Q, hence the minimum-norm steps; it converges quadratically to the point. Empty
+/// when it does not reach |R|∞ <= tolerance with every J^T ψ_i at rounding.
+std::optional<Eigen::VectorXd> refine_singular_point(const Residual& residual,
+                                                     const Eigen::VectorXd& estimate, int corank,
+                                                     double tolerance = 1e-12);
+
 struct BifurcationAnalysis {
   int corank = 0;                         // dimension of the null space of J minus one
   std::vector<Eigen::VectorXd> tangents;  // unit tangents of the branches, both orientations

@@ -36,16 +36,26 @@ struct BranchOptions {
   int max_patches = 1000;
   std::optional<Box> box;
   double closure_distance = 1e-7;  // times the problem scale: how close the curve must come back
+  /// Per unknown, a period (> 0) or none (0, or an empty vector): a free joint's v, with period 2 pi, closes
+  /// its branch when it comes back to the start modulo the period.
+  Eigen::VectorXd periods;
   // A bifurcation point seen ahead (the geometric series of its last coefficients) is stepped over from
   // this distance (times the scale) before it: patches shrink geometrically near it and would never reach
   // it. The step is bridged by a cubic Hermite piece, accurate to O(radius^4).
   double jump_radius = 1e-3;
+  // Times the scale: how far the Newton correction may move the end of a series patch onto the curve (the
+  // start of the next one); a patch whose end is farther is shortened. Near singular points the residual
+  // tolerance allows ends far off the curve (|J| is small there), which would leave gaps in the branch.
+  // 0 disables the check.
+  double max_gap = 1e-9;
   // Points of co-rank >= 2 on the branch: det [J; U_1^T] only touches zero there (two singular values of
   // J vanish together), so no sign change reveals them. The second smallest singular value of J, relative
-  // to the largest seen on the branch, is sampled at the start, middle and end of every patch; a local
-  // minimum below `corank_candidate` is minimised along the patch, and one that reaches `corank_zero` is
-  // reported as a crossing of co-rank >= 2. Off by default: two SVDs of J per patch and a minimisation at
-  // each candidate (on the RRR graph it makes explore() 4x slower).
+  // to the largest seen on the branch, is sampled at the start, quarters and end of every patch; a local
+  // minimum below `corank_candidate` (or a sharp dip, a quarter below both neighbours) is minimised along
+  // the patch, then refined by Gauss-Newton on the extended system of its co-rank (refine_singular_point,
+  // to |R| <= 1e-12 times the scale); a refined point, or a minimum that reaches `corank_zero`, is
+  // reported as a crossing of co-rank >= 2. Off by default: four SVDs of J per patch and a minimisation at
+  // each candidate (on the RRR graph two SVDs per patch made explore() 4x slower).
   bool detect_corank = false;
   double corank_candidate = 0.25;
   double corank_zero = 1e-9;

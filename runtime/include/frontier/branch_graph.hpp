@@ -26,8 +26,11 @@ struct GraphNode {
   int corank = 1;
   std::vector<Eigen::VectorXd> tangents;  // every direction leaving the node
   std::vector<bool> traced;               // per tangent
-  bool perturbation_used = false;
+  bool perturbation_used = false;         // the tangents come from the random-perturbation fallback
   int mirror_of = -1;  // the node with the same physical identity found first; its branches are followed
+  /// On a surface of solutions where only the auxiliary unknowns move (GraphOptions::configuration): a
+  /// branch that reaches it moving only those unknowns ends there.
+  bool on_surface = false;
 };
 
 struct GraphEdge {
@@ -47,8 +50,27 @@ struct GraphOptions {
   double node_distance = 1e-7;  // times the scale: two points closer than this are the same node
   double start_offset = 1e-3;   // times the scale: first step away from a node along a tangent
   int max_branches = 200;
+  int max_nodes = 1000;  // a graph that grows past either limit is stopped, and says so in `stopped`
   /// The physical identity of a point; two branches whose samples all have the same identity are one.
   std::function<Eigen::VectorXd(const Eigen::VectorXd&)> identity;
+  /// The configuration of a point: its identity without the auxiliary unknowns (for a mechanism, u and
+  /// θ(v) without ξ). Where ξ is free on a sphere of dimension >= 2 at one configuration, the solutions
+  /// there form a surface, not curves; with this set, a node with two or more independent tangents that
+  /// leave its configuration unchanged follows none of them (noted), so that the graph stays finite. A
+  /// single such direction (ξ free on a circle, as at a corner of a planar workspace) is followed.
+  std::function<Eigen::VectorXd(const Eigen::VectorXd&)> configuration;
+  // Branch switching where the bifurcation equation gives no tangents (its quadratic form vanishes, as at a
+  // point of higher-order contact): the random-perturbation fallback. The system R(U) + ε q, q a random
+  // unit vector (a Mersenne twister seeded with `perturbation_seed`: reproducible), has regular curves
+  // near the point; they are followed out of the cube of half-width `perturbation_radius` (times the
+  // scale) around it, each exit is projected back onto R = 0 by Gauss-Newton, and the direction from the
+  // node to it is refined on the branch at radii shrinking by 4 (with Richardson extrapolation) into a
+  // tangent. ε is 1e-3 of |R| on the sphere of that radius, so the perturbed curves leave the cube close
+  // to the true branches whatever the order of contact. `perturbation_trials` vectors q, each with ±ε.
+  double perturbation_radius = 1e-2;
+  unsigned perturbation_seed = 1994;
+  int perturbation_trials = 8;
+  bool force_perturbation = false;  // ignore the bifurcation equation's tangents (to test the fallback)
 };
 
 struct BranchGraph {
@@ -57,6 +79,7 @@ struct BranchGraph {
   std::vector<GraphEdge> edges;
   std::vector<std::string> notes;  // what a person should know: fallbacks, limits, failures
   int duplicates_dropped = 0;      // traced branches whose identity is that of a kept one
+  std::string stopped;             // empty when the work queue ran out; else the limit that stopped it
 };
 
 BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, const GraphOptions& options);

@@ -2,7 +2,9 @@
 //
 // Included only by the entry files that add_workspace_mechanism() writes, one per mechanism, each of which
 // passes the generated functions as generic lambdas: the same template is then called with T = double and
-// T = Taylor, and with or without the parameter array, whichever the residual declares.
+// T = Taylor, and with or without the parameter array, whichever the residual declares. A mechanism has a
+// serial system (frontier-ad --augment --wrt v), a parallel one (--wrt u), or both; the one that was not
+// generated is passed as nullptr.
 #pragma once
 
 #include <cstddef>
@@ -15,23 +17,16 @@
 
 namespace frontier {
 
-/// `tangent` calls ResidualW_d of the augmented system, `primal` calls ResidualW(u, v, RW[, p]); `sizes` is
-/// the generated ResidualW_sizes: u, v, RW and the parameter array when there is one.
-template <class Tangent, class Primal, std::size_t N>
-MechanismModel make_mechanism_model(std::string name, std::string source, MechanismSpec spec,
-                                    const int (&sizes)[N], bool wrt_outputs, Tangent tangent, Primal primal) {
-  static_assert(N == 3 || N == 4, "a residual ResidualW(u, v, RW) or ResidualW(u, v, RW, p)");
-  MechanismModel::Sizes s;
-  s.outputs = sizes[0];
-  s.inputs = sizes[1];
-  s.equations = sizes[2];
-  s.parameters = N == 4 ? sizes[3] : 0;
-  constexpr bool kHasParameters = N == 4;
-  const int nu = s.outputs, nv = s.inputs, ne = s.equations;
-  const int directions = wrt_outputs ? nu : nv;
+namespace detail {
 
-  // R(U) = (RW, RWtXid, nXi) with the seed matrix the identity: RWtXid[j] = ((R_v)^T ξ)_j.
-  auto boundary = [=](const auto* U, const double* p, auto* R) {
+/// R(U) = (RW, RWtXid, nXi) of one augmented system, with the seed matrix the identity so that
+/// RWtXid[j] = ((R_w)^T ξ)_j, w = v (serial) or u (parallel). The two generated signatures differ only in
+/// where the seed goes: ResidualW_d(u, v, vd, Xi, ...) against ResidualW_d(u, ud, v, Xi, ...).
+template <bool kParallel, bool kHasParameters, class Tangent>
+MechanismModel::System augmented_system(const MechanismModel::Sizes& s, Tangent tangent) {
+  const int nu = s.outputs, nv = s.inputs, ne = s.equations, np = s.parameters;
+  const int directions = kParallel ? nu : nv;
+  auto evaluate = [=](const auto* U, const double* p, auto* R) {
     using T = std::remove_const_t<std::remove_pointer_t<decltype(U)>>;
     std::vector<T> seed(static_cast<std::size_t>(directions * directions), T(0.0));
     for (int k = 0; k < directions; ++k) seed[static_cast<std::size_t>(k * directions + k)] = T(1.0);
@@ -41,16 +36,53 @@ MechanismModel make_mechanism_model(std::string name, std::string source, Mechan
     const T* u = U;
     const T* v = U + nu;
     const T* xi = U + nu + nv;
+    auto call = [&](auto&&... parameters) {
+      if constexpr (kParallel) {
+        tangent(u, seed.data(), v, xi, rw.data(), rwd.data(), rwtxi, rwtxid.data(), nxi, parameters...,
+                directions);
+      } else {
+        tangent(u, v, seed.data(), xi, rw.data(), rwd.data(), rwtxi, rwtxid.data(), nxi, parameters...,
+                directions);
+      }
+    };
     if constexpr (kHasParameters) {
-      std::vector<T> pt(p, p + s.parameters);
-      tangent(u, v, seed.data(), xi, rw.data(), rwd.data(), rwtxi, rwtxid.data(), nxi, pt.data(), directions);
+      std::vector<T> pt(p, p + np);
+      call(pt.data());
     } else {
-      tangent(u, v, seed.data(), xi, rw.data(), rwd.data(), rwtxi, rwtxid.data(), nxi, directions);
+      (void)p;
+      call();
     }
     for (int i = 0; i < ne; ++i) R[i] = rw[static_cast<std::size_t>(i)];
     for (int j = 0; j < directions; ++j) R[ne + j] = rwtxid[static_cast<std::size_t>(j)];
     R[ne + directions] = nxi;
   };
+  return MechanismModel::System{
+      [evaluate](const double* U, const double* p, double* R) { evaluate(U, p, R); },
+      [evaluate](const Taylor* U, const double* p, Taylor* R) { evaluate(U, p, R); }};
+}
+
+}  // namespace detail
+
+/// `serial` and `parallel` call ResidualW_d of the augmented systems (or are nullptr when that system was
+/// not generated), `primal` calls ResidualW(u, v, RW[, p]); `sizes` is the generated ResidualW_sizes: u, v,
+/// RW and the parameter array when there is one.
+template <class Serial, class Parallel, class Primal, std::size_t N>
+MechanismModel make_mechanism_model(std::string name, std::string source, MechanismSpec spec,
+                                    const int (&sizes)[N], Serial serial, Parallel parallel, Primal primal) {
+  static_assert(N == 3 || N == 4, "a residual ResidualW(u, v, RW) or ResidualW(u, v, RW, p)");
+  constexpr bool kHasParameters = N == 4;
+  MechanismModel::Sizes s;
+  s.outputs = sizes[0];
+  s.inputs = sizes[1];
+  s.equations = sizes[2];
+  s.parameters = kHasParameters ? sizes[N - 1] : 0;
+  MechanismModel::System serial_system, parallel_system;
+  if constexpr (!std::is_same_v<Serial, std::nullptr_t>) {
+    serial_system = detail::augmented_system<false, kHasParameters>(s, serial);
+  }
+  if constexpr (!std::is_same_v<Parallel, std::nullptr_t>) {
+    parallel_system = detail::augmented_system<true, kHasParameters>(s, parallel);
+  }
   auto loop = [primal](const double* u, const double* v, const double* p, double* RW) {
     if constexpr (kHasParameters) {
       primal(u, v, RW, p);
@@ -59,10 +91,8 @@ MechanismModel make_mechanism_model(std::string name, std::string source, Mechan
       primal(u, v, RW);
     }
   };
-  return MechanismModel(
-      std::move(name), std::move(source), std::move(spec), s, wrt_outputs,
-      [boundary](const double* U, const double* p, double* R) { boundary(U, p, R); },
-      [boundary](const Taylor* U, const double* p, Taylor* R) { boundary(U, p, R); }, loop);
+  return MechanismModel(std::move(name), std::move(source), std::move(spec), s, std::move(serial_system),
+                        std::move(parallel_system), loop);
 }
 
 }  // namespace frontier

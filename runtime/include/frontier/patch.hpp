@@ -12,6 +12,12 @@
 // (symmetric points, or a circle, whose pseudo-arclength series is even) U_{K-1} and F_K stand in for U_K and
 // F_{K+1}, so that a vanishing coefficient cannot inflate the range. Then |R(U(a))|∞ is evaluated at points
 // of the patch and a_max shrinks until every one meets the tolerance ε.
+//
+// Padé approximants (AnmOptions::pade, pade.hpp): the series is recast as U_0 + N(a)/Q(a) with one scalar
+// denominator; its range is capped before the first positive real root of Q (times pade_pole_margin) and
+// grown from there, shrinking until the residual check passes; it replaces the polynomial only when that
+// range is longer than the polynomial's. The patch keeps its Taylor coefficients (the bifurcation
+// detectors read them) and adds the numerator and denominator, which at(), evaluate() and the rest use.
 #pragma once
 
 #include <Eigen/Core>
@@ -38,6 +44,11 @@ struct AnmOptions {
   int residual_checks = 8;          // points of each patch where |R| is evaluated
   int max_shrinks = 30;             // factor 0.7 each
   double first_order_step = 0.05;   // first-order method: initial step, grown or halved by the corrector
+  bool pade = false;                // Padé approximants where they extend a patch's range (pade.hpp)
+  // The Padé range stays below this fraction of the first positive real root of the denominator: near a
+  // pole the rational function is steep, and a spurious pole between the residual checks would go unseen.
+  double pade_pole_margin = 0.8;
+  double pade_max_growth = 4.0;  // the Padé range is first tried at this many times the polynomial's
 };
 
 struct Patch {
@@ -49,8 +60,15 @@ struct Patch {
   double a_max = 0.0;            // validity range
   double determinant = 0.0;      // det [J; U_1^T] at U_0
   double residual_max = 0.0;     // max |R|∞ found at the checked points
+  // The Padé form (AnmOptions::pade): U(a) = U_0 + N(a)/Q(a), column m of `numerator` is N_m, `denominator`
+  // holds Q_0 = 1, Q_1, ..., Q_L; both empty for a polynomial patch. `denominator_floor` is a lower bound
+  // of Q on [0, a_max] (positive: the range ends before Q's first root), for reach().
+  Eigen::MatrixXd numerator;
+  Eigen::VectorXd denominator;
+  double denominator_floor = 1.0;
 
   int order() const { return static_cast<int>(coefficients.cols()) - 1; }
+  bool rational() const { return denominator.size() > 0; }
   Eigen::VectorXd start() const { return coefficients.col(0); }
   Eigen::VectorXd tangent() const { return coefficients.col(1); }
   /// U(a) by Horner's scheme.
@@ -62,7 +80,8 @@ struct Patch {
   /// for the searches that evaluate a patch hundreds of times.
   void evaluate(double a, double* U, double* dU = nullptr, double* d2U = nullptr) const;
   /// A bound on the distance from the start of any point of the patch: Σ_{k>=1} a_max^k |U_k| (or the
-  /// chord bound of a Hermite piece, which is the same sum). A point farther than this from start() plus a
+  /// chord bound of a Hermite piece, which is the same sum; for a Padé patch Σ a_max^k |N_k| over the
+  /// floor of the denominator). A point farther than this from start() plus a
   /// margin cannot be near the patch, which spares the closest-point search.
   double reach() const;
   /// The parameter in [lo, hi] of the patch point closest to `point`: a scan, then Newton's method on

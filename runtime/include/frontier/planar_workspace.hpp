@@ -146,6 +146,10 @@ struct BranchPlanarCurve {
 /// std::invalid_argument for a branch without patches or indices outside U.
 BranchPlanarCurve planar_curve(const Branch& branch, int id, int first_output = 0, int first_input = 2,
                                int inputs = 0);
+/// The same with the plane point `plane * U + offset` (plane: 2 x n), for a plane that is not two of the
+/// unknowns, such as a slice of a spatial workspace.
+BranchPlanarCurve planar_curve(const Branch& branch, int id, const Eigen::MatrixXd& plane,
+                               const Eigen::Vector2d& offset, int first_input = 2, int inputs = 0);
 
 /// Reachability of a point of the output plane; `hint` is the curve's inputs at the nearby boundary point
 /// when the curve provides them, else null.

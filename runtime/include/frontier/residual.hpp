@@ -46,6 +46,24 @@ class Residual {
   /// R(U) into caller-owned storage (no allocation), for the loops that evaluate it many times.
   void evaluate(const double* U, double* R) const { value_(U, R); }
 
+  /// R(U) + shift, a constant vector of n - 1 values: the perturbed system of the branch-switching
+  /// fallback (branch_graph.cpp), which unfolds a singular point into regular curves.
+  Residual shifted(const Eigen::VectorXd& shift) const {
+    if (shift.size() != equations()) throw std::invalid_argument("Residual::shifted: wrong size");
+    DoubleFn value = value_;
+    TaylorFn series = series_;
+    return Residual(
+        unknowns_,
+        [value, shift](const double* U, double* R) {
+          value(U, R);
+          for (Eigen::Index i = 0; i < shift.size(); ++i) R[i] += shift[i];
+        },
+        [series, shift](const Taylor* U, Taylor* R) {
+          series(U, R);
+          for (Eigen::Index i = 0; i < shift.size(); ++i) R[i] = R[i] + Taylor(shift[i]);
+        });
+  }
+
   /// Records R at U0 on `tape` (inputs: U, outputs: R).
   void record(const Eigen::VectorXd& U0, Tape& tape) const;
 

@@ -1,0 +1,176 @@
+// A spatial workspace's boundary surface from a stack of z = c slices: lofting the slices' outer loops into a
+// closed triangle mesh and their interior-barrier pieces into separate ribbons, the enclosed volume two ways
+// (divergence theorem on the mesh, quadrature of the slice areas), a mesh checker, PLY/OBJ/SVG writers, and
+// the placement of slice levels where the surface needs them. Pure geometry: nothing here knows about
+// continuation; the slices come from the caller (frontier surface, or analytic shapes in the tests).
+//
+// Lofting (loft_outer), step by step:
+//  1. Every loop is resampled once, to `LoftOptions::samples` points equally spaced in arclength, starting at
+//     its first point, at z = level (the input z is ignored, so that caps are planar). A loop with fewer than
+//     three points, or whose extent is below `apex_fraction` x the slices' scale, is one vertex, its
+//     centroid (an apex); a small loop above that is capped flat like any other. The vertices of a loop
+//     are shared by the strips below and above it, so the mesh has no duplicate vertices.
+//  2. Loops of consecutive levels are matched when their regions overlap (a vertex of one inside the other,
+//     or crossing edges), outer loops (counter-clockwise, positive shoelace area) with outer loops and holes
+//     with holes; a single point counts as outer. The matches form connected components:
+//     - one to one: a strip of triangles. The start alignment is the cyclic shift that minimises the sum of
+//       squared distances between corresponding points relative to the loops' centroids (no twist); the strip
+//       then advances along both loops by normalised arclength, and where the two loops are equally far
+//       along (equal counts: every quad) the shorter diagonal is taken. A loop to an apex is a fan.
+//     - one to two (a split going up, a merge going down): a "pair of pants". The two loops are joined by a
+//       bridge between their closest vertices p, q; the bridge is the saddle of the surface. The single loop
+//       is cut at its two vertices a_s, a_t that lie best in the directions perpendicular to the bridge on
+//       either side; triangles (a_s, q, p) and (a_t, p, q) are the crotch, and the single loop's two arcs are
+//       stitched (open strips, by normalised arclength) to the two loops, each from p (resp. q) all the way
+//       round. The open-strip rule advances the single loop's side first on ties at the last step, which is
+//       what guarantees that no vertex of the single loop connects to p (q) twice: the mesh stays manifold.
+//     - anything else (one to three, two to two, an apex in a split): not joined. The loops are capped on
+//       both sides of the gap and a note says where; the mesh stays closed but the slab is missing from it.
+//  3. Caps: a loop with nothing matched above ends there and gets a flat face at its level, a loop with
+//     nothing below starts there; holes ending/starting at the same level inside an outer loop that does the
+//     same make one face with it (an annulus, for instance). Faces are triangulated by ear clipping, holes
+//     joined to the outer loop by a bridge: the closest pair of vertices whose segment crosses no edge.
+//     Orientation follows the loop for an ending face (outer: normal +z) and is reversed for a starting face.
+//     An apex needs no cap. A loop matched neither above nor below would be a sheet of zero thickness: it is
+//     left out, with a note.
+//  Every triangle is oriented with its normal (right-hand rule) pointing out of the solid.
+//
+// Interior sheets (loft_open): open pieces of consecutive levels are matched one to one, greedily by the
+// distance between them (the larger of the two mean distances from one's resampled points to the other
+// polyline, in the plane), when that distance is below half the shorter piece's length plus the level step.
+// Each matched pair becomes a ribbon (an open strip, direction chosen so that ends meet ends, orientation
+// carried up the sheet). A piece takes at most one partner on each side, the closest: where a barrier
+// branches, the farther branch gets no ribbon on that side. Pieces that match nothing on either side are
+// left out and counted in the notes. The sheets are open surfaces: check_mesh reports their boundary edges.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace frontier {
+
+struct SliceContours {
+  double level = 0;  // the slice is the plane z = level
+  // Closed polylines of the outer boundary, the last point not repeated: counter-clockwise seen from +z for
+  // an outer loop, clockwise for a hole (the region on the left).
+  std::vector<std::vector<Eigen::Vector3d>> loops;
+  std::vector<std::vector<Eigen::Vector3d>> open_pieces;  // polylines of interior barriers
+};
+
+struct SurfaceMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<int, 3>> triangles;  // indices into vertices, counter-clockwise seen from outside
+  std::vector<std::string> notes;             // what was capped instead of joined, left out, and why
+};
+
+struct LoftOptions {
+  int samples = 64;             // points per resampled loop (and per open piece)
+  double apex_fraction = 1e-6;  // x scale: a loop smaller than this is a single point
+};
+
+SurfaceMesh loft_outer(const std::vector<SliceContours>& slices, const LoftOptions& options = {});
+SurfaceMesh loft_open(const std::vector<SliceContours>& slices, const LoftOptions& options = {});
+
+/// The volume enclosed by a closed, outward-oriented mesh: 1/6 sum over triangles of v0 . (v1 x v2), taken
+/// about the vertices' centroid to keep rounding small.
+double enclosed_volume(const SurfaceMesh& mesh);
+/// The signed shoelace area of a slice's loops (holes negative); open pieces do not count.
+double slice_area(const SliceContours& slice);
+/// The integral of slice_area over the level, from the first level to the last, by the composite Simpson rule
+/// for uneven spacing (the quadratic through each pair of intervals; with an odd number of intervals the last
+/// one takes the quadratic through the last three levels): exact for areas quadratic in the level, as a
+/// sphere's. Two levels: the trapezoid.
+double slice_volume(const std::vector<SliceContours>& slices);
+
+struct MeshCheck {
+  int vertices = 0, triangles = 0;
+  int bad_indices = 0;           // triangle corners outside the vertex array
+  int duplicate_vertices = 0;    // vertices within the tolerance of an earlier one
+  int degenerate_triangles = 0;  // a repeated corner, or area below tolerance^2
+  int boundary_edges = 0;        // edges in exactly one triangle
+  int nonmanifold_edges = 0;     // edges in more than two triangles
+  int inconsistent_edges = 0;    // edges in two triangles that traverse them in the same direction
+  int nonmanifold_vertices = 0;  // vertices whose triangles do not form a single fan around them
+  double volume = 0;             // enclosed_volume: positive for an outward orientation of a closed mesh
+  bool closed_manifold() const {
+    return vertices > 0 && triangles > 0 && bad_indices == 0 && duplicate_vertices == 0 &&
+           degenerate_triangles == 0 && boundary_edges == 0 && nonmanifold_edges == 0 &&
+           inconsistent_edges == 0 && nonmanifold_vertices == 0;
+  }
+};
+
+/// tolerance < 0: 1e-9 x the bounding box diagonal.
+MeshCheck check_mesh(const SurfaceMesh& mesh, double tolerance = -1);
+
+/// ASCII PLY (a comment line, vertices as doubles, faces as vertex_indices lists).
+std::string to_ply(const SurfaceMesh& mesh,
+                   const std::string& comment = "Frontier workspace boundary surface");
+/// Wavefront OBJ (1-based faces).
+std::string to_obj(const SurfaceMesh& mesh,
+                   const std::string& comment = "Frontier workspace boundary surface");
+
+struct SvgView {
+  double azimuth_deg = -60;                                // the viewer's direction around z, from +x
+  double elevation_deg = 25;                               // above the (x, y) plane
+  Eigen::Vector3d light = Eigen::Vector3d(0.4, 0.3, 1.0);  // towards the light, in the viewer's frame
+                                                           // (x right, y up, z towards the viewer)
+  int width = 800, height = 640;
+  double outer_opacity = 0.7;     // the outer surface is see-through so that interior sheets show
+  double interior_opacity = 0.9;  // interior sheets are lit on both sides
+  std::string title;
+};
+
+/// A shaded orthographic view: every triangle of both meshes one <polygon>, drawn back to front (painter's
+/// algorithm on the centroid depth), Lambert shading plus ambient light; the outer surface in blues, interior
+/// sheets in oranges; axes along the bounding box edges labelled x, y, z with their ranges.
+std::string surface_svg(const SurfaceMesh& outer, const SurfaceMesh& interior, const SvgView& view = {});
+
+struct SliceSummary {
+  int loops = 0;
+  double area = 0;
+  double perimeter = 0;
+  bool ok = false;  // the slice was computed; a slice that failed is left out of the levels
+};
+
+struct LevelOptions {
+  double extent_tolerance = 1e-9;    // x (hi - lo): bisection of the lowest and highest non-empty level
+  double topology_tolerance = 1e-4;  // x extent: bisection of a change in the loop count
+  double min_spacing = 1e-3;         // x extent: an interval this short is not split for curvature
+};
+
+struct LevelPlacement {
+  std::vector<double> levels;           // sorted
+  std::vector<SliceSummary> summaries;  // at each level
+  double lo = 0, hi = 0;                // the extent used: the non-empty range within [lo, hi] of the call
+  std::vector<std::array<double, 2>> topology_changes;  // brackets [a, b], both levels, with b - a within
+                                                        // the topology tolerance (or as found, if wider)
+  std::vector<std::string> notes;
+};
+
+/// Levels in [lo, hi] where a slice stack represents the surface well, `count` of them when possible.
+///  1. Extent: a slice is non-empty when ok with at least one loop. If the ends are empty, the lowest and
+///     highest non-empty levels are found by bisection between the empty end and the first (last) non-empty
+///     level of an even probe of `count` levels (a shape thinner than that probe's step is not found).
+///  2. An even coarse set of max(3, (count + 1) / 2) levels over the extent.
+///  3. Topology: every pair of consecutive levels with different loop counts is bisected until the bracket
+///     is below the topology tolerance; both ends of the bracket become levels (two changes within one
+///     coarse interval that cancel out are not seen).
+///  4. Curvature: while fewer than `count`, the interval with the largest sum of its two levels' deviations
+///  is
+///     halved. The surface's profile is seen through two equivalent radii, rho_P = P / 2 pi and
+///     rho_A = sqrt(A / pi), against z; a level's deviation is its distance from the chord between its two
+///     neighbours in that (z, rho) plane (the larger of the two), i.e. the sagitta that the loft's straight
+///     strips cut off, ~ profile curvature x chord^2 / 8; the end levels take their neighbour's. Equal
+///     sagittas put levels evenly along the meridian: near a sphere's poles, where rho varies like the square
+///     root of the depth, much closer in z than at its equator. A new level that changes the loop count is
+///     bisected as in 3 when there is room for two more.
+/// Slices that are not ok are left out of the levels (then fewer than `count` may come back).
+LevelPlacement place_levels_report(const std::function<SliceSummary(double level)>& slice_at, double lo,
+                                   double hi, int count, const LevelOptions& options = {});
+std::vector<double> place_levels(const std::function<SliceSummary(double level)>& slice_at, double lo,
+                                 double hi, int count, const LevelOptions& options = {});
+
+}  // namespace frontier

@@ -1,0 +1,130 @@
+// The Orthoglide's slices, checked against its geometry rather than against the continuation: its workspace
+// is the intersection of three capsules of radius l = 1 around the segments [0, 2 e_i], every boundary
+// point lies on the surface its active condition names (a cylinder where a leg is orthogonal to its axis,
+// a sphere around a joint at a limit), and a slice's reachable region has an area that a one-dimensional
+// integral of the capsules' chords gives independently.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "frontier/workspace_boundary.hpp"
+
+namespace {
+
+using frontier::WorkspaceBoundary;
+
+const frontier::MechanismModel& orthoglide() { return frontier::find_mechanism("orthoglide"); }
+
+const WorkspaceBoundary& slice(double z) {
+  static std::map<double, WorkspaceBoundary> cache;
+  auto it = cache.find(z);
+  if (it == cache.end()) {
+    frontier::BoundaryRequest request;
+    request.slice = frontier::z_slice(z);
+    it = cache.emplace(z, frontier::compute_boundary(orthoglide(), request)).first;
+  }
+  return it->second;
+}
+
+// Distance from P to the segment [0, 2 e_i].
+double to_segment(const Eigen::Vector3d& P, int i) {
+  Eigen::Vector3d q = Eigen::Vector3d::Zero();
+  q[i] = std::clamp(P[i], 0.0, 2.0);
+  return (P - q).norm();
+}
+
+// > 0 outside the workspace, < 0 inside, 0 on its boundary; a distance near the boundary.
+double outside(const Eigen::Vector3d& P) {
+  double f = -1e9;
+  for (int i = 0; i < 3; ++i) f = std::max(f, to_segment(P, i) - 1);
+  return f;
+}
+
+// The chord {x : (x, y, z) in the workspace} as an interval (empty when lo > hi).
+std::pair<double, double> chord(double y, double z) {
+  double lo = -1e9, hi = 1e9;
+  // Capsule x: y^2 + z^2 <= 1, then x in [-s, 2 + s].
+  const double rx = 1 - y * y - z * z;
+  if (rx < 0) return {1, 0};
+  lo = std::max(lo, -std::sqrt(rx));
+  hi = std::min(hi, 2 + std::sqrt(rx));
+  // Capsules y and z: x^2 <= 1 - (distance of (y, z) to the segment's axis point)^2.
+  for (double t : {y, z}) {
+    const double other = t == y ? z : y;
+    const double along = t < 0 ? t : t > 2 ? t - 2 : 0;
+    const double r = 1 - along * along - other * other;
+    if (r < 0) return {1, 0};
+    lo = std::max(lo, -std::sqrt(r));
+    hi = std::min(hi, std::sqrt(r));
+  }
+  return {lo, hi};
+}
+
+double analytic_slice_area(double z) {
+  // Midpoint rule over y in [-1, 1]; the chord length has square-root ends, so the error is O(h^1.5).
+  constexpr int kSteps = 400000;
+  const double h = 2.0 / kSteps;
+  double area = 0;
+  for (int k = 0; k < kSteps; ++k) {
+    const auto [lo, hi] = chord(-1 + (k + 0.5) * h, z);
+    if (hi > lo) area += (hi - lo) * h;
+  }
+  return area;
+}
+
+class OrthoglideSlice : public ::testing::TestWithParam<double> {};
+
+TEST_P(OrthoglideSlice, IsComplete) {
+  const WorkspaceBoundary& b = slice(GetParam());
+  EXPECT_TRUE(b.failure.empty()) << b.failure;
+  EXPECT_LE(b.max_residual, b.anm.tolerance * b.scale);
+}
+
+TEST_P(OrthoglideSlice, EverySampleLiesOnTheSurfaceItsActiveConditionNames) {
+  const WorkspaceBoundary& b = slice(GetParam());
+  int checked = 0;
+  for (const frontier::Branch& branch : b.graph.branches) {
+    for (const Eigen::VectorXd& U : branch.samples(0.01 * b.scale)) {
+      const Eigen::Vector3d P = U.head<3>();
+      for (int i = 0; i < 3; ++i) {
+        if (std::fabs(U[6 + i]) < 0.1) continue;  // leg i is not singular here
+        const double rho = 1 + std::sin(U[3 + i]);
+        const bool at_limit = std::fabs(std::cos(U[3 + i])) < 1e-6;
+        const bool orthogonal = std::fabs(P[i] - rho) < 1e-6;
+        ASSERT_TRUE(at_limit || orthogonal) << "leg " << i << " at U = " << U.transpose();
+        if (orthogonal) {
+          // The cylinder of radius 1 around axis i.
+          EXPECT_NEAR(P.squaredNorm() - P[i] * P[i], 1.0, 1e-9);
+        } else {
+          // The sphere of radius 1 around the joint at 0 or 2.
+          Eigen::Vector3d joint = Eigen::Vector3d::Zero();
+          joint[i] = std::round(rho);
+          EXPECT_NEAR((P - joint).norm(), 1.0, 1e-9);
+        }
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST_P(OrthoglideSlice, OuterBoundaryIsTheBoundaryOfTheCapsuleIntersection) {
+  const double z = GetParam();
+  const WorkspaceBoundary& b = slice(z);
+  ASSERT_TRUE(b.planar);
+  ASSERT_EQ(b.planar->loops.size(), 1u);  // an intersection of convex sets: one convex region
+  for (const Eigen::Vector2d& q : b.planar->loops.front().outline)
+    EXPECT_NEAR(outside(Eigen::Vector3d(q.x(), q.y(), z)), 0.0, 1e-9);
+  // Chord integration error, O(h^1.5) with h = 5e-6, below 1e-7; the traced area is exact to rounding.
+  EXPECT_NEAR(b.planar->area, analytic_slice_area(z), 1e-6);
+}
+
+// The levels whose graph the engine completes today. At the paper's other levels (0, 0.4, 0.6, 0.9) the
+// slices pass through configurations where three legs are singular at once, ξ is free on a sphere and the
+// solutions are a surface there; the graph then stops at its node limit and the slice is reported incomplete
+// (issue 5).
+INSTANTIATE_TEST_SUITE_P(Levels, OrthoglideSlice, ::testing::Values(0.8, 0.99));
+
+}  // namespace
