@@ -298,7 +298,10 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     if (options.configuration && node.mirror_of < 0) {
       const Eigen::VectorXd c = options.configuration(U);
       const double h = options.start_offset * scale;
-      auto moves = [&](const Eigen::VectorXd& t) { return (options.configuration(U + h * t) - c) / h; };
+      // (An Eigen::VectorXd, not an expression: the expression would refer to a temporary.)
+      auto moves = [&](const Eigen::VectorXd& t) -> Eigen::VectorXd {
+        return (options.configuration(U + h * t) - c) / h;
+      };
       const Eigen::MatrixXd J = residual.jacobian(U);
       Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
       const Eigen::VectorXd& sigma = svd.singularValues();
