@@ -186,9 +186,9 @@ Eigen::VectorXd MechanismModel::identity(const Eigen::VectorXd& U) const {
 }
 
 Eigen::VectorXd MechanismModel::configuration(const Eigen::VectorXd& U) const {
-  const int ne = sizes_.equations;
-  const Eigen::VectorXd id = identity(U);
-  return id.head(id.size() - ne * (ne + 1) / 2);
+  // u and v themselves, not θ(v): at a joint limit θ is stationary in v, and a direction that moves the
+  // joint off its limit must still count as moving the configuration.
+  return U.head(sizes_.outputs + sizes_.inputs);
 }
 
 Box MechanismModel::box(double margin) const {

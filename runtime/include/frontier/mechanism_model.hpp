@@ -94,7 +94,7 @@ class MechanismModel {
   /// The physical identity of U: joint coordinates θ(v) (cos and sin for a free joint), u, and ξ up to its
   /// sign (the products ξ_i ξ_j).
   Eigen::VectorXd identity(const Eigen::VectorXd& U) const;
-  /// The identity without ξ: the configuration (u, θ(v)) alone.
+  /// The configuration (u, v) without ξ, for telling directions that move only ξ.
   Eigen::VectorXd configuration(const Eigen::VectorXd& U) const;
   /// Joint coordinates θ(v).
   Eigen::VectorXd joint_coordinates(const Eigen::VectorXd& v) const;
