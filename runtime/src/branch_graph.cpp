@@ -230,6 +230,15 @@ std::vector<Eigen::VectorXd> perturbed_tangents(const Residual& residual, const 
   return tangents;
 }
 
+// How fast the configuration moves along the unit direction t at U: a difference quotient over the first
+// step away from a node. Below kStill the direction moves only the auxiliary unknowns.
+constexpr double kStill = 1e-3;
+Eigen::VectorXd configuration_motion(const GraphOptions& options, const Eigen::VectorXd& U,
+                                     const Eigen::VectorXd& t, double scale) {
+  const double h = options.start_offset * scale;
+  return (options.configuration(U + h * t) - options.configuration(U)) / h;
+}
+
 }  // namespace
 
 BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, const GraphOptions& options) {
@@ -297,11 +306,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     // auxiliary unknowns move are then not followed.
     if (options.configuration && node.mirror_of < 0) {
       const Eigen::VectorXd c = options.configuration(U);
-      const double h = options.start_offset * scale;
-      // (An Eigen::VectorXd, not an expression: the expression would refer to a temporary.)
-      auto moves = [&](const Eigen::VectorXd& t) -> Eigen::VectorXd {
-        return (options.configuration(U + h * t) - c) / h;
-      };
+      auto moves = [&](const Eigen::VectorXd& t) { return configuration_motion(options, U, t, scale); };
       const Eigen::MatrixXd J = residual.jacobian(U);
       Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
       const Eigen::VectorXd& sigma = svd.singularValues();
@@ -333,7 +338,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
         }
         int skipped = 0;
         for (std::size_t j = 0; j < node.tangents.size(); ++j) {
-          if (moves(node.tangents[j]).norm() < 1e-3) {
+          if (moves(node.tangents[j]).norm() < kStill) {
             node.traced[j] = true;
             ++skipped;
           }
@@ -402,9 +407,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       GraphNode& node = graph.nodes[static_cast<std::size_t>(k)];
       // A branch that wanders on a surface of auxiliary unknowns (ξ on a sphere) ends at its first node.
       if (node.on_surface) {
-        const double h = options.start_offset * scale;
-        if ((options.configuration(c.U + h * c.tangent) - options.configuration(c.U)).norm() < 1e-3 * h)
-          return false;
+        if (configuration_motion(options, c.U, c.tangent, scale).norm() < kStill) return false;
       }
       if (node.tangents.empty()) return true;
       const int out = best_match(node, c.tangent), in = best_match(node, -c.tangent);

@@ -164,6 +164,11 @@ Eigen::Vector2d WorkspaceBoundary::plane_point(const Eigen::VectorXd& U) const {
   return U.head<2>();
 }
 
+Eigen::VectorXd WorkspaceBoundary::output_point(const Eigen::Vector2d& st) const {
+  if (slice) return slice->point(st);
+  return st;
+}
+
 BranchPlanarCurve figure_curve(const WorkspaceBoundary& boundary, int branch, int first_input, int inputs) {
   const Branch& b = boundary.graph.branches.at(static_cast<std::size_t>(branch));
   const Eigen::Index n = b.patches.empty() ? 0 : b.patches.front().coefficients.rows();
@@ -289,12 +294,8 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
     ray_options.max_iterations = 20;
     const InverseKinematics ray_ik(loop, nu, nv, ne, ray_options);
     // The plane's coordinates of u, and back.
-    auto to_u = [&](const Eigen::Vector2d& p) -> Eigen::VectorXd {
-      return request.slice ? Eigen::VectorXd(request.slice->point(p)) : Eigen::VectorXd(p);
-    };
-    auto to_plane = [&](const Eigen::VectorXd& u) -> Eigen::Vector2d {
-      return request.slice ? request.slice->coordinates(u.head<3>()) : Eigen::Vector2d(u.head<2>());
-    };
+    auto to_u = [&out](const Eigen::Vector2d& p) { return out.output_point(p); };
+    auto to_plane = [&out](const Eigen::VectorXd& u) { return out.plane_point(u); };
     std::optional<std::pair<Eigen::Vector2d, Eigen::VectorXd>> centre;  // a reachable point and its v
     for (std::size_t k = 0; k < configurations.size() && !centre; ++k) {
       const Eigen::Vector2d p = to_plane(configurations[k].first);
@@ -399,9 +400,8 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
       curves.push_back(figure_curve(out, static_cast<int>(i), nu, nv).curve);
       out.planar_curves.push_back(static_cast<int>(i));
     }
-    const std::optional<SlicePlane> slice = request.slice;
-    PlanarReachability reachable = [&ik, slice](const Eigen::Vector2d& p, const Eigen::VectorXd* hint) {
-      return ik.reachable(slice ? Eigen::VectorXd(slice->point(p)) : Eigen::VectorXd(p), hint);
+    PlanarReachability reachable = [&ik, &out](const Eigen::Vector2d& p, const Eigen::VectorXd* hint) {
+      return ik.reachable(out.output_point(p), hint);
     };
     try {
       out.planar = analyse_planar_workspace(curves, reachable);

@@ -83,6 +83,8 @@ struct WorkspaceBoundary {
 
   /// The point of the figure's plane for U: (u_1, u_2), or the slice's coordinates.
   Eigen::Vector2d plane_point(const Eigen::VectorXd& U) const;
+  /// The outputs u at a point of the figure's plane: the inverse of plane_point on the plane.
+  Eigen::VectorXd output_point(const Eigen::Vector2d& st) const;
 };
 
 /// The range of every output over joint-space samples (the same deterministic samples as compute_boundary):
