@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -233,10 +234,39 @@ std::vector<Eigen::VectorXd> perturbed_tangents(const Residual& residual, const 
 // How fast the configuration moves along the unit direction t at U: a difference quotient over the first
 // step away from a node. Below kStill the direction moves only the auxiliary unknowns.
 constexpr double kStill = 1e-3;
+// How far above the corrector's tolerance R may be on a branch of a pinned system (sheet_system below).
+constexpr double kPinnedSlack = 10.0;
 Eigen::VectorXd configuration_motion(const GraphOptions& options, const Eigen::VectorXd& U,
                                      const Eigen::VectorXd& t, double scale) {
   const double h = options.start_offset * scale;
   return (options.configuration(U + h * t) - options.configuration(U)) / h;
+}
+
+// Where the solutions through U form a surface rather than a curve (J of rank n - 2, and one of its two
+// null directions moves only the auxiliary unknowns: ξ free along a whole curve of configurations, as
+// where two legs of a mechanism sit at their limits on one sphere), R alone has no tangent there and its
+// corrections are singular. The curve of configurations is then traced on R pinned along that direction
+// (Residual::pinned): ξ stays put, and the system is regular. nullopt where U is no such point.
+std::optional<Residual> sheet_system(const Residual& residual, const GraphOptions& options,
+                                     const Eigen::VectorXd& U, double scale) {
+  const Eigen::MatrixXd J = residual.jacobian(U);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
+  const Eigen::VectorXd& sigma = svd.singularValues();
+  const double small = 1e-7 * std::max(1.0, sigma.size() > 0 ? sigma[0] : 0.0);
+  Eigen::Index nullity = J.cols() - J.rows();
+  for (Eigen::Index i = 0; i < sigma.size(); ++i) nullity += sigma[i] <= small ? 1 : 0;
+  if (nullity != 2) return std::nullopt;
+  const Eigen::MatrixXd N = svd.matrixV().rightCols(2);
+  Eigen::MatrixXd M(options.configuration(U).size(), 2);
+  for (Eigen::Index k = 0; k < 2; ++k) M.col(k) = configuration_motion(options, U, N.col(k), scale);
+  Eigen::JacobiSVD<Eigen::MatrixXd> moved(M, Eigen::ComputeFullV);
+  if (moved.singularValues()[1] >= kStill || moved.singularValues()[0] < kStill) return std::nullopt;
+  const Eigen::VectorXd w = (N * moved.matrixV().col(1)).normalized();
+  Eigen::MatrixXd A(J.rows() + 1, J.cols());
+  A.topRows(J.rows()) = J;
+  A.row(J.rows()) = w.transpose();
+  Eigen::JacobiSVD<Eigen::MatrixXd> range(A, Eigen::ComputeFullU);
+  return residual.pinned(w, U, range.matrixU().leftCols(J.rows()));
 }
 
 }  // namespace
@@ -253,6 +283,38 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
   std::deque<Start> queue;
   std::vector<IdentityPolyline> identities;  // of every kept branch, when options.identity is set
   for (const Seed& s : seeds) queue.push_back(Start{-1, -1, s.U, s.tangent, false});
+
+  // With options.configuration: the nodes at one configuration, taken together. On a surface of solutions
+  // where ξ is free along a whole curve of configurations (two legs of a mechanism at their limits on one
+  // sphere), every point of that curve is a node for every ξ, and the same physical curve leaves each of
+  // them. A start is therefore one (configuration, direction of the configuration's motion), not one
+  // (node, tangent): a direction already followed from or through a configuration is not followed again,
+  // and the tangents that move only ξ are followed from one node of each configuration, each to its first
+  // node (where ξ is free on a circle, that is the node at the other end of the circle).
+  struct ConfigurationVisit {
+    Eigen::VectorXd c;
+    std::vector<Eigen::VectorXd> directions;  // unit motions of the configuration, followed or arrived
+    int auxiliary_from = -1;                  // the node whose ξ-only tangents were followed
+  };
+  std::vector<ConfigurationVisit> visits;
+  auto visit_at = [&](const Eigen::VectorXd& U) {
+    const Eigen::VectorXd c = options.configuration(U);
+    for (std::size_t k = 0; k < visits.size(); ++k) {
+      if ((visits[k].c - c).norm() <= options.node_distance * scale) return k;
+    }
+    visits.push_back(ConfigurationVisit{c, {}, -1});
+    return visits.size() - 1;
+  };
+  // Registers the motion m at the configuration of visit k; false when that direction was there already.
+  constexpr double kSameDirection = 1e-4;
+  auto claim = [&](std::size_t k, const Eigen::VectorXd& m) {
+    const Eigen::VectorXd d = m.normalized();
+    for (const Eigen::VectorXd& e : visits[k].directions) {
+      if ((e - d).norm() <= kSameDirection) return false;
+    }
+    visits[k].directions.push_back(d);
+    return true;
+  };
 
   auto find_node = [&](const Eigen::VectorXd& U) {
     for (std::size_t k = 0; k < graph.nodes.size(); ++k) {
@@ -322,20 +384,6 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
         rank += moved.singularValues()[i] > 1e-3 ? 1 : 0;
       if (nullity - rank >= 2) {
         node.on_surface = true;
-        // Every point of that surface is a node for the detectors, and the branches leaving one lead to
-        // others: past kSurfaceNodes explored nodes at one configuration, the next are its mirrors.
-        constexpr int kSurfaceNodes = 4;
-        int explored = 0;
-        for (std::size_t k = 0; k < graph.nodes.size(); ++k) {
-          const GraphNode& other = graph.nodes[k];
-          if (!other.on_surface || other.mirror_of >= 0) continue;
-          if ((options.configuration(other.U) - c).norm() > options.node_distance * scale) continue;
-          if (++explored >= kSurfaceNodes) {
-            node.mirror_of = static_cast<int>(k);
-            node.traced.assign(node.tangents.size(), true);
-            break;
-          }
-        }
         int skipped = 0;
         for (std::size_t j = 0; j < node.tangents.size(); ++j) {
           if (moves(node.tangents[j]).norm() < kStill) {
@@ -343,9 +391,11 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
             ++skipped;
           }
         }
-        graph.notes.push_back("node " + std::to_string(id) +
-                              ": the auxiliary unknowns are free on a surface at " + "this configuration; " +
-                              std::to_string(skipped) + " directions that move only them are not followed");
+        if (skipped > 0) {
+          graph.notes.push_back("node " + std::to_string(id) + ": the auxiliary unknowns are free on a " +
+                                "surface at this configuration; " + std::to_string(skipped) +
+                                " directions that move only them are not followed");
+        }
       }
     }
     graph.nodes.push_back(node);
@@ -384,30 +434,63 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     Eigen::VectorXd t = start.t.normalized();
     Patch lead_in;
     const bool from_node = start.node >= 0;
+    bool auxiliary_only = false;  // this branch moves only ξ: it ends at its first node
+    if (options.configuration) {
+      const Eigen::VectorXd m = configuration_motion(options, start.U, t, scale);
+      const std::size_t k = visit_at(start.U);
+      if (m.norm() < kStill) {
+        auxiliary_only = true;
+        if (from_node) {
+          if (visits[k].auxiliary_from >= 0 && visits[k].auxiliary_from != start.node) continue;
+          visits[k].auxiliary_from = start.node;
+        }
+      } else if (from_node && !claim(k, m)) {
+        continue;
+      }
+    }
+    std::optional<Residual> sheet;  // the pinned system, where this start lies on a surface of solutions
     if (from_node) {
       U = start.U + options.start_offset * scale * t;
-      if (!correct(residual, U, t, eps)) {
+      if (options.configuration && !auxiliary_only) {
+        if (const std::optional<Eigen::VectorXd> P = project(residual, U, eps)) {
+          sheet = sheet_system(residual, options, *P, scale);
+          if (sheet) U = *P;
+        }
+      }
+      const Residual& system = sheet ? *sheet : residual;
+      if (!correct(system, U, t, eps)) {
         graph.notes.push_back("could not leave node " + std::to_string(start.node) +
                               " along one of its tangents");
         continue;
       }
-      const std::optional<Eigen::VectorXd> tU = tangent_at(residual.jacobian(U), t);
+      const std::optional<Eigen::VectorXd> tU = tangent_at(system.jacobian(U), t);
       if (!tU) continue;
-      lead_in = hermite_bridge(residual, start.U, t, U, *tU);
+      lead_in = hermite_bridge(system, start.U, t, U, *tU);
       lead_in.kind = Patch::Kind::kBridge;
       t = *tU;
     }
 
     std::vector<std::pair<int, double>> met;  // node ids and arclengths of the crossings
+    // The pinned system has solutions past the end of the surface, where R no longer vanishes: its
+    // crossings there are no nodes, and its branch is cut before the first patch that leaves R = 0.
+    auto solves_R = [&](const Eigen::VectorXd& P) {
+      return residual(P).lpNorm<Eigen::Infinity>() <= kPinnedSlack * eps;
+    };
     BranchOptions branch_options = options.branch;
     branch_options.on_crossing = [&](const Crossing& c) {
+      if (sheet && !solves_R(c.U)) return false;
       int k = find_node(c.U);
       if (k < 0) k = add_node(c.U);
       met.emplace_back(k, c.s);
       GraphNode& node = graph.nodes[static_cast<std::size_t>(k)];
-      // A branch that wanders on a surface of auxiliary unknowns (ξ on a sphere) ends at its first node.
-      if (node.on_surface) {
-        if (configuration_motion(options, c.U, c.tangent, scale).norm() < kStill) return false;
+      if (options.configuration) {
+        if (auxiliary_only) return false;
+        const Eigen::VectorXd m = configuration_motion(options, c.U, c.tangent, scale);
+        if (m.norm() >= kStill) {
+          const std::size_t v = visit_at(c.U);
+          claim(v, m);
+          claim(v, -m);
+        }
       }
       if (node.tangents.empty()) return true;
       const int out = best_match(node, c.tangent), in = best_match(node, -c.tangent);
@@ -416,7 +499,27 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       node.traced[static_cast<std::size_t>(in)] = true;
       return !already;
     };
-    Branch branch = trace_branch(residual, U, t, branch_options, from_node ? &lead_in : nullptr);
+    Branch branch = trace_branch(sheet ? *sheet : residual, U, t, branch_options, from_node ? &lead_in : nullptr);
+    if (sheet) {
+      std::size_t keep = 0;
+      for (; keep < branch.patches.size(); ++keep) {
+        const Patch& p = branch.patches[keep];
+        if (!solves_R(p.at(0.5 * p.a_max)) || !solves_R(p.end())) break;
+      }
+      if (keep < branch.patches.size()) {
+        Branch cut;
+        for (std::size_t i = 0; i < keep; ++i) cut.append(branch.patches[i]);
+        cut.end = BranchEnd::kReachedTraced;
+        cut.message = "the surface of solutions it followed ends here";
+        for (const Crossing& c : branch.crossings) {
+          if (c.s <= cut.length()) cut.crossings.push_back(c);
+        }
+        met.erase(std::remove_if(met.begin(), met.end(), [&](const auto& m) { return m.second > cut.length(); }),
+                  met.end());
+        branch = std::move(cut);
+      }
+      if (branch.patches.empty()) continue;
+    }
 
     if (options.identity) {
       std::vector<Eigen::VectorXd> candidate;

@@ -64,6 +64,39 @@ class Residual {
         });
   }
 
+  /// B^T [R(U); w . (U - U0)], B an n x (n - 1) matrix: R with one linear equation added and the n
+  /// equations combined into n - 1. Where the solutions of R are a surface (J of rank n - 2) and w fixes
+  /// the position on it, the pair has rank n - 1; B spans its range at U0, so that this system is regular
+  /// there and its curve through U0 is the curve of R on which w . U stays put (branch_graph.cpp).
+  Residual pinned(const Eigen::VectorXd& w, const Eigen::VectorXd& U0, const Eigen::MatrixXd& B) const {
+    if (w.size() != unknowns_ || U0.size() != unknowns_ || B.rows() != unknowns_ || B.cols() != equations()) {
+      throw std::invalid_argument("Residual::pinned: wrong sizes");
+    }
+    DoubleFn value = value_;
+    TaylorFn series = series_;
+    const int m = equations();
+    return Residual(
+        unknowns_,
+        [value, w, U0, B, m](const double* U, double* R) {
+          Eigen::VectorXd full(m + 1);
+          value(U, full.data());
+          full[m] = w.dot(Eigen::Map<const Eigen::VectorXd>(U, U0.size()) - U0);
+          Eigen::Map<Eigen::VectorXd>(R, m) = B.transpose() * full;
+        },
+        [series, w, U0, B, m](const Taylor* U, Taylor* R) {
+          std::vector<Taylor> full(static_cast<std::size_t>(m + 1));
+          series(U, full.data());
+          Taylor pin(-w.dot(U0));
+          for (Eigen::Index j = 0; j < w.size(); ++j) pin = pin + Taylor(w[j]) * U[j];
+          full[static_cast<std::size_t>(m)] = pin;
+          for (int i = 0; i < m; ++i) {
+            Taylor r(0.0);
+            for (int j = 0; j <= m; ++j) r = r + Taylor(B(j, i)) * full[static_cast<std::size_t>(j)];
+            R[i] = r;
+          }
+        });
+  }
+
   /// Records R at U0 on `tape` (inputs: U, outputs: R).
   void record(const Eigen::VectorXd& U0, Tape& tape) const;
 
