@@ -236,6 +236,8 @@ std::vector<Eigen::VectorXd> perturbed_tangents(const Residual& residual, const 
 constexpr double kStill = 1e-3;
 // How far above the corrector's tolerance R may be on a branch of a pinned system (sheet_system below).
 constexpr double kPinnedSlack = 10.0;
+// Steps off a node tried for its bridge: GraphOptions::start_offset, then 10, 100, ... times shorter.
+constexpr int kBridgeAttempts = 4;
 Eigen::VectorXd configuration_motion(const GraphOptions& options, const Eigen::VectorXd& U,
                                      const Eigen::VectorXd& t, double scale) {
   const double h = options.start_offset * scale;
@@ -450,22 +452,35 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     }
     std::optional<Residual> sheet;  // the pinned system, where this start lies on a surface of solutions
     if (from_node) {
-      U = start.U + options.start_offset * scale * t;
+      double offset = options.start_offset * scale;
       if (options.configuration && !auxiliary_only) {
-        if (const std::optional<Eigen::VectorXd> P = project(residual, U, eps)) {
+        if (const std::optional<Eigen::VectorXd> P = project(residual, start.U + offset * t, eps)) {
           sheet = sheet_system(residual, options, *P, scale);
-          if (sheet) U = *P;
         }
       }
       const Residual& system = sheet ? *sheet : residual;
-      if (!correct(system, U, t, eps)) {
+      // The bridge from the node to the first corrected point must stay on the curve to the tolerance.
+      // At a degenerate node the tangent can be off by 1e-3 or so (from the bifurcation equation, or
+      // because it also turns ξ where the system is pinned), and the bridge leaves the curve by that much
+      // times its length: the step is shortened until the bridge holds, by 10 at a time.
+      std::optional<Eigen::VectorXd> tU;
+      for (int attempt = 0; attempt < kBridgeAttempts; ++attempt, offset *= 0.1) {
+        Eigen::VectorXd V = start.U + offset * t;
+        if (!correct(system, V, t, eps)) continue;
+        const std::optional<Eigen::VectorXd> tV = tangent_at(system.jacobian(V), t);
+        if (!tV) continue;
+        Patch bridge = hermite_bridge(system, start.U, t, V, *tV);
+        if (tU && bridge.residual_max >= lead_in.residual_max) continue;
+        U = V;
+        tU = tV;
+        lead_in = std::move(bridge);
+        if (lead_in.residual_max <= kPinnedSlack * eps) break;
+      }
+      if (!tU) {
         graph.notes.push_back("could not leave node " + std::to_string(start.node) +
                               " along one of its tangents");
         continue;
       }
-      const std::optional<Eigen::VectorXd> tU = tangent_at(system.jacobian(U), t);
-      if (!tU) continue;
-      lead_in = hermite_bridge(system, start.U, t, U, *tU);
       lead_in.kind = Patch::Kind::kBridge;
       t = *tU;
     }
