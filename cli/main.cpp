@@ -21,6 +21,7 @@
 #include "frontier/mechanism_model.hpp"
 #include "frontier/surface_mesh.hpp"
 #include "frontier/workspace_boundary.hpp"
+#include "frontier/workspace_surface.hpp"
 #include "output/atomic_file.hpp"
 #include "output/boundary_json.hpp"
 #include "output/boundary_svg.hpp"
@@ -371,23 +372,6 @@ int run_singularities(const CommonArgs& args, const SliceArgs& slice_args, const
 }
 
 // The slice at one level as the mesher needs it: outer loops and interior pieces lifted back to 3-D.
-frontier::SliceContours contours(const frontier::WorkspaceBoundary& b) {
-  frontier::SliceContours c;
-  c.level = b.slice->level;
-  if (!b.planar) return c;
-  for (const frontier::RegionLoop& loop : b.planar->loops) {
-    c.loops.emplace_back();
-    for (const Eigen::Vector2d& q : loop.outline) c.loops.back().push_back(b.slice->point(q));
-  }
-  for (const frontier::PlanarPiece& piece : b.planar->pieces) {
-    if (piece.kind != frontier::PieceKind::kInterior || piece.duplicate_of >= 0) continue;
-    c.open_pieces.emplace_back();
-    for (const Eigen::Vector2d& q : frontier::piece_polyline(b, piece, 64))
-      c.open_pieces.back().push_back(b.slice->point(q));
-  }
-  return c;
-}
-
 int run_surface(const CommonArgs& args, int count) {
   int code = kOk;
   const std::optional<Prepared> p = prepare(args, code);
@@ -400,52 +384,26 @@ int run_surface(const CommonArgs& args, int count) {
         args.name, mechanism.sizes().outputs, args.name);
     return kUsage;
   }
-  const auto t0 = std::chrono::steady_clock::now();
-  // Every slice computed is kept: the level placement asks for summaries, the mesh uses the same slices.
-  std::map<double, frontier::WorkspaceBoundary> slices;
-  std::vector<std::string> failures;
-  auto slice_at = [&](double level) {
-    frontier::BoundaryRequest request = request_for(args, *p);
-    request.slice = frontier::z_slice(level, mechanism.spec().outputs);
-    request.progress = nullptr;
-    frontier::WorkspaceBoundary& b = slices[level] = frontier::compute_boundary(mechanism, request);
-    frontier::SliceSummary summary;
-    summary.ok = b.failure.empty();
-    if (!b.failure.empty()) failures.push_back(request.slice->label() + ": " + b.failure);
-    if (b.planar) {
-      for (const frontier::RegionLoop& loop : b.planar->loops) {
-        ++summary.loops;
-        for (std::size_t i = 0; i < loop.outline.size(); ++i)
-          summary.perimeter += (loop.outline[(i + 1) % loop.outline.size()] - loop.outline[i]).norm();
-      }
-      summary.area = b.planar->area;
-    }
-    if (!args.quiet)
-      fmt::print(stderr, "  {:<12} {} loops  area {:.6f}\n", request.slice->label(), summary.loops,
-                 summary.area);
-    return summary;
-  };
-  const frontier::OutputRange range =
-      frontier::sampled_output_range(mechanism, mechanism.parameters(p->overrides));
-  // The sampled extent is from inside; the placement looks a little beyond it for the true one.
-  const double margin = 0.05 * (range.upper[2] - range.lower[2]);
-  frontier::LevelOptions level_options;
-  level_options.extent_tolerance = 1e-6;
-  frontier::LevelPlacement placement;
+  frontier::BoundaryRequest request = request_for(args, *p);
+  request.progress = nullptr;
+  frontier::WorkspaceSurface surface;
   try {
     if (!args.quiet) fmt::print(stderr, "frontier: surface of '{}' from {} z levels\n", args.name, count);
-    placement = frontier::place_levels_report(slice_at, range.lower[2] - margin, range.upper[2] + margin,
-                                              count, level_options);
+    surface = frontier::compute_surface(mechanism, request, count, [&](const frontier::WorkspaceBoundary& b) {
+      if (args.quiet) return;
+      fmt::print(stderr, "  {:<12} {} loops  area {:.6f}{}\n", b.slice->label(),
+                 b.planar ? b.planar->loops.size() : 0, b.planar ? b.planar->area : 0.0,
+                 b.failure.empty() ? "" : "  (incomplete)");
+    });
   } catch (const frontier::MechanismError& e) {
     fmt::print(stderr, "frontier: error: {}\n", e.what());
     return kMechanism;
   }
-  std::vector<frontier::SliceContours> stack;
-  for (double level : placement.levels) stack.push_back(contours(slices.at(level)));
-  const frontier::SurfaceMesh outer = frontier::loft_outer(stack), interior = frontier::loft_open(stack);
-  const frontier::MeshCheck check = frontier::check_mesh(outer);
-  const double volume = frontier::enclosed_volume(outer), slice_integral = frontier::slice_volume(stack);
-  const double seconds = seconds_since(t0);
+  const frontier::LevelPlacement& placement = surface.placement;
+  const frontier::SurfaceMesh &outer = surface.outer, &interior = surface.interior;
+  const frontier::MeshCheck& check = surface.check;
+  const double volume = surface.volume, slice_integral = surface.slice_volume, seconds = surface.seconds;
+  const std::vector<std::string>& failures = surface.failures;
 
   nlohmann::json levels = nlohmann::json::array();
   for (std::size_t i = 0; i < placement.levels.size(); ++i) {
@@ -453,9 +411,7 @@ int run_surface(const CommonArgs& args, int count) {
                       {"loops", placement.summaries[i].loops},
                       {"area", placement.summaries[i].area}});
   }
-  std::vector<std::string> notes = placement.notes;
-  notes.insert(notes.end(), outer.notes.begin(), outer.notes.end());
-  notes.insert(notes.end(), interior.notes.begin(), interior.notes.end());
+  const std::vector<std::string>& notes = surface.notes;
   nlohmann::json doc = {
       {"frontier", "0.1.0"},
       {"mechanism", mechanism.name()},

@@ -514,7 +514,8 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       node.traced[static_cast<std::size_t>(in)] = true;
       return !already;
     };
-    Branch branch = trace_branch(sheet ? *sheet : residual, U, t, branch_options, from_node ? &lead_in : nullptr);
+    Branch branch =
+        trace_branch(sheet ? *sheet : residual, U, t, branch_options, from_node ? &lead_in : nullptr);
     if (sheet) {
       std::size_t keep = 0;
       for (; keep < branch.patches.size(); ++keep) {
@@ -529,8 +530,9 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
         for (const Crossing& c : branch.crossings) {
           if (c.s <= cut.length()) cut.crossings.push_back(c);
         }
-        met.erase(std::remove_if(met.begin(), met.end(), [&](const auto& m) { return m.second > cut.length(); }),
-                  met.end());
+        met.erase(
+            std::remove_if(met.begin(), met.end(), [&](const auto& m) { return m.second > cut.length(); }),
+            met.end());
         branch = std::move(cut);
       }
       if (branch.patches.empty()) continue;

@@ -989,9 +989,21 @@ LevelPlacement place_levels_report(const std::function<SliceSummary(double level
     if (it == cache.end()) it = cache.emplace(z, slice_at(z)).first;
     return it->second;
   };
-  auto nonempty = [](const SliceSummary& s) { return s.ok && s.loops > 0; };
+  // A slice that is not complete still says whether the level meets the workspace: the extent is found
+  // from the loops, and such slices are left out of the levels afterwards.
+  auto nonempty = [](const SliceSummary& s) { return s.loops > 0; };
 
-  // 1. The extent.
+  // 1. The extent. [lo, hi] is a guess (for a mechanism, the outputs of random joint samples, which
+  // rarely reach the extremes): while an end meets the shape, it moves out by growing steps.
+  constexpr int kWidenings = 12;
+  for (int k = 0; k < kWidenings && nonempty(at(lo)); ++k) lo -= 0.25 * (hi - lo);
+  for (int k = 0; k < kWidenings && nonempty(at(hi)); ++k) hi += 0.25 * (hi - lo);
+  if (nonempty(at(lo)) || nonempty(at(hi))) {
+    result.notes.push_back("the shape still meets the end levels after widening the range " +
+                           std::to_string(kWidenings) + " times: it may be unbounded");
+  }
+  result.lo = lo;
+  result.hi = hi;
   double a = lo, b = hi;
   if (!nonempty(at(lo)) || !nonempty(at(hi))) {
     const int probes = std::max(count, 3);
@@ -1038,9 +1050,17 @@ LevelPlacement place_levels_report(const std::function<SliceSummary(double level
     const int n0 = std::min(count, std::max(3, (count + 1) / 2));
     for (int k = 0; k < n0; ++k) chosen.insert(k == n0 - 1 ? b : a + extent * k / (n0 - 1));
   }
+  // A slice that did not complete but has loops is kept, and noted: its loops are what was found, and
+  // leaving it out would leave its part of the surface out without a word (the caller reports the slice's
+  // failure). A failed slice without loops is left out.
+  auto usable = [](const SliceSummary& s) { return s.ok || s.loops > 0; };
+  for (double z : chosen) {
+    if (!at(z).ok && usable(at(z)))
+      result.notes.push_back("slice at " + at_level(z) + " is incomplete: kept");
+  }
   auto drop_failed = [&]() {
     for (auto it = chosen.begin(); it != chosen.end();) {
-      if (!at(*it).ok) {
+      if (!usable(at(*it))) {
         result.notes.push_back("slice at " + at_level(*it) + " failed: left out");
         it = chosen.erase(it);
       } else {
@@ -1064,7 +1084,7 @@ LevelPlacement place_levels_report(const std::function<SliceSummary(double level
       const double m = (z0 + z1) / 2;
       if (!(m > z0 && m < z1)) break;
       const SliceSummary& s = at(m);
-      if (!s.ok) {
+      if (!usable(s)) {
         result.notes.push_back("slice at " + at_level(m) +
                                " failed while locating a change in the loop count");
         break;
@@ -1117,7 +1137,7 @@ LevelPlacement place_levels_report(const std::function<SliceSummary(double level
       break;
     }
     const double m = (z[best] + z[best + 1]) / 2;
-    if (!at(m).ok) {
+    if (!usable(at(m))) {
       unsplittable.insert(z[best]);
       result.notes.push_back("slice at " + at_level(m) + " failed: interval not refined");
       continue;

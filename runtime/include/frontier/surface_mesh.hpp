@@ -150,10 +150,12 @@ struct LevelPlacement {
   std::vector<std::string> notes;
 };
 
-/// Levels in [lo, hi] where a slice stack represents the surface well, `count` of them when possible.
-///  1. Extent: a slice is non-empty when ok with at least one loop. If the ends are empty, the lowest and
-///     highest non-empty levels are found by bisection between the empty end and the first (last) non-empty
-///     level of an even probe of `count` levels (a shape thinner than that probe's step is not found).
+/// Levels where a slice stack represents the surface well, `count` of them when possible.
+///  1. Extent: a slice is non-empty when it has at least one loop (complete or not). [lo, hi] is a first
+///     guess: an end that is non-empty moves out by a quarter of the range at a time (at most 12 times,
+///     noted if that is not enough). Then the lowest and highest non-empty levels are found by bisection
+///     between the empty end and the first (last) non-empty level of an even probe of `count` levels (a
+///     shape thinner than that probe's step is not found).
 ///  2. An even coarse set of max(3, (count + 1) / 2) levels over the extent.
 ///  3. Topology: every pair of consecutive levels with different loop counts is bisected until the bracket
 ///     is below the topology tolerance; both ends of the bracket become levels (two changes within one
@@ -167,7 +169,8 @@ struct LevelPlacement {
 ///     sagittas put levels evenly along the meridian: near a sphere's poles, where rho varies like the square
 ///     root of the depth, much closer in z than at its equator. A new level that changes the loop count is
 ///     bisected as in 3 when there is room for two more.
-/// Slices that are not ok are left out of the levels (then fewer than `count` may come back).
+/// Slices that are not ok are kept when they have loops (noted), else left out (then fewer than `count` may
+/// come back).
 LevelPlacement place_levels_report(const std::function<SliceSummary(double level)>& slice_at, double lo,
                                    double hi, int count, const LevelOptions& options = {});
 std::vector<double> place_levels(const std::function<SliceSummary(double level)>& slice_at, double lo,

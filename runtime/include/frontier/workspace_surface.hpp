@@ -1,0 +1,44 @@
+// The boundary surface of a spatial workspace (three outputs), assembled from z-slices: the levels placed
+// where the surface needs them (surface_mesh.hpp, place_levels_report), each slice traced as a complete
+// boundary graph (workspace_boundary.hpp), its outer loops lofted into a triangle mesh and its interior
+// barriers into open sheets, and the enclosed volume measured two ways (the mesh, and the integral of the
+// slice areas).
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "frontier/surface_mesh.hpp"
+#include "frontier/workspace_boundary.hpp"
+
+namespace frontier {
+
+/// A slice's region as 3-D contours on its plane z = level: the outer loops and the interior pieces.
+SliceContours slice_contours(const WorkspaceBoundary& slice);
+
+struct WorkspaceSurface {
+  LevelPlacement placement;                    // the levels used, their summaries and the extent
+  std::map<double, WorkspaceBoundary> slices;  // every slice computed, the placement's probes included
+  SurfaceMesh outer;                           // the lofted outer boundary
+  SurfaceMesh interior;                        // the lofted interior barriers (open sheets)
+  MeshCheck check;                             // of `outer`
+  double volume = 0;                           // enclosed by `outer`
+  double slice_volume = 0;                     // the integral of the slices' areas over z
+  std::vector<std::string> failures;           // slices that did not complete, with their reason
+  std::vector<std::string> notes;              // from the placement and the lofts
+  double seconds = 0;                          // wall time of the whole computation
+};
+
+/// The boundary surface of `mechanism` (three outputs, else MechanismError) from `count` z levels, each
+/// slice computed with `request` (its `slice` is set per level). The sampled range of z from random joint
+/// configurations is the first guess of the extent; the placement widens it and bisects its ends to
+/// `extent_tolerance` times its length. `progress`, when given, hears of every slice as it is done. A loop
+/// of a slice with an area below 1e-6 times the scale squared is a sliver of the region's assembly and is
+/// left out (noted).
+WorkspaceSurface compute_surface(const MechanismModel& mechanism, const BoundaryRequest& request, int count,
+                                 const std::function<void(const WorkspaceBoundary&)>& progress = nullptr,
+                                 double extent_tolerance = 1e-6);
+
+}  // namespace frontier

@@ -1,0 +1,98 @@
+// The boundary surface of a spatial workspace from its z-slices (workspace_surface.hpp).
+#include "frontier/workspace_surface.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace frontier {
+
+namespace {
+
+// A loop of a slice's region whose area is below this (times the scale squared) is a sliver left by the
+// region's assembly where pieces overlap, not a part of the workspace: it would be counted as a change of
+// topology and capped off in the loft.
+constexpr double kSliverArea = 1e-6;
+
+bool is_sliver(const WorkspaceBoundary& slice, const RegionLoop& loop) {
+  return std::abs(loop.signed_area) < kSliverArea * slice.scale * slice.scale;
+}
+
+}  // namespace
+
+SliceContours slice_contours(const WorkspaceBoundary& slice) {
+  SliceContours c;
+  if (!slice.slice) throw std::invalid_argument("slice_contours: the boundary is not a slice");
+  c.level = slice.slice->level;
+  if (!slice.planar) return c;
+  for (const RegionLoop& loop : slice.planar->loops) {
+    if (is_sliver(slice, loop)) continue;
+    c.loops.emplace_back();
+    for (const Eigen::Vector2d& q : loop.outline) c.loops.back().push_back(slice.slice->point(q));
+  }
+  for (const PlanarPiece& piece : slice.planar->pieces) {
+    if (piece.kind != PieceKind::kInterior || piece.duplicate_of >= 0) continue;
+    c.open_pieces.emplace_back();
+    for (const Eigen::Vector2d& q : piece_polyline(slice, piece, 64))
+      c.open_pieces.back().push_back(slice.slice->point(q));
+  }
+  return c;
+}
+
+WorkspaceSurface compute_surface(const MechanismModel& mechanism, const BoundaryRequest& request, int count,
+                                 const std::function<void(const WorkspaceBoundary&)>& progress,
+                                 double extent_tolerance) {
+  if (mechanism.sizes().outputs != 3) {
+    throw MechanismError("a boundary surface needs three outputs; '" + mechanism.name() + "' has " +
+                         std::to_string(mechanism.sizes().outputs));
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  WorkspaceSurface surface;
+  auto slice_at = [&](double level) {
+    BoundaryRequest r = request;
+    r.slice = z_slice(level, mechanism.spec().outputs);
+    WorkspaceBoundary& b = surface.slices[level] = compute_boundary(mechanism, r);
+    SliceSummary summary;
+    summary.ok = b.failure.empty();
+    if (!summary.ok) surface.failures.push_back(r.slice->label() + ": " + b.failure);
+    if (b.planar) {
+      for (const RegionLoop& loop : b.planar->loops) {
+        if (is_sliver(b, loop)) {
+          char area[32];
+          std::snprintf(area, sizeof area, "%.2e", loop.signed_area);
+          surface.notes.push_back(r.slice->label() + ": a loop of area " + area +
+                                  " is taken for a sliver and left out");
+          continue;
+        }
+        ++summary.loops;
+        for (std::size_t i = 0; i < loop.outline.size(); ++i)
+          summary.perimeter += (loop.outline[(i + 1) % loop.outline.size()] - loop.outline[i]).norm();
+      }
+      summary.area = b.planar->area;
+    }
+    if (progress) progress(b);
+    return summary;
+  };
+  const OutputRange range = sampled_output_range(mechanism, mechanism.parameters(request.parameters));
+  // The sampled extent is from inside; the placement widens it until the end slices are empty.
+  const double margin = 0.05 * (range.upper[2] - range.lower[2]);
+  LevelOptions options;
+  options.extent_tolerance = extent_tolerance;
+  surface.placement =
+      place_levels_report(slice_at, range.lower[2] - margin, range.upper[2] + margin, count, options);
+  std::vector<SliceContours> stack;
+  for (double level : surface.placement.levels) stack.push_back(slice_contours(surface.slices.at(level)));
+  surface.outer = loft_outer(stack);
+  surface.interior = loft_open(stack);
+  surface.check = check_mesh(surface.outer);
+  surface.volume = enclosed_volume(surface.outer);
+  surface.slice_volume = slice_volume(stack);
+  surface.notes.insert(surface.notes.end(), surface.placement.notes.begin(), surface.placement.notes.end());
+  surface.notes.insert(surface.notes.end(), surface.outer.notes.begin(), surface.outer.notes.end());
+  surface.notes.insert(surface.notes.end(), surface.interior.notes.begin(), surface.interior.notes.end());
+  surface.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return surface;
+}
+
+}  // namespace frontier
