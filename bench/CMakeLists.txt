@@ -17,3 +17,6 @@ target_link_libraries(boundary_bench PRIVATE benchmark::benchmark frontier::mech
 # Frontier's side of bench/run-peers.
 add_executable(peer_frontier peer_frontier.cpp)
 target_link_libraries(peer_frontier PRIVATE frontier::mechanisms frontier::compile_options)
+
+add_executable(surface_bench surface_bench.cpp)
+target_link_libraries(surface_bench PRIVATE benchmark::benchmark frontier::mechanisms frontier::compile_options)

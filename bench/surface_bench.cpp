@@ -1,0 +1,57 @@
+// Spatial workspaces measured: the Orthoglide's slices at the paper's six levels (its Fig. 3a), one
+// benchmark each, and its boundary surface from 50 levels (Fig. 3b), slices and mesh included. Counters
+// say whether each slice completed and how far its area is from the capsule intersection's.
+#include <benchmark/benchmark.h>
+
+#include "frontier/workspace_surface.hpp"
+
+namespace {
+
+const frontier::MechanismModel& orthoglide() { return frontier::find_mechanism("orthoglide"); }
+
+void BM_OrthoglideSlice(benchmark::State& state) {
+  const double z = static_cast<double>(state.range(0)) / 100;
+  frontier::BoundaryRequest request;
+  request.slice = frontier::z_slice(z);
+  frontier::WorkspaceBoundary b;
+  for (auto _ : state) {
+    b = frontier::compute_boundary(orthoglide(), request);
+    benchmark::DoNotOptimize(b.graph.nodes.data());
+  }
+  state.SetLabel("z = " + std::to_string(z));
+  state.counters["complete"] = b.failure.empty() ? 1 : 0;
+  state.counters["branches"] = static_cast<double>(b.graph.branches.size());
+  state.counters["area"] = b.planar ? b.planar->area : 0.0;
+  state.counters["max_residual"] = b.max_residual;
+}
+
+void BM_OrthoglideSurface(benchmark::State& state) {
+  const int levels = static_cast<int>(state.range(0));
+  frontier::WorkspaceSurface s;
+  for (auto _ : state) {
+    s = frontier::compute_surface(orthoglide(), frontier::BoundaryRequest{}, levels);
+    benchmark::DoNotOptimize(s.outer.vertices.data());
+  }
+  state.counters["levels"] = static_cast<double>(s.placement.levels.size());
+  state.counters["slices"] = static_cast<double>(s.slices.size());
+  state.counters["incomplete"] = static_cast<double>(s.failures.size());
+  state.counters["volume"] = s.volume;
+  state.counters["slice_volume"] = s.slice_volume;
+  state.counters["closed"] = s.check.closed_manifold() ? 1 : 0;
+}
+
+// The levels in hundredths: 0, 0.4, 0.6, 0.8, 0.9, 0.99.
+BENCHMARK(BM_OrthoglideSlice)
+    ->Arg(0)
+    ->Arg(40)
+    ->Arg(60)
+    ->Arg(80)
+    ->Arg(90)
+    ->Arg(99)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(BM_OrthoglideSurface)->Arg(50)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
