@@ -247,10 +247,11 @@ Eigen::VectorXd configuration_motion(const GraphOptions& options, const Eigen::V
 // Where the solutions through U form a surface rather than a curve (J of rank n - 2, and one of its two
 // null directions moves only the auxiliary unknowns: ξ free along a whole curve of configurations, as
 // where two legs of a mechanism sit at their limits on one sphere), R alone has no tangent there and its
-// corrections are singular. The curve of configurations is then traced on R pinned along that direction
-// (Residual::pinned): ξ stays put, and the system is regular. nullopt where U is no such point.
+// corrections are singular. Its two curves through U are traced on R pinned along the other's direction
+// (Residual::pinned): the curve of configurations with ξ held (`turn_xi` false), or the circle of ξ at the
+// configuration held (`turn_xi` true). Both systems are regular there. nullopt where U is no such point.
 std::optional<Residual> sheet_system(const Residual& residual, const GraphOptions& options,
-                                     const Eigen::VectorXd& U, double scale) {
+                                     const Eigen::VectorXd& U, double scale, bool turn_xi) {
   const Eigen::MatrixXd J = residual.jacobian(U);
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
   const Eigen::VectorXd& sigma = svd.singularValues();
@@ -263,7 +264,7 @@ std::optional<Residual> sheet_system(const Residual& residual, const GraphOption
   for (Eigen::Index k = 0; k < 2; ++k) M.col(k) = configuration_motion(options, U, N.col(k), scale);
   Eigen::JacobiSVD<Eigen::MatrixXd> moved(M, Eigen::ComputeFullV);
   if (moved.singularValues()[1] >= kStill || moved.singularValues()[0] < kStill) return std::nullopt;
-  const Eigen::VectorXd w = (N * moved.matrixV().col(1)).normalized();
+  const Eigen::VectorXd w = (N * moved.matrixV().col(turn_xi ? 0 : 1)).normalized();
   Eigen::MatrixXd A(J.rows() + 1, J.cols());
   A.topRows(J.rows()) = J;
   A.row(J.rows()) = w.transpose();
@@ -324,7 +325,16 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     }
     return -1;
   };
-  auto add_node = [&](const Eigen::VectorXd& U) {
+  auto add_node = [&](const Eigen::VectorXd& located) {
+    // A crossing is located on the branch's patches, to their tolerance; at a degenerate point that can
+    // leave |R| a few times the tolerance, and every bridge off the node would inherit it. Minimum-norm
+    // Gauss-Newton (which a singular J does not stop) brings it back to rounding level.
+    Eigen::VectorXd U = located;
+    if (residual(U).lpNorm<Eigen::Infinity>() > 0.1 * eps) {
+      if (const std::optional<Eigen::VectorXd> P = project(residual, U, 1e-3 * eps)) {
+        if ((*P - U).norm() <= options.node_distance * scale) U = *P;
+      }
+    }
     GraphNode node;
     node.U = U;
     const BifurcationAnalysis analysis = analyse_bifurcation(residual, U);
@@ -453,9 +463,9 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     std::optional<Residual> sheet;  // the pinned system, where this start lies on a surface of solutions
     if (from_node) {
       double offset = options.start_offset * scale;
-      if (options.configuration && !auxiliary_only) {
+      if (options.configuration) {
         if (const std::optional<Eigen::VectorXd> P = project(residual, start.U + offset * t, eps)) {
-          sheet = sheet_system(residual, options, *P, scale);
+          sheet = sheet_system(residual, options, *P, scale, auxiliary_only);
         }
       }
       const Residual& system = sheet ? *sheet : residual;

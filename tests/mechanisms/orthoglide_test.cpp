@@ -123,12 +123,12 @@ TEST_P(OrthoglideSlice, OuterBoundaryIsTheBoundaryOfTheCapsuleIntersection) {
   EXPECT_NEAR(b.planar->area, analytic_slice_area(z), 1e-6);
 }
 
-// The levels whose graph the engine completes today, of the paper's 0, 0.4, 0.6, 0.8, 0.9, 0.99 and two
-// more. Every slice meets curves where two legs sit at their limits on the sphere |P| = 1 and ξ is free
-// between them (a surface of solutions, traced on a pinned system). At 0.4 and 0.9 such a curve also
-// meets a leg orthogonal to its axis at its limit, where the engine still loses a branch (0.4) or
-// locates nodes only to 1e-8 (0.9); at 0 every boundary point is such a point (issue 5).
-INSTANTIATE_TEST_SUITE_P(Levels, OrthoglideSlice, ::testing::Values(0.2, 0.6, 0.8, 0.99));
+// The levels whose graph the engine completes today: of the paper's 0, 0.4, 0.6, 0.8, 0.9, 0.99 all but
+// two, and 0.2. Every slice meets curves where two legs sit at their limits on the sphere |P| = 1 and ξ
+// is free between them (a surface of solutions, traced on pinned systems). At 0.4 such a curve also meets
+// a leg orthogonal to its axis at its limit, where a branch that turns only ξ is still lost; at 0 every
+// boundary point is such a point (issue 5).
+INSTANTIATE_TEST_SUITE_P(Levels, OrthoglideSlice, ::testing::Values(0.2, 0.6, 0.8, 0.9, 0.99));
 
 // The boundary surface from 12 levels. The extent is bisected to 1e-4 of its length (the CLI's 1e-6 costs
 // some twenty slices more and changes nothing below).
