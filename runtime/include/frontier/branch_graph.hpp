@@ -53,11 +53,13 @@ struct GraphOptions {
   int max_nodes = 1000;  // a graph that grows past either limit is stopped, and says so in `stopped`
   /// The physical identity of a point; two branches whose samples all have the same identity are one.
   std::function<Eigen::VectorXd(const Eigen::VectorXd&)> identity;
-  /// The configuration of a point: its identity without the auxiliary unknowns (for a mechanism, u and
-  /// θ(v) without ξ). Where ξ is free on a sphere of dimension >= 2 at one configuration, the solutions
-  /// there form a surface, not curves; with this set, a node with two or more independent tangents that
-  /// leave its configuration unchanged follows none of them (noted), so that the graph stays finite. A
-  /// single such direction (ξ free on a circle, as at a corner of a planar workspace) is followed.
+  /// The configuration of a point: the unknowns without the auxiliary ones (for a mechanism, u and v
+  /// without ξ). With this set, the nodes at one configuration are taken together: a start is one
+  /// (configuration, direction of its motion), followed once whichever node it leaves from; tangents that
+  /// move only ξ are followed from one node per configuration, each to its first node, and none where ξ
+  /// is free on a sphere of dimension >= 2 (noted). Where the solutions form a surface (ξ free along a
+  /// curve of configurations: J of rank n - 2), its curves are traced on R pinned along the other
+  /// direction (Residual::pinned), and cut where they leave R = 0.
   std::function<Eigen::VectorXd(const Eigen::VectorXd&)> configuration;
   // Branch switching where the bifurcation equation gives no tangents (its quadratic form vanishes, as at a
   // point of higher-order contact): the random-perturbation fallback. The system R(U) + ε q, q a random
