@@ -244,6 +244,17 @@ Eigen::VectorXd configuration_motion(const GraphOptions& options, const Eigen::V
   return (options.configuration(U + h * t) - options.configuration(U)) / h;
 }
 
+// The null space of an (n - 1) x n Jacobian, as orthonormal columns: singular values below 1e-7 of the
+// largest (or of 1) count as zero.
+Eigen::MatrixXd null_space(const Eigen::MatrixXd& J) {
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
+  const Eigen::VectorXd& sigma = svd.singularValues();
+  const double small = 1e-7 * std::max(1.0, sigma.size() > 0 ? sigma[0] : 0.0);
+  Eigen::Index nullity = J.cols() - J.rows();
+  for (Eigen::Index i = 0; i < sigma.size(); ++i) nullity += sigma[i] <= small ? 1 : 0;
+  return svd.matrixV().rightCols(nullity);
+}
+
 // Where the solutions through U form a surface rather than a curve (J of rank n - 2, and one of its two
 // null directions moves only the auxiliary unknowns: ξ free along a whole curve of configurations, as
 // where two legs of a mechanism sit at their limits on one sphere), R alone has no tangent there and its
@@ -253,13 +264,8 @@ Eigen::VectorXd configuration_motion(const GraphOptions& options, const Eigen::V
 std::optional<Residual> sheet_system(const Residual& residual, const GraphOptions& options,
                                      const Eigen::VectorXd& U, double scale, bool turn_xi) {
   const Eigen::MatrixXd J = residual.jacobian(U);
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
-  const Eigen::VectorXd& sigma = svd.singularValues();
-  const double small = 1e-7 * std::max(1.0, sigma.size() > 0 ? sigma[0] : 0.0);
-  Eigen::Index nullity = J.cols() - J.rows();
-  for (Eigen::Index i = 0; i < sigma.size(); ++i) nullity += sigma[i] <= small ? 1 : 0;
-  if (nullity != 2) return std::nullopt;
-  const Eigen::MatrixXd N = svd.matrixV().rightCols(2);
+  const Eigen::MatrixXd N = null_space(J);
+  if (N.cols() != 2) return std::nullopt;
   Eigen::MatrixXd M(options.configuration(U).size(), 2);
   for (Eigen::Index k = 0; k < 2; ++k) M.col(k) = configuration_motion(options, U, N.col(k), scale);
   Eigen::JacobiSVD<Eigen::MatrixXd> moved(M, Eigen::ComputeFullV);
@@ -381,13 +387,8 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     if (options.configuration && node.mirror_of < 0) {
       const Eigen::VectorXd c = options.configuration(U);
       auto moves = [&](const Eigen::VectorXd& t) { return configuration_motion(options, U, t, scale); };
-      const Eigen::MatrixXd J = residual.jacobian(U);
-      Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
-      const Eigen::VectorXd& sigma = svd.singularValues();
-      const double small = 1e-7 * std::max(1.0, sigma.size() > 0 ? sigma[0] : 0.0);
-      Eigen::Index nullity = J.cols() - J.rows();
-      for (Eigen::Index i = 0; i < sigma.size(); ++i) nullity += sigma[i] <= small ? 1 : 0;
-      const Eigen::MatrixXd N = svd.matrixV().rightCols(nullity);
+      const Eigen::MatrixXd N = null_space(residual.jacobian(U));
+      const Eigen::Index nullity = N.cols();
       Eigen::MatrixXd M(c.size(), nullity);
       for (Eigen::Index k = 0; k < nullity; ++k) M.col(k) = moves(N.col(k));
       Eigen::JacobiSVD<Eigen::MatrixXd> moved(M);
