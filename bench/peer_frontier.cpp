@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <string>
 #include <vector>
@@ -50,14 +51,30 @@ int main(int argc, char** argv) {
       at_steps = std::max(at_steps, R(p.start()).lpNorm<Eigen::Infinity>());
     }
   }
+  // FRONTIER_PEER_DUMP=FILE writes the graph of the last repetition to full precision (nodes, then the
+  // branches' patch counts, lengths and ends), so that two builds of the engine can be compared exactly.
+  if (const char* dump = std::getenv("FRONTIER_PEER_DUMP")) {
+    if (std::FILE* f = std::fopen(dump, "w")) {
+      for (const frontier::GraphNode& n : b.graph.nodes) {
+        std::fprintf(f, "node");
+        for (Eigen::Index i = 0; i < n.U.size(); ++i) std::fprintf(f, " %.17g", n.U[i]);
+        std::fprintf(f, "\n");
+      }
+      for (const frontier::Branch& branch : b.graph.branches) {
+        std::fprintf(f, "branch %zu %.17g %s\n", branch.patches.size(), branch.length(),
+                     frontier::to_string(branch.end));
+      }
+      std::fclose(f);
+    }
+  }
   int distinct = 0;
   for (const frontier::GraphNode& n : b.graph.nodes) distinct += n.mirror_of < 0 ? 1 : 0;
   std::printf(
       "{\"method\": \"Frontier %s\", \"order\": %d, \"repetitions\": %d, \"wall_s_median\": %.6f, "
       "\"cpu_s_median\": %.6f, \"branches\": %zu, \"points\": %zu, \"points_distinct\": %d, \"patches\": %d, "
       "\"max_residual_samples\": %.3e, \"max_residual_steps\": %.3e, \"bound\": %.3e}\n",
-      request.order == 1 ? "first order (Euler-Newton)" : "ANM", request.order, repeat, median(wall), median(cpu),
-      b.graph.branches.size(), b.graph.nodes.size(), distinct, b.patches, b.max_residual, at_steps,
-      b.anm.tolerance * b.scale);
+      request.order == 1 ? "first order (Euler-Newton)" : "ANM", request.order, repeat, median(wall),
+      median(cpu), b.graph.branches.size(), b.graph.nodes.size(), distinct, b.patches, b.max_residual,
+      at_steps, b.anm.tolerance * b.scale);
   return 0;
 }

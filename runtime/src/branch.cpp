@@ -266,14 +266,32 @@ Patch first_order_step(const Residual& residual, const Eigen::VectorXd& U, const
 // would jump there from one patch to the next, the jump missing from its length (the pitchfork's 8.6e-8 at
 // K = 10, in the patches just past the bridge over each node). A patch whose end is a singular point, or
 // where Newton fails, is left to the caller.
-void limit_gap(const Residual& residual, Patch& p, double max_gap, double eps) {
+//
+// The last check is the correction that trace_branch applies to the end before the next patch, and its
+// first Newton iteration computes J at the end, which the singular-end test needs: both are returned, for
+// the range the patch has on return, so that neither is computed twice.
+struct CorrectedEnd {
+  double a_max = -1.0;  // the range they belong to (-1: none)
+  Eigen::VectorXd U;    // the end after the correction
+  Eigen::MatrixXd J;    // J at the uncorrected end (empty where R is not finite there)
+  bool corrected = false;
+};
+CorrectedEnd limit_gap(const Residual& residual, Patch& p, double max_gap, double eps) {
+  CorrectedEnd out;
   for (int shrink = 0; shrink < 30; ++shrink) {
     const Eigen::VectorXd E = p.end();
     const Eigen::VectorXd tE = p.derivative(p.a_max).normalized();
     Eigen::VectorXd C = E;
-    if (!correct(residual, C, tE, eps) || (C - E).norm() <= max_gap) return;
+    out.a_max = p.a_max;
+    out.corrected = correct(residual, C, tE, eps, 12, &out.J);
+    if (!out.corrected || (C - E).norm() <= max_gap) {
+      out.U = std::move(C);
+      return out;
+    }
     p.a_max *= 0.7;
   }
+  out.a_max = -1.0;  // the range was shortened after the last check
+  return out;
 }
 
 // Records a crossing located on `piece` (the last patch of the branch) between a = lo and a = hi.
@@ -463,8 +481,11 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
       branch.message = e.what();
       return branch;
     }
+    CorrectedEnd end_of_patch;
     if (p.kind == Patch::Kind::kSeries && options.max_gap > 0)
-      limit_gap(residual, p, options.max_gap * options.anm.scale, eps);
+      end_of_patch = limit_gap(residual, p, options.max_gap * options.anm.scale, eps);
+    // What limit_gap computed at the end holds while the patch keeps the range it checked.
+    auto end_known = [&] { return end_of_patch.a_max == p.a_max && end_of_patch.J.size() > 0; };
     Eigen::VectorXd start_tangent = branch.patches.empty() ? p.tangent() : branch.patches.front().tangent();
 
     // Leaving the box: cut at the crossing.
@@ -594,7 +615,8 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
     // A patch that ends exactly on a singular point (a straight branch: its series is exact, and its range,
     // unbounded, is cut at a = 1, which may fall on the point): no patch can start there. The patch is cut
     // short of the point and bridged over it like a point seen ahead.
-    if (p.kind == Patch::Kind::kSeries && !tangent_at(residual.jacobian(p.end()), p.derivative(p.a_max))) {
+    if (p.kind == Patch::Kind::kSeries &&
+        !tangent_at(end_known() ? end_of_patch.J : residual.jacobian(p.end()), p.derivative(p.a_max))) {
       const double d0 = std::min(jump, 0.5 * p.a_max);
       if (step_over(p.a_max - d0, d0)) {
         if (stop) return branch;
@@ -606,8 +628,10 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
       return branch;
     }
 
-    U = p.end();
+    const bool corrected = end_known();
+    U = corrected ? end_of_patch.U : p.end();
     t = p.derivative(p.a_max).normalized();
+    const bool on_curve = corrected && end_of_patch.corrected;
     branch.append(std::move(p));
     if (const std::optional<Crossing> c = corank.after_append(branch)) {
       branch.crossings.push_back(*c);
@@ -618,8 +642,9 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
         return branch;
       }
     }
-    // The next patch starts on the curve to rounding: the error of this one is not carried on.
-    if (!correct(residual, U, t, eps)) {
+    // The next patch starts on the curve to rounding: the error of this one is not carried on (limit_gap
+    // has usually made this correction already, from the same point along the same tangent).
+    if (!(corrected ? on_curve : correct(residual, U, t, eps))) {
       branch.end = BranchEnd::kFailed;
       branch.message = "the end point of a patch could not be corrected onto the curve";
       return branch;

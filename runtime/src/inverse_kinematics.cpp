@@ -74,6 +74,9 @@ InverseKinematics::InverseKinematics(LoopResidual residual, int outputs, int inp
     throw std::invalid_argument(
         "InverseKinematics: hint perturbations must be >= 0 with a finite spread >= 0");
   }
+  if (!(options_.min_progress >= 0 && options_.min_progress < 1) || options_.progress_window < 1) {
+    throw std::invalid_argument("InverseKinematics: expected min_progress in [0, 1) and a window >= 1");
+  }
   SplitMix64 random(options_.seed);
   starts_.push_back(Eigen::VectorXd::Zero(inputs_));
   for (int k = 1; k < options_.starts; ++k) {
@@ -88,26 +91,57 @@ InverseKinematics::InverseKinematics(LoopResidual residual, int outputs, int inp
   }
 }
 
-Eigen::VectorXd InverseKinematics::evaluate(const Eigen::VectorXd& u, const Eigen::VectorXd& v) const {
-  Eigen::VectorXd R = Eigen::VectorXd::Constant(equations_, std::numeric_limits<double>::quiet_NaN());
+// The vectors and matrices of one Levenberg-Marquardt run, sized once per solve: the ray seeds and the
+// classification call solve() thousands of times, and per-evaluation temporaries were most of their cost.
+struct InverseKinematics::Workspace {
+  Workspace(int equations, int inputs)
+      : R(equations),
+        R_new(equations),
+        Rp(equations),
+        Rm(equations),
+        y(equations <= inputs ? equations : inputs),
+        vp(inputs),
+        vm(inputs),
+        v_new(inputs),
+        dv(inputs),
+        J(equations, inputs),
+        A(std::min(equations, inputs), std::min(equations, inputs)),
+        ldlt(std::min(equations, inputs)) {}
+  Eigen::VectorXd R, R_new, Rp, Rm, y, vp, vm, v_new, dv;
+  Eigen::MatrixXd J, A;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt;
+  std::vector<double> history;  // |R|^2 at the start of each iteration, for min_progress
+};
+
+void InverseKinematics::evaluate(const Eigen::VectorXd& u, const Eigen::VectorXd& v,
+                                 Eigen::VectorXd& R) const {
+  R.setConstant(std::numeric_limits<double>::quiet_NaN());
   residual_(u.data(), v.data(), R.data());
-  return R;
 }
 
-bool InverseKinematics::iterate(const Eigen::VectorXd& u, Eigen::VectorXd& v) const {
-  Eigen::VectorXd R = evaluate(u, v);
+bool InverseKinematics::iterate(const Eigen::VectorXd& u, Eigen::VectorXd& v, Workspace& w) const {
+  Eigen::VectorXd& R = w.R;
+  Eigen::MatrixXd& J = w.J;
+  evaluate(u, v, R);
   if (!R.allFinite()) return false;
   double f = R.squaredNorm();
   double damping = kInitialDamping;
-  Eigen::MatrixXd J(equations_, inputs_);
+  const bool watch_progress = options_.min_progress > 0 && options_.progress_window > 0;
+  if (watch_progress) {
+    w.history.clear();
+    w.history.push_back(f);
+  }
   for (int it = 0; it < options_.max_iterations; ++it) {
     if (R.lpNorm<Eigen::Infinity>() <= options_.tolerance) return true;
     for (int j = 0; j < inputs_; ++j) {
       const double h = kDifferenceStep * std::max(1.0, std::fabs(v[j]));
-      Eigen::VectorXd vp = v, vm = v;
-      vp[j] += h;
-      vm[j] -= h;
-      J.col(j) = (evaluate(u, vp) - evaluate(u, vm)) / (vp[j] - vm[j]);
+      w.vp = v;
+      w.vm = v;
+      w.vp[j] += h;
+      w.vm[j] -= h;
+      evaluate(u, w.vp, w.Rp);
+      evaluate(u, w.vm, w.Rm);
+      J.col(j) = (w.Rp - w.Rm) / (w.vp[j] - w.vm[j]);
     }
     if (!J.allFinite()) return false;
     const double scale = J.squaredNorm() / std::min(equations_, inputs_);
@@ -116,22 +150,25 @@ bool InverseKinematics::iterate(const Eigen::VectorXd& u, Eigen::VectorXd& v) co
     double f_new = f;
     while (damping <= kMaxDamping) {
       const double lambda = damping * scale;
-      Eigen::VectorXd dv;
       if (equations_ <= inputs_) {
-        Eigen::MatrixXd A = J * J.transpose();
-        A.diagonal().array() += lambda;
-        dv = -J.transpose() * A.ldlt().solve(R);
+        w.A.noalias() = J * J.transpose();
+        w.A.diagonal().array() += lambda;
+        w.ldlt.compute(w.A);
+        w.y = w.ldlt.solve(R);
+        w.dv.noalias() = -J.transpose() * w.y;
       } else {
-        Eigen::MatrixXd A = J.transpose() * J;
-        A.diagonal().array() += lambda;
-        dv = -A.ldlt().solve(J.transpose() * R);
+        w.A.noalias() = J.transpose() * J;
+        w.A.diagonal().array() += lambda;
+        w.ldlt.compute(w.A);
+        w.y.noalias() = J.transpose() * R;
+        w.dv = -w.ldlt.solve(w.y);
       }
-      if (dv.allFinite()) {
-        Eigen::VectorXd v_new = v + dv;
-        Eigen::VectorXd R_new = evaluate(u, v_new);
-        if (R_new.allFinite() && R_new.squaredNorm() < f) {
-          v = std::move(v_new);
-          R = std::move(R_new);
+      if (w.dv.allFinite()) {
+        w.v_new = v + w.dv;
+        evaluate(u, w.v_new, w.R_new);
+        if (w.R_new.allFinite() && w.R_new.squaredNorm() < f) {
+          v.swap(w.v_new);
+          R.swap(w.R_new);
           f_new = R.squaredNorm();
           damping = std::max(damping / 10, kMinDamping);
           accepted = true;
@@ -144,6 +181,11 @@ bool InverseKinematics::iterate(const Eigen::VectorXd& u, Eigen::VectorXd& v) co
     if (R.lpNorm<Eigen::Infinity>() <= options_.tolerance) return true;
     if (f - f_new <= kStagnation * f) return false;
     f = f_new;
+    if (watch_progress) {
+      w.history.push_back(f);
+      const std::size_t n = w.history.size(), window = static_cast<std::size_t>(options_.progress_window);
+      if (n > window && f > options_.min_progress * w.history[n - 1 - window]) return false;
+    }
   }
   return R.lpNorm<Eigen::Infinity>() <= options_.tolerance;
 }
@@ -161,16 +203,20 @@ std::optional<Eigen::VectorXd> InverseKinematics::solve(const Eigen::VectorXd& u
                                   " inputs, got " + std::to_string(hint->size()));
     }
     if (!hint->allFinite()) throw std::invalid_argument("InverseKinematics::solve: the hint is not finite");
-    Eigen::VectorXd v = *hint;
-    if (iterate(u, v)) return v;
+  }
+  Workspace w(equations_, inputs_);
+  Eigen::VectorXd v(inputs_);
+  if (hint != nullptr) {
+    v = *hint;
+    if (iterate(u, v, w)) return v;
     for (const Eigen::VectorXd& dv : hint_perturbations_) {
       v = *hint + dv;
-      if (iterate(u, v)) return v;
+      if (iterate(u, v, w)) return v;
     }
   }
   for (const Eigen::VectorXd& start : starts_) {
-    Eigen::VectorXd v = start;
-    if (iterate(u, v)) return v;
+    v = start;
+    if (iterate(u, v, w)) return v;
   }
   return std::nullopt;
 }

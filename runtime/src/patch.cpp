@@ -63,27 +63,73 @@ void evaluate_rational(const Patch& p, double a, double* U, double* dU, double* 
 
 }  // namespace
 
+namespace {
+
+// Horner's scheme for components i0 .. i0 + B - 1 of a polynomial patch, with D derivatives (0, 1 or 2).
+// Each component keeps its value and derivatives in registers through the whole recurrence, and the B
+// components are independent chains that the processor overlaps; the operations on each component are
+// those of the textbook recurrence, in the same order, so the result does not depend on B.
+template <int B, int D>
+void horner_block(const double* c, Eigen::Index n, Eigen::Index K, double a, Eigen::Index i0, double* U,
+                  double* dU, double* d2U) {
+  double u[B], d[B], d2[B];
+  for (int b = 0; b < B; ++b) {
+    u[b] = c[K * n + i0 + b];
+    d[b] = 0.0;
+    d2[b] = 0.0;
+  }
+  for (Eigen::Index k = K - 1; k >= 0; --k) {
+    const double* ck = c + k * n + i0;
+    for (int b = 0; b < B; ++b) {
+      if constexpr (D >= 2) d2[b] = d2[b] * a + 2.0 * d[b];
+      if constexpr (D >= 1) d[b] = d[b] * a + u[b];
+      u[b] = u[b] * a + ck[b];
+    }
+  }
+  for (int b = 0; b < B; ++b) {
+    U[i0 + b] = u[b];
+    if constexpr (D >= 1) dU[i0 + b] = d[b];
+    if constexpr (D >= 2) d2U[i0 + b] = d2[b];
+  }
+}
+
+template <int D>
+void horner_all(const double* c, Eigen::Index n, Eigen::Index K, double a, double* U, double* dU,
+                double* d2U) {
+  Eigen::Index i = 0;
+  for (; i + 4 <= n; i += 4) horner_block<4, D>(c, n, K, a, i, U, dU, d2U);
+  for (; i + 2 <= n; i += 2) horner_block<2, D>(c, n, K, a, i, U, dU, d2U);
+  for (; i < n; ++i) horner_block<1, D>(c, n, K, a, i, U, dU, d2U);
+}
+
+}  // namespace
+
 void Patch::evaluate(double a, double* U, double* dU, double* d2U) const {
   if (rational()) {
     evaluate_rational(*this, a, U, dU, d2U);
     return;
   }
   // Horner's scheme on the columns of the coefficient matrix (column-major: column k is contiguous), with
-  // the first and second derivatives carried along the same recurrence.
+  // the first and second derivatives carried along the same recurrence. The searches along a patch call
+  // this tens of thousands of times per graph: components go in register blocks (horner_block).
   const Eigen::Index n = coefficients.rows(), K = coefficients.cols() - 1;
   const double* c = coefficients.data();
-  for (Eigen::Index i = 0; i < n; ++i) U[i] = c[K * n + i];
-  if (dU) std::fill(dU, dU + n, 0.0);
-  if (d2U) std::fill(d2U, d2U + n, 0.0);
-  for (Eigen::Index k = K - 1; k >= 0; --k) {
-    const double* ck = c + k * n;
-    if (d2U) {
-      for (Eigen::Index i = 0; i < n; ++i) d2U[i] = d2U[i] * a + 2.0 * dU[i];
+  if (d2U && !dU) {
+    // The second derivative needs the first: computed into scratch storage.
+    double stack[16];
+    std::vector<double> heap;
+    double* d = stack;
+    if (n > 16) {
+      heap.resize(static_cast<std::size_t>(n));
+      d = heap.data();
     }
-    if (dU) {
-      for (Eigen::Index i = 0; i < n; ++i) dU[i] = dU[i] * a + U[i];
-    }
-    for (Eigen::Index i = 0; i < n; ++i) U[i] = U[i] * a + ck[i];
+    horner_all<2>(c, n, K, a, U, d, d2U);
+  } else if (d2U) {
+    horner_all<2>(c, n, K, a, U, dU, d2U);
+  } else if (dU) {
+    horner_all<1>(c, n, K, a, U, dU, nullptr);
+  } else {
+    horner_all<0>(c, n, K, a, U, nullptr, nullptr);
   }
 }
 
@@ -216,8 +262,9 @@ std::optional<Eigen::VectorXd> tangent_at(const Eigen::MatrixXd& J, const Eigen:
 }
 
 bool correct(const Residual& residual, Eigen::VectorXd& U, const Eigen::VectorXd& t, double tolerance,
-             int max_iterations) {
+             int max_iterations, Eigen::MatrixXd* jacobian_at_start) {
   const Eigen::Index n = U.size();
+  if (jacobian_at_start) jacobian_at_start->resize(0, 0);
   Eigen::MatrixXd A(n, n);
   Eigen::VectorXd rhs(n);
   for (int it = 0; it < max_iterations; ++it) {
@@ -227,7 +274,12 @@ bool correct(const Residual& residual, Eigen::VectorXd& U, const Eigen::VectorXd
       // One more step at no risk: it brings the residual to rounding level, which the next patch inherits.
       if (it > 0) return true;
     }
-    A.topRows(n - 1) = residual.jacobian(U);
+    if (it == 0 && jacobian_at_start) {
+      *jacobian_at_start = residual.jacobian(U);
+      A.topRows(n - 1) = *jacobian_at_start;
+    } else {
+      A.topRows(n - 1) = residual.jacobian(U);
+    }
     A.row(n - 1) = t.transpose();
     rhs.head(n - 1) = -R;
     rhs[n - 1] = 0.0;

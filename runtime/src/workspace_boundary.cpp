@@ -292,6 +292,11 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
     ray_options.starts = 4;
     ray_options.hint_perturbations = 4;
     ray_options.max_iterations = 20;
+    // Points beyond the boundary are most of the bisection's solves, and each start crept towards its
+    // least-squares minimum for all 20 iterations; from the hint a reachable point converges
+    // quadratically, so a start whose |R|^2 has not halved in three iterations is given up.
+    ray_options.min_progress = 0.5;
+    ray_options.progress_window = 3;
     const InverseKinematics ray_ik(loop, nu, nv, ne, ray_options);
     // The plane's coordinates of u, and back.
     auto to_u = [&out](const Eigen::Vector2d& p) { return out.output_point(p); };

@@ -46,6 +46,13 @@ struct InverseKinematicsOptions {
   std::uint64_t seed = 1;      // of the pseudo-random starts
   int hint_perturbations = 8;  // perturbed copies of a hint tried after it
   double hint_spread = 0.1;    // size of those perturbations, per input (radians for the sin map)
+  // A start is also abandoned when |R|^2 has not fallen below `min_progress` times its value
+  // `progress_window` iterations earlier (0: never). Near a zero the iteration converges quadratically,
+  // by orders of magnitude per step; towards a least-squares minimum that is not a zero (a point outside
+  // the workspace) it creeps, by a few percent or less, and would otherwise run to max_iterations. For
+  // searches where a point wrongly taken as unreachable costs little (the ray seeds of compute_boundary).
+  double min_progress = 0.0;
+  int progress_window = 3;
 };
 
 class InverseKinematics {
@@ -68,9 +75,12 @@ class InverseKinematics {
   const InverseKinematicsOptions& options() const { return options_; }
 
  private:
-  // Levenberg-Marquardt from v (updated in place); true when it reaches the tolerance.
-  bool iterate(const Eigen::VectorXd& u, Eigen::VectorXd& v) const;
-  Eigen::VectorXd evaluate(const Eigen::VectorXd& u, const Eigen::VectorXd& v) const;
+  struct Workspace;
+  // Levenberg-Marquardt from v (updated in place); true when it reaches the tolerance. `w` holds the
+  // vectors and matrices of the iteration, allocated once per solve.
+  bool iterate(const Eigen::VectorXd& u, Eigen::VectorXd& v, Workspace& w) const;
+  // R(u, v) into R (NaN where the residual writes nothing).
+  void evaluate(const Eigen::VectorXd& u, const Eigen::VectorXd& v, Eigen::VectorXd& R) const;
 
   LoopResidual residual_;
   int outputs_, inputs_, equations_;

@@ -7,6 +7,7 @@
 // generated is passed as nullptr.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <type_traits>
 #include <utility>
@@ -19,6 +20,31 @@ namespace frontier {
 
 namespace detail {
 
+/// n values of T, on the stack up to N: the boundary residual is evaluated hundreds of thousands of times
+/// per graph (residual checks, Newton, inverse kinematics), and five heap vectors per call were a large
+/// part of its cost.
+template <class T, std::size_t N>
+class LocalArray {
+ public:
+  LocalArray(std::size_t n, const T& value) {
+    if (n > N) {
+      heap_.assign(n, value);
+      data_ = heap_.data();
+    } else {
+      std::fill(local_, local_ + n, value);
+    }
+  }
+  LocalArray(const LocalArray&) = delete;
+  LocalArray& operator=(const LocalArray&) = delete;
+  T* data() { return data_; }
+  T& operator[](std::size_t i) { return data_[i]; }
+
+ private:
+  T local_[N];
+  std::vector<T> heap_;
+  T* data_ = local_;
+};
+
 /// R(U) = (RW, RWtXid, nXi) of one augmented system, with the seed matrix the identity so that
 /// RWtXid[j] = ((R_w)^T ξ)_j, w = v (serial) or u (parallel). The two generated signatures differ only in
 /// where the seed goes: ResidualW_d(u, v, vd, Xi, ...) against ResidualW_d(u, ud, v, Xi, ...).
@@ -28,10 +54,11 @@ MechanismModel::System augmented_system(const MechanismModel::Sizes& s, Tangent 
   const int directions = kParallel ? nu : nv;
   auto evaluate = [=](const auto* U, const double* p, auto* R) {
     using T = std::remove_const_t<std::remove_pointer_t<decltype(U)>>;
-    std::vector<T> seed(static_cast<std::size_t>(directions * directions), T(0.0));
+    LocalArray<T, 64> seed(static_cast<std::size_t>(directions * directions), T(0.0));
     for (int k = 0; k < directions; ++k) seed[static_cast<std::size_t>(k * directions + k)] = T(1.0);
-    std::vector<T> rw(static_cast<std::size_t>(ne)), rwd(static_cast<std::size_t>(ne * directions));
-    std::vector<T> rwtxid(static_cast<std::size_t>(directions));
+    LocalArray<T, 16> rw(static_cast<std::size_t>(ne), T());
+    LocalArray<T, 64> rwd(static_cast<std::size_t>(ne * directions), T());
+    LocalArray<T, 16> rwtxid(static_cast<std::size_t>(directions), T());
     T rwtxi(0.0), nxi(0.0);
     const T* u = U;
     const T* v = U + nu;
@@ -46,7 +73,8 @@ MechanismModel::System augmented_system(const MechanismModel::Sizes& s, Tangent 
       }
     };
     if constexpr (kHasParameters) {
-      std::vector<T> pt(p, p + np);
+      LocalArray<T, 16> pt(static_cast<std::size_t>(np), T());
+      for (int i = 0; i < np; ++i) pt[static_cast<std::size_t>(i)] = T(p[i]);
       call(pt.data());
     } else {
       (void)p;

@@ -96,9 +96,11 @@ struct Patch {
 std::optional<Eigen::VectorXd> tangent_at(const Eigen::MatrixXd& J, const Eigen::VectorXd& previous);
 
 /// Newton's method on [R(U); <U - U_guess, t>] = 0: moves U onto the curve across it, also at folds.
-/// Returns false when it does not converge to `tolerance` in `max_iterations`.
+/// Returns false when it does not converge to `tolerance` in `max_iterations`. `jacobian_at_start`, when
+/// given, receives J at the U passed in (its first iteration computes it anyway; empty when R is not
+/// finite there), for a caller that also needs the Jacobian at that point.
 bool correct(const Residual& residual, Eigen::VectorXd& U, const Eigen::VectorXd& t, double tolerance,
-             int max_iterations = 12);
+             int max_iterations = 12, Eigen::MatrixXd* jacobian_at_start = nullptr);
 
 /// Minimum-norm Gauss-Newton from `sample`: U <- U - J^+ R(U), which lands on the solution set near the
 /// sample. Used to find seeds on components that no other start reaches. Empty when it does not converge.

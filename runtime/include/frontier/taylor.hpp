@@ -670,7 +670,9 @@ inline void Tape::compute_partials() const {
 
 inline void Tape::add_linear(int k, const double* du) {
   compute_partials();
-  scratch_.assign(nodes_.size(), 0.0);
+  // Every entry of `delta` is written before it is read (inputs from du, the rest in node order), so the
+  // scratch space is only sized, not cleared: a patch calls this K times.
+  if (scratch_.size() < nodes_.size()) scratch_.resize(nodes_.size());
   double* delta = scratch_.data();
   for (std::size_t i = 0; i < inputs_.size(); ++i) delta[inputs_[i]] = du[i];
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
