@@ -138,58 +138,64 @@ const frontier::WorkspaceSurface& surface() {
   return s;
 }
 
-TEST(OrthoglideSurface, SpansTheWorkspaceFromTheBottomOfTheSphereToTheTopOfTheCylinders) {
-  // The capsule intersection reaches z = -1 at (0, 0, -1), on the sphere around the origin, and z = 1
-  // along the cylinders' common top. Random joint samples reach only about z = -0.4: the extent must
-  // come from widening that guess.
-  const frontier::LevelPlacement& p = surface().placement;
-  EXPECT_NEAR(p.lo, -1.0, 1e-3);
-  EXPECT_NEAR(p.hi, 1.0, 1e-3);
-}
-
-TEST(OrthoglideSurface, CompleteSlicesHaveTheAreaOfTheCapsuleIntersection) {
-  int complete = 0;
-  for (double z : surface().placement.levels) {
-    const WorkspaceBoundary& b = surface().slices.at(z);
-    if (!b.failure.empty()) continue;
-    ++complete;
-    ASSERT_TRUE(b.planar);
-    // 1e-5, not the 1e-6 of the slices above: at z = 0.5996 the traced area is off by 1.3e-6 (a piece
-    // traced twice and partly overlapping, which the region counts once only approximately; issue 5).
-    EXPECT_NEAR(b.planar->area, analytic_slice_area(z), 1e-5) << "z = " << z;
+// One test, not four: CTest runs each test in a process of its own, and the surface (some 50 slices) would
+// be computed once per property; under the sanitizers that is minutes each.
+TEST(OrthoglideSurface, SpansTheWorkspaceHasTheExactSlicesIsAClosedManifoldAndHasTheMonteCarloVolume) {
+  {
+    SCOPED_TRACE("the extent");
+    // The capsule intersection reaches z = -1 at (0, 0, -1), on the sphere around the origin, and z = 1
+    // along the cylinders' common top. Random joint samples reach only about z = -0.4: the extent must
+    // come from widening that guess.
+    const frontier::LevelPlacement& p = surface().placement;
+    EXPECT_NEAR(p.lo, -1.0, 1e-3);
+    EXPECT_NEAR(p.hi, 1.0, 1e-3);
   }
-  // Most of them complete today; the others are reported (WorkspaceSurface::failures).
-  EXPECT_GE(complete, 6);
-}
-
-TEST(OrthoglideSurface, MeshIsAClosedManifoldWithoutDuplicateVertices) {
-  const frontier::MeshCheck& c = surface().check;
-  EXPECT_TRUE(c.closed_manifold());
-  EXPECT_EQ(c.duplicate_vertices, 0);
-  EXPECT_EQ(c.inconsistent_edges, 0);
-  EXPECT_EQ(c.degenerate_triangles, 0);
-  EXPECT_GT(surface().volume, 0.0);  // outward orientation
-}
-
-TEST(OrthoglideSurface, VolumeAgreesWithMonteCarloAndTheMeshWithTheSliceIntegral) {
-  // Monte Carlo over the box [-1, 1]^3, which holds the workspace, with the capsule test as the
-  // membership: independent of the continuation. The estimate's standard error is 8 sqrt(p (1 - p) / N).
-  constexpr int kSamples = 400000;
-  std::mt19937_64 rng(20261214);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  int inside = 0;
-  for (int k = 0; k < kSamples; ++k) inside += outside(Eigen::Vector3d(u(rng), u(rng), u(rng))) <= 0 ? 1 : 0;
-  const double p = static_cast<double>(inside) / kSamples;
-  const double estimate = 8 * p, sigma = 8 * std::sqrt(p * (1 - p) / kSamples);
-  // The slice integral (trapezoids over the levels, exact areas) is within a few 1e-3 of the volume at 12
-  // levels, well inside 4 sigma (about 0.025).
-  EXPECT_NEAR(surface().slice_volume, estimate, 4 * sigma);
-  // The mesh: 64 chords per loop (1.6e-3 of a circle's area) and ruled strips between levels, which cut
-  // off the profile's sagitta, second order in the spacing: 2.5 % below the slice integral at 12 levels,
-  // 0.8 % at 24 (docs/BENCHMARKS.md has 50). Never above it: the chords lose area, and between two similar
-  // loops the strips enclose a frustum, h (A0 + A1 + sqrt(A0 A1)) / 3 <= the trapezoid's h (A0 + A1) / 2.
-  EXPECT_LT(surface().volume, surface().slice_volume);
-  EXPECT_NEAR(surface().volume, surface().slice_volume, 0.04 * surface().slice_volume);
+  {
+    SCOPED_TRACE("complete slices have the area of the capsule intersection");
+    int complete = 0;
+    for (double z : surface().placement.levels) {
+      const WorkspaceBoundary& b = surface().slices.at(z);
+      if (!b.failure.empty()) continue;
+      ++complete;
+      ASSERT_TRUE(b.planar);
+      // 1e-5, not the 1e-6 of the slices above: at z = 0.5996 the traced area is off by 1.3e-6 (a piece
+      // traced twice and partly overlapping, which the region counts once only approximately; issue 5).
+      EXPECT_NEAR(b.planar->area, analytic_slice_area(z), 1e-5) << "z = " << z;
+    }
+    // Most of them complete today; the others are reported (WorkspaceSurface::failures).
+    EXPECT_GE(complete, 6);
+  }
+  {
+    SCOPED_TRACE("the mesh is a closed manifold without duplicate vertices");
+    const frontier::MeshCheck& c = surface().check;
+    EXPECT_TRUE(c.closed_manifold());
+    EXPECT_EQ(c.duplicate_vertices, 0);
+    EXPECT_EQ(c.inconsistent_edges, 0);
+    EXPECT_EQ(c.degenerate_triangles, 0);
+    EXPECT_GT(surface().volume, 0.0);  // outward orientation
+  }
+  {
+    SCOPED_TRACE("the volume agrees with Monte Carlo, the mesh with the slice integral");
+    // Monte Carlo over the box [-1, 1]^3, which holds the workspace, with the capsule test as the
+    // membership: independent of the continuation. The estimate's standard error is 8 sqrt(p (1 - p) / N).
+    constexpr int kSamples = 400000;
+    std::mt19937_64 rng(20261214);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    int inside = 0;
+    for (int k = 0; k < kSamples; ++k)
+      inside += outside(Eigen::Vector3d(u(rng), u(rng), u(rng))) <= 0 ? 1 : 0;
+    const double p = static_cast<double>(inside) / kSamples;
+    const double estimate = 8 * p, sigma = 8 * std::sqrt(p * (1 - p) / kSamples);
+    // The slice integral (trapezoids over the levels, exact areas) is within a few 1e-3 of the volume at 12
+    // levels, well inside 4 sigma (about 0.025).
+    EXPECT_NEAR(surface().slice_volume, estimate, 4 * sigma);
+    // The mesh: 64 chords per loop (1.6e-3 of a circle's area) and ruled strips between levels, which cut
+    // off the profile's sagitta, second order in the spacing: 2.5 % below the slice integral at 12 levels,
+    // 0.8 % at 24 (docs/BENCHMARKS.md has 50). Never above it: the chords lose area, and between two similar
+    // loops the strips enclose a frustum, h (A0 + A1 + sqrt(A0 A1)) / 3 <= the trapezoid's h (A0 + A1) / 2.
+    EXPECT_LT(surface().volume, surface().slice_volume);
+    EXPECT_NEAR(surface().volume, surface().slice_volume, 0.04 * surface().slice_volume);
+  }
 }
 
 }  // namespace
