@@ -232,14 +232,18 @@ Eigen::VectorXd locate_bifurcation(const Residual& residual, const CurvePiece& c
   };
   // det is smooth with a simple root here: the Illinois variant of regula falsi brackets it superlinearly;
   // a rough root is enough, since the extended system then converges quadratically to the point itself.
-  double f_lo = bordered_determinant(residual, point(lo), derivative(lo));
-  double f_hi = bordered_determinant(residual, point(hi), derivative(hi));
+  // So det is taken on the piece itself, not on the curve: a patch is within the tolerance of the curve
+  // and a bridge passes through curve points at its ends, which moves the root by about as much, and only
+  // the start of the refinement is corrected onto the curve.
+  auto det = [&](double theta) { return bordered_determinant(residual, curve(theta), derivative(theta)); };
+  double f_lo = det(lo);
+  double f_hi = det(hi);
   const double width = hi - lo;
   int side = 0;
   for (int it = 0; it < 60 && hi - lo > 1e-9 * width; ++it) {
     double mid = (f_lo * hi - f_hi * lo) / (f_lo - f_hi);
     if (!(mid > lo && mid < hi) || !std::isfinite(mid)) mid = 0.5 * (lo + hi);
-    const double f = bordered_determinant(residual, point(mid), derivative(mid));
+    const double f = det(mid);
     if (f == 0) {
       lo = hi = mid;
       break;

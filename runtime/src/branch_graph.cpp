@@ -28,15 +28,16 @@ const char* to_string(NodeType type) {
 
 namespace {
 
-// Distance from U to the nearest point of a branch.
-double distance_to(const Branch& branch, const Eigen::VectorXd& U) {
+// Distance from U to the nearest point of a branch, where it is below `limit` (infinity otherwise).
+double distance_to(const Branch& branch, const Eigen::VectorXd& U, double limit) {
   double best = std::numeric_limits<double>::infinity();
   for (const Patch& p : branch.patches) {
-    // A patch whose every point is farther than the best distance so far cannot improve it.
-    if ((p.start() - U).norm() - p.reach() >= best) continue;
+    // A patch whose every point is farther than the limit, or than the best distance so far, cannot
+    // improve it: the closest-point search, the costly part, is only run on patches that might.
+    if ((p.coefficients.col(0) - U).norm() - p.reach() >= std::min(best, limit)) continue;
     best = std::min(best, (p.at(p.closest_parameter(U, 0.0, p.a_max, 16)) - U).norm());
   }
-  return best;
+  return best <= limit ? best : std::numeric_limits<double>::infinity();
 }
 
 // A branch in identity space: a polyline dense enough that a point of the same physical curve lies within
@@ -438,7 +439,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       node.traced[static_cast<std::size_t>(start.tangent)] = true;
     } else if (!start.reverse_of_seed) {
       bool known = false;
-      for (const Branch& b : graph.branches) known = known || distance_to(b, start.U) <= 1e3 * eps;
+      for (const Branch& b : graph.branches) known = known || distance_to(b, start.U, 1e3 * eps) <= 1e3 * eps;
       if (known) continue;
     }
 

@@ -142,7 +142,21 @@ Residual MechanismModel::boundary(const std::vector<double>& parameters, const s
     f(U, parameters.data(), R);
     append_slices(U, R);
   };
-  return Residual(n, value, series);
+  Residual::JacobianFn jacobian;
+  if (system.jacobian) {
+    const int m = n - 1;
+    jacobian = [f = system.jacobian, parameters, slices, base, nu, n, m](const double* U, double* R,
+                                                                         double* J) {
+      f(U, parameters.data(), R, J, m);
+      for (std::size_t k = 0; k < slices.size(); ++k) {
+        const int row = base + static_cast<int>(k);
+        R[row] = -slices[k].c;
+        for (int j = 0; j < n; ++j) J[row + m * j] = j < nu ? slices[k].a[j] : 0.0;
+        for (int i = 0; i < nu; ++i) R[row] += slices[k].a[i] * U[i];
+      }
+    };
+  }
+  return Residual(n, value, series, std::move(jacobian));
 }
 
 std::function<void(const double*, const double*, double*)> MechanismModel::loop(

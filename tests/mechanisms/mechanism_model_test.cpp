@@ -93,6 +93,31 @@ TEST(Mechanisms, BoundaryJacobianMatchesFiniteDifferences) {
   }
 }
 
+// The engine's Jacobian is evaluated on Jets (jet.hpp); the Taylor tape gives it by an independent route.
+// Both are exact derivatives of the same code, so they agree to rounding, on every bundled system and with
+// a slice appended where the system is a surface.
+TEST(Mechanisms, BoundaryJacobianOnJetsMatchesTheTape) {
+  for (const MechanismModel& m : frontier::registered_mechanisms()) {
+    for (frontier::Singularity kind : {frontier::Singularity::kSerial, frontier::Singularity::kParallel}) {
+      if (!m.has(kind)) continue;
+      std::vector<MechanismModel::Slice> slices;
+      if (m.dimension(kind) == 2)
+        slices.push_back({Eigen::VectorXd::LinSpaced(m.sizes().outputs, 0.2, 1), 0.3});
+      const frontier::Residual R = m.boundary(m.parameters(), slices, kind);
+      ASSERT_TRUE(R.has_jet_jacobian()) << m.name() << ": " << m.unknowns() << " unknowns";
+      for (double shift : {-0.7, 0.1, 1.3}) {
+        const Eigen::VectorXd U = Eigen::VectorXd::LinSpaced(m.unknowns(), shift, shift + 1.6);
+        const Eigen::MatrixXd jet = R.jacobian(U), tape = R.tape_jacobian(U);
+        ASSERT_EQ(jet.rows(), tape.rows());
+        ASSERT_EQ(jet.cols(), tape.cols());
+        EXPECT_LE((jet - tape).lpNorm<Eigen::Infinity>(),
+                  1e-13 * std::max(1.0, tape.lpNorm<Eigen::Infinity>()))
+            << m.name() << " (" << frontier::to_string(kind) << ") at shift " << shift;
+      }
+    }
+  }
+}
+
 // The parallel system is RW = 0, (R_u)^T xi = 0, xi.xi = 1: for the five-bar, whose rows of R_u are
 // 2 (P - B_i), checked against that closed form at an arbitrary point.
 TEST(Mechanisms, ParallelSystemIsTheOutputJacobianTransposedTimesXi) {

@@ -1,5 +1,6 @@
 frontier_add_test(local_tangent_test SOURCES local_tangent_test.cpp LIBRARIES frontier::runtime)
 frontier_add_test(taylor_test SOURCES taylor_test.cpp LIBRARIES frontier::runtime)
+frontier_add_test(jet_test SOURCES jet_test.cpp LIBRARIES frontier::runtime)
 frontier_add_test(branch_test SOURCES branch_test.cpp LIBRARIES frontier::runtime)
 frontier_add_test(bifurcation_test SOURCES bifurcation_test.cpp LIBRARIES frontier::runtime)
 frontier_add_test(branch_graph_test SOURCES branch_graph_test.cpp LIBRARIES frontier::runtime)

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "frontier/jet.hpp"
 #include "frontier/mechanism_model.hpp"
 #include "frontier/taylor.hpp"
 
@@ -84,9 +85,22 @@ MechanismModel::System augmented_system(const MechanismModel::Sizes& s, Tangent 
     for (int j = 0; j < directions; ++j) R[ne + j] = rwtxid[static_cast<std::size_t>(j)];
     R[ne + directions] = nxi;
   };
+  const int n = nu + nv + ne, m = ne + directions + 1;
+  auto on_jets = [evaluate, n, m](auto directions_tag) {
+    constexpr int kN = decltype(directions_tag)::value;
+    return [evaluate, n, m](const double* U, const double* p, double* R, double* J, int ld) {
+      jet_jacobian<kN>([&](const auto* Uj, auto* Rj) { evaluate(Uj, p, Rj); }, n, m, U, R, J, ld);
+    };
+  };
+  MechanismModel::JacobianBoundary jacobian;
+  if (n <= 8) {
+    jacobian = on_jets(std::integral_constant<int, 8>());
+  } else if (n <= Residual::kMaxJetUnknowns) {
+    jacobian = on_jets(std::integral_constant<int, Residual::kMaxJetUnknowns>());
+  }
   return MechanismModel::System{
       [evaluate](const double* U, const double* p, double* R) { evaluate(U, p, R); },
-      [evaluate](const Taylor* U, const double* p, Taylor* R) { evaluate(U, p, R); }};
+      [evaluate](const Taylor* U, const double* p, Taylor* R) { evaluate(U, p, R); }, std::move(jacobian)};
 }
 
 }  // namespace detail

@@ -44,6 +44,9 @@ class MechanismModel {
   /// The boundary system evaluated on double and on Taylor, with the parameters given.
   using DoubleBoundary = std::function<void(const double* U, const double* p, double* R)>;
   using TaylorBoundary = std::function<void(const Taylor* U, const double* p, Taylor* R)>;
+  /// R(U) and R'(U) on Jets (jet.hpp), J column-major with leading dimension ld.
+  using JacobianBoundary =
+      std::function<void(const double* U, const double* p, double* R, double* J, int ld)>;
   using Loop = std::function<void(const double* u, const double* v, const double* p, double* RW)>;
 
   struct Sizes {
@@ -54,6 +57,7 @@ class MechanismModel {
   struct System {
     DoubleBoundary value;
     TaylorBoundary series;
+    JacobianBoundary jacobian;  // empty beyond Residual::kMaxJetUnknowns: the tape gives the Jacobian then
     explicit operator bool() const { return static_cast<bool>(value); }
   };
 

@@ -1,8 +1,10 @@
 // A residual R: R^n -> R^(n-1) whose solution set is made of curves, as the continuation engine sees it.
 //
 // The user writes R once, as a function template on its scalar type (the code frontier-ad generates is of
-// this kind); `Residual::from` instantiates it twice, on double (values, Newton corrections, residual checks)
-// and on Taylor (series coefficients and Jacobians, through the tape of taylor.hpp).
+// this kind); `Residual::from` instantiates it three times: on double (values, residual checks), on Taylor
+// (series coefficients and second derivatives, through the tape of taylor.hpp) and on Jet (R with its
+// Jacobian in one evaluation, jet.hpp, for the Newton corrections, tangents and determinants). A residual
+// with more than 16 unknowns, or one built without the Jet route, takes its Jacobian from the tape.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,6 +13,7 @@
 #include <string>
 #include <utility>
 
+#include "frontier/jet.hpp"
 #include "frontier/taylor.hpp"
 
 namespace frontier {
@@ -19,9 +22,17 @@ class Residual {
  public:
   using DoubleFn = std::function<void(const double* U, double* R)>;
   using TaylorFn = std::function<void(const Taylor* U, Taylor* R)>;
+  /// R(U) into R and R'(U) into J, column-major (n - 1) x n.
+  using JacobianFn = std::function<void(const double* U, double* R, double* J)>;
 
-  Residual(int unknowns, DoubleFn value, TaylorFn series)
-      : unknowns_(unknowns), value_(std::move(value)), series_(std::move(series)) {
+  /// The largest number of unknowns whose Jacobian `from` computes on Jets.
+  static constexpr int kMaxJetUnknowns = 16;
+
+  Residual(int unknowns, DoubleFn value, TaylorFn series, JacobianFn jacobian = nullptr)
+      : unknowns_(unknowns),
+        value_(std::move(value)),
+        series_(std::move(series)),
+        jacobian_(std::move(jacobian)) {
     if (unknowns < 2) {
       throw std::invalid_argument("a residual for curve continuation needs at least 2 unknowns, got " +
                                   std::to_string(unknowns));
@@ -32,7 +43,24 @@ class Residual {
   template <class F>
   static Residual from(int unknowns, F f) {
     return Residual(
-        unknowns, [f](const double* U, double* R) { f(U, R); }, [f](const Taylor* U, Taylor* R) { f(U, R); });
+        unknowns, [f](const double* U, double* R) { f(U, R); }, [f](const Taylor* U, Taylor* R) { f(U, R); },
+        jet_route(unknowns, unknowns - 1, f));
+  }
+
+  /// The Jacobian route on Jets of a generic `f(const T* U, T* R)` with n unknowns and m equations, J
+  /// column-major with leading dimension `ld` >= m; nullptr beyond kMaxJetUnknowns.
+  template <class F>
+  static std::function<void(const double* U, double* R, double* J)> jet_route(int n, int m, F f,
+                                                                              int ld = -1) {
+    if (ld < 0) ld = m;
+    if (n <= 8)
+      return [f, n, m, ld](const double* U, double* R, double* J) { jet_jacobian<8>(f, n, m, U, R, J, ld); };
+    if (n <= kMaxJetUnknowns) {
+      return [f, n, m, ld](const double* U, double* R, double* J) {
+        jet_jacobian<kMaxJetUnknowns>(f, n, m, U, R, J, ld);
+      };
+    }
+    return nullptr;
   }
 
   int unknowns() const { return unknowns_; }
@@ -61,7 +89,12 @@ class Residual {
         [series, shift](const Taylor* U, Taylor* R) {
           series(U, R);
           for (Eigen::Index i = 0; i < shift.size(); ++i) R[i] = R[i] + Taylor(shift[i]);
-        });
+        },
+        jacobian_ ? JacobianFn([jacobian = jacobian_, shift](const double* U, double* R, double* J) {
+          jacobian(U, R, J);
+          for (Eigen::Index i = 0; i < shift.size(); ++i) R[i] += shift[i];
+        })
+                  : JacobianFn());
   }
 
   /// B^T [R(U); w . (U - U0)], B an n x (n - 1) matrix: R with one linear equation added and the n
@@ -94,19 +127,37 @@ class Residual {
             for (int j = 0; j <= m; ++j) r = r + Taylor(B(j, i)) * full[static_cast<std::size_t>(j)];
             R[i] = r;
           }
-        });
+        },
+        jacobian_ ? JacobianFn([jacobian = jacobian_, w, U0, B, m](const double* U, double* R, double* J) {
+          const Eigen::Index n = U0.size();
+          Eigen::VectorXd full(m + 1);
+          Eigen::MatrixXd Jfull(m + 1, n);
+          Eigen::MatrixXd Jm(m, n);
+          jacobian(U, full.data(), Jm.data());
+          Jfull.topRows(m) = Jm;
+          Jfull.row(m) = w.transpose();
+          full[m] = w.dot(Eigen::Map<const Eigen::VectorXd>(U, n) - U0);
+          Eigen::Map<Eigen::VectorXd>(R, m) = B.transpose() * full;
+          Eigen::Map<Eigen::MatrixXd>(J, m, n) = B.transpose() * Jfull;
+        })
+                  : JacobianFn());
   }
 
   /// Records R at U0 on `tape` (inputs: U, outputs: R).
   void record(const Eigen::VectorXd& U0, Tape& tape) const;
 
-  /// The Jacobian R'(U0), (n-1) x n.
+  /// The Jacobian R'(U0), (n-1) x n: on Jets where the residual has that route, else from the tape.
   Eigen::MatrixXd jacobian(const Eigen::VectorXd& U0) const;
+  /// The same from a recorded Taylor tape, whatever the residual has: the independent route.
+  Eigen::MatrixXd tape_jacobian(const Eigen::VectorXd& U0) const;
+  /// Whether jacobian() evaluates on Jets.
+  bool has_jet_jacobian() const { return static_cast<bool>(jacobian_); }
 
  private:
   int unknowns_;
   DoubleFn value_;
   TaylorFn series_;
+  JacobianFn jacobian_;
 };
 
 inline void Residual::record(const Eigen::VectorXd& U0, Tape& tape) const {
@@ -124,12 +175,19 @@ inline Eigen::MatrixXd jacobian_of(const Tape& tape) {
   return J;
 }
 
-inline Eigen::MatrixXd Residual::jacobian(const Eigen::VectorXd& U0) const {
-  // Newton corrections and determinants ask for thousands of Jacobians per branch: a pooled tape is
-  // re-recorded, so that its storage is allocated once.
+inline Eigen::MatrixXd Residual::tape_jacobian(const Eigen::VectorXd& U0) const {
+  // A pooled tape is re-recorded, so that its storage is allocated once.
   ScratchTape tape;
   record(U0, *tape);
   return jacobian_of(*tape);
+}
+
+inline Eigen::MatrixXd Residual::jacobian(const Eigen::VectorXd& U0) const {
+  if (!jacobian_) return tape_jacobian(U0);
+  Eigen::MatrixXd J(equations(), unknowns_);
+  double R[kMaxJetUnknowns];  // the value comes with the Jacobian; here it is not needed
+  jacobian_(U0.data(), R, J.data());
+  return J;
 }
 
 }  // namespace frontier
