@@ -232,10 +232,7 @@ Eigen::VectorXd locate_bifurcation(const Residual& residual, const CurvePiece& c
   };
   // det is smooth with a simple root here: the Illinois variant of regula falsi brackets it superlinearly;
   // a rough root is enough, since the extended system then converges quadratically to the point itself.
-  // So det is taken on the piece itself, not on the curve: a patch is within the tolerance of the curve
-  // and a bridge passes through curve points at its ends, which moves the root by about as much, and only
-  // the start of the refinement is corrected onto the curve.
-  auto det = [&](double theta) { return bordered_determinant(residual, curve(theta), derivative(theta)); };
+  auto det = [&](double theta) { return bordered_determinant(residual, point(theta), derivative(theta)); };
   double f_lo = det(lo);
   double f_hi = det(hi);
   const double width = hi - lo;
