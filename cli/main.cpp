@@ -1,12 +1,26 @@
-// frontier: the command line.
-//   frontier list                       the mechanisms compiled in
-//   frontier boundary NAME              a planar workspace boundary: boundary.json, branches.csv,
-//   boundary.svg frontier slices NAME --z ... --phi  slices of a spatial workspace: slices.json, slices.csv,
-//   slices.svg frontier singularities NAME         serial and parallel singularities: singularities.json,
-//   .csv, .svg
+// frontier: the command line. A run computes one thing and writes its files into the --out folder
+// (default out/NAME), each file completely or not at all; the folder is created only once there is
+// something to write in it.
 //
-// Exit codes: 0 done; 1 computed only in part (the partial result is written, the reason is printed);
-// 2 bad command line; 3 a mechanism or parameter problem; 4 the output cannot be written.
+// clang-format off
+//   frontier list                    the mechanisms compiled in (on stdout; writes no file)
+//   frontier boundary NAME           the workspace boundary of a planar mechanism:
+//                                      boundary.json, branches.csv, boundary.svg
+//   frontier slices NAME             slices of a spatial workspace (--z, --phi, --count; default 6 z levels):
+//                                      slices.json, slices.csv, slices.svg (z), slices_phi.svg (phi)
+//   frontier surface NAME            the boundary surface of a spatial workspace, from --levels z slices:
+//                                      surface.json, surface.ply, surface.obj, surface.svg,
+//                                      interior.ply, interior.obj
+//   frontier singularities NAME      serial and parallel singularities (--kind; surfaces in slices):
+//                                      singularities.json, singularities.csv, singularities.svg (curves only)
+//
+// Exit codes (each error is a line 'frontier: error: ...' that says what to do):
+//   0  done
+//   1  computed only in part: the partial result is written, each reason on a 'frontier: incomplete:' line
+//   2  a bad command line, or arguments that do not apply to the mechanism
+//   3  a mechanism or parameter problem (or an unexpected failure inside the engine)
+//   4  the output cannot be written
+// clang-format on
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
