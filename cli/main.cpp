@@ -22,6 +22,7 @@
 //   4  the output cannot be written
 // clang-format on
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -31,6 +32,9 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "frontier/mechanism_model.hpp"
 #include "frontier/surface_mesh.hpp"
@@ -45,6 +49,21 @@ namespace {
 namespace fs = std::filesystem;
 
 enum Exit { kOk = 0, kPartial = 1, kUsage = 2, kMechanism = 3, kOutput = 4 };
+
+// A message on stderr behind `lead`; its further lines, if any, are indented under the text of the first.
+void print_message(std::string_view lead, std::string_view message) {
+  while (!message.empty() && message.back() == '\n') message.remove_suffix(1);
+  const std::string indent(lead.size(), ' ');
+  std::size_t begin = 0;
+  for (bool first = true;; first = false) {
+    const std::size_t end = message.find('\n', begin);
+    fmt::print(stderr, "{}{}\n", first ? lead : std::string_view(indent), message.substr(begin, end - begin));
+    if (end == std::string_view::npos) break;
+    begin = end + 1;
+  }
+}
+
+void print_error(std::string_view message) { print_message("frontier: error: ", message); }
 
 // name=value, with a number that must be finite and parse completely.
 std::pair<std::string, double> parse_parameter(const std::string& text) {
@@ -89,7 +108,8 @@ struct CommonArgs {
   bool quiet = false;
 };
 
-// The mechanism and the parameter overrides, checked before anything runs; the output folder made ready.
+// The mechanism and the parameter overrides, checked before anything runs, and the output folder, checked
+// but not created: it is made only when there is something to write (write_all).
 struct Prepared {
   const frontier::MechanismModel* mechanism = nullptr;
   std::map<std::string, double> overrides;
@@ -103,19 +123,19 @@ std::optional<Prepared> prepare(const CommonArgs& args, int& exit_code) {
     for (const std::string& text : args.params) p.overrides.insert(parse_parameter(text));
     p.mechanism->parameters(p.overrides);  // unknown names fail here, before anything runs
   } catch (const frontier::MechanismError& e) {
-    fmt::print(stderr, "frontier: error: {}\n", e.what());
+    print_error(e.what());
     exit_code = kMechanism;
     return std::nullopt;
   } catch (const CLI::ValidationError& e) {
-    fmt::print(stderr, "frontier: error: {}\n", e.what());
+    print_error(e.what());
     exit_code = kUsage;
     return std::nullopt;
   }
   p.dir = args.out.empty() ? fs::path("out") / args.name : fs::path(args.out);
   try {
-    frontier::output::prepare_output_directory(p.dir);
+    frontier::output::check_output_directory(p.dir);
   } catch (const frontier::output::OutputError& e) {
-    fmt::print(stderr, "frontier: error: {}\n", e.what());
+    print_error(e.what());
     exit_code = kOutput;
     return std::nullopt;
   }
@@ -128,7 +148,7 @@ frontier::BoundaryRequest request_for(const CommonArgs& args, const Prepared& p)
   request.order = args.order;
   request.tolerance = args.tolerance;
   request.sample_seeds = args.seeds;
-  if (!args.quiet) request.progress = [](const std::string& line) { fmt::print(stderr, "  {}\n", line); };
+  if (!args.quiet) request.progress = [](const std::string& line) { print_message("  ", line); };
   return request;
 }
 
@@ -139,18 +159,18 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 // Notes go to the JSON file in full; a person at the terminal gets the first few.
 void print_notes(const std::vector<std::string>& notes, const fs::path& file) {
   constexpr std::size_t kNotesShown = 5;
-  for (std::size_t i = 0; i < notes.size() && i < kNotesShown; ++i)
-    fmt::print(stderr, "  note: {}\n", notes[i]);
+  for (std::size_t i = 0; i < notes.size() && i < kNotesShown; ++i) print_message("  note: ", notes[i]);
   if (notes.size() > kNotesShown)
     fmt::print(stderr, "  ... {} more notes in {}\n", notes.size() - kNotesShown, file.string());
 }
 
-// Writes every file or reports the first that cannot be written.
-bool write_all(const std::vector<std::pair<fs::path, std::string>>& files) {
+// Creates the folder `dir`, then writes every file in it, or reports the first that cannot be written.
+bool write_all(const fs::path& dir, const std::vector<std::pair<fs::path, std::string>>& files) {
   try {
+    frontier::output::prepare_output_directory(dir);
     for (const auto& [path, text] : files) frontier::output::write_file_atomically(path, text);
   } catch (const frontier::output::OutputError& e) {
-    fmt::print(stderr, "frontier: error: {}\n", e.what());
+    print_error(e.what());
     return false;
   }
   return true;
@@ -168,10 +188,9 @@ int run_boundary(const CommonArgs& args) {
   if (!p) return code;
   const frontier::MechanismModel& mechanism = *p->mechanism;
   if (mechanism.dimension(frontier::Singularity::kSerial) != 1) {
-    fmt::print(stderr,
-               "frontier: error: '{}' has {} outputs: its boundary is a surface; use frontier slices {} (or "
-               "frontier surface {})\n",
-               args.name, mechanism.sizes().outputs, args.name, args.name);
+    print_error(fmt::format(
+        "'{}' has {} outputs: its boundary is a surface; use frontier slices {} (or frontier surface {})",
+        args.name, mechanism.sizes().outputs, args.name, args.name));
     return kUsage;
   }
   const frontier::BoundaryRequest request = request_for(args, *p);
@@ -181,7 +200,7 @@ int run_boundary(const CommonArgs& args) {
     if (!args.quiet) fmt::print(stderr, "frontier: boundary of '{}' ({})\n", args.name, mechanism.source());
     boundary = frontier::compute_boundary(mechanism, request);
   } catch (const frontier::MechanismError& e) {
-    fmt::print(stderr, "frontier: error: {}\n", e.what());
+    print_error(e.what());
     return kMechanism;
   }
   const double seconds = seconds_since(t0);
@@ -191,7 +210,7 @@ int run_boundary(const CommonArgs& args) {
       {p->dir / "boundary.json", doc.dump(1) + "\n"},
       {p->dir / "branches.csv", frontier::output::branches_csv(mechanism, boundary)}};
   if (boundary.planar) files.emplace_back(p->dir / "boundary.svg", frontier::output::boundary_svg(doc));
-  if (!write_all(files)) return kOutput;
+  if (!write_all(p->dir, files)) return kOutput;
 
   fmt::print("{:<22} {}\n", "mechanism", args.name);
   fmt::print("{:<22} {}\n", "branches", boundary.graph.branches.size());
@@ -206,7 +225,7 @@ int run_boundary(const CommonArgs& args) {
   fmt::print("{:<22} {}\n", "written to", p->dir.string());
   print_notes(boundary.notes, p->dir / "boundary.json");
   if (!boundary.failure.empty()) {
-    fmt::print(stderr, "frontier: incomplete: {}\n", boundary.failure);
+    print_message("frontier: incomplete: ", boundary.failure);
     return kPartial;
   }
   return kOk;
@@ -238,7 +257,7 @@ std::optional<Traced> trace(const CommonArgs& args, const Prepared& p, frontier:
     try {
       b = frontier::compute_boundary(*p.mechanism, request);
     } catch (const frontier::MechanismError& e) {
-      fmt::print(stderr, "frontier: error: {}\n", e.what());
+      print_error(e.what());
       code = kMechanism;
       return std::nullopt;
     }
@@ -291,13 +310,12 @@ std::vector<frontier::SlicePlane> slice_planes(const SliceArgs& s, const Prepare
   return planes;
 }
 
-int finish(const Traced& t, const fs::path& json_file) {
-  print_notes(t.notes, json_file);
-  if (!t.failures.empty()) {
-    for (const std::string& f : t.failures) fmt::print(stderr, "frontier: incomplete: {}\n", f);
-    return kPartial;
-  }
-  return kOk;
+// The notes, then every failure (a failure of several lines stays one message), and the exit code.
+int finish(const std::vector<std::string>& notes, const std::vector<std::string>& failures,
+           const fs::path& json_file) {
+  print_notes(notes, json_file);
+  for (const std::string& f : failures) print_message("frontier: incomplete: ", f);
+  return failures.empty() ? kOk : kPartial;
 }
 
 int run_slices(const CommonArgs& args, const SliceArgs& slice_args) {
@@ -306,10 +324,9 @@ int run_slices(const CommonArgs& args, const SliceArgs& slice_args) {
   if (!p) return code;
   const frontier::MechanismModel& mechanism = *p->mechanism;
   if (mechanism.sizes().outputs != 3) {
-    fmt::print(stderr,
-               "frontier: error: slices cut a workspace with three outputs; '{}' has {} (use frontier "
-               "boundary {})\n",
-               args.name, mechanism.sizes().outputs, args.name);
+    print_error(
+        fmt::format("slices cut a workspace with three outputs; '{}' has {} (use frontier boundary {})",
+                    args.name, mechanism.sizes().outputs, args.name));
     return kUsage;
   }
   const std::vector<frontier::SlicePlane> planes = slice_planes(slice_args, *p, true);
@@ -326,12 +343,30 @@ int run_slices(const CommonArgs& args, const SliceArgs& slice_args) {
   if (!z_docs.empty()) files.emplace_back(p->dir / "slices.svg", frontier::output::slices_svg(z_docs));
   if (!phi_docs.empty())
     files.emplace_back(p->dir / "slices_phi.svg", frontier::output::slices_svg(phi_docs));
-  if (!write_all(files)) return kOutput;
+  if (!write_all(p->dir, files)) return kOutput;
   fmt::print("{:<22} {}\n", "mechanism", args.name);
   fmt::print("{:<22} {}\n", "slices", planes.size());
   fmt::print("{:<22} {:.1f} ms\n", "wall time", 1e3 * seconds_since(t0));
   fmt::print("{:<22} {}\n", "written to", p->dir.string());
-  return finish(*t, p->dir / "slices.json");
+  return finish(t->notes, t->failures, p->dir / "slices.json");
+}
+
+// Why the `kind` singularities of `mechanism` cannot be traced as asked (printed), or kOk.
+int singularity_problem(const frontier::MechanismModel& mechanism, const std::string& name,
+                        frontier::Singularity kind, bool sliced) {
+  if (!mechanism.has(kind)) {
+    print_error(fmt::format("'{}' was built without its {} system (add_workspace_mechanism WRT)", name,
+                            frontier::to_string(kind)));
+    return kMechanism;
+  }
+  const bool surfaces = mechanism.dimension(kind) == 2;
+  if (surfaces != sliced) {
+    print_error(fmt::format("the {} singularities of '{}' are {}", frontier::to_string(kind), name,
+                            surfaces ? "surfaces: give slice levels (--z or --phi, or --count)"
+                                     : "curves: slice levels (--z, --phi, --count) apply only to surfaces"));
+    return kUsage;
+  }
+  return kOk;
 }
 
 int run_singularities(const CommonArgs& args, const SliceArgs& slice_args, const std::string& kind) {
@@ -343,25 +378,18 @@ int run_singularities(const CommonArgs& args, const SliceArgs& slice_args, const
   if (kind != "parallel") kinds.push_back(frontier::Singularity::kSerial);
   if (kind != "serial") kinds.push_back(frontier::Singularity::kParallel);
   const std::vector<frontier::SlicePlane> planes = slice_planes(slice_args, *p, false);
+  // Every system is checked before any is traced, and every problem is reported; the first sets the code.
+  for (frontier::Singularity k : kinds) {
+    const int problem = singularity_problem(mechanism, args.name, k, !planes.empty());
+    if (code == kOk) code = problem;
+  }
+  if (code != kOk) return code;
   Traced all;
   nlohmann::json doc = {{"frontier", "0.1.0"}};
   std::vector<nlohmann::json> firsts(2);
   const auto t0 = std::chrono::steady_clock::now();
   for (frontier::Singularity k : kinds) {
-    if (!mechanism.has(k)) {
-      fmt::print(stderr,
-                 "frontier: error: '{}' was built without its {} system (add_workspace_mechanism WRT)\n",
-                 args.name, frontier::to_string(k));
-      return kMechanism;
-    }
     const bool surfaces = mechanism.dimension(k) == 2;
-    if (surfaces == planes.empty()) {
-      fmt::print(stderr, "frontier: error: the {} singularities of '{}' are {}\n", frontier::to_string(k),
-                 args.name,
-                 surfaces ? "surfaces: give slice levels (--z or --phi, or --count)"
-                          : "curves: slice levels (--z, --phi, --count) apply only to surfaces");
-      return kUsage;
-    }
     if (!args.quiet)
       fmt::print(stderr, "frontier: {} singularities of '{}'\n", frontier::to_string(k), args.name);
     std::optional<Traced> t =
@@ -378,11 +406,11 @@ int run_singularities(const CommonArgs& args, const SliceArgs& slice_args, const
   if (planes.empty())
     files.emplace_back(p->dir / "singularities.svg",
                        frontier::output::singularities_svg(firsts[0], firsts[1]));
-  if (!write_all(files)) return kOutput;
+  if (!write_all(p->dir, files)) return kOutput;
   fmt::print("{:<22} {}\n", "mechanism", args.name);
   fmt::print("{:<22} {:.1f} ms\n", "wall time", 1e3 * seconds_since(t0));
   fmt::print("{:<22} {}\n", "written to", p->dir.string());
-  return finish(all, p->dir / "singularities.json");
+  return finish(all.notes, all.failures, p->dir / "singularities.json");
 }
 
 // The slice at one level as the mesher needs it: outer loops and interior pieces lifted back to 3-D.
@@ -392,10 +420,8 @@ int run_surface(const CommonArgs& args, int count) {
   if (!p) return code;
   const frontier::MechanismModel& mechanism = *p->mechanism;
   if (mechanism.sizes().outputs != 3) {
-    fmt::print(
-        stderr,
-        "frontier: error: a boundary surface needs three outputs; '{}' has {} (use frontier boundary {})\n",
-        args.name, mechanism.sizes().outputs, args.name);
+    print_error(fmt::format("a boundary surface needs three outputs; '{}' has {} (use frontier boundary {})",
+                            args.name, mechanism.sizes().outputs, args.name));
     return kUsage;
   }
   frontier::BoundaryRequest request = request_for(args, *p);
@@ -410,7 +436,7 @@ int run_surface(const CommonArgs& args, int count) {
                  b.failure.empty() ? "" : "  (incomplete)");
     });
   } catch (const frontier::MechanismError& e) {
-    fmt::print(stderr, "frontier: error: {}\n", e.what());
+    print_error(e.what());
     return kMechanism;
   }
   const frontier::LevelPlacement& placement = surface.placement;
@@ -447,7 +473,8 @@ int run_surface(const CommonArgs& args, int count) {
   frontier::SvgView view;
   view.title = "Workspace boundary surface: " + mechanism.name();
   const std::string comment = "frontier surface " + mechanism.name();
-  if (!write_all({{p->dir / "surface.json", doc.dump(1) + "\n"},
+  if (!write_all(p->dir,
+                 {{p->dir / "surface.json", doc.dump(1) + "\n"},
                   {p->dir / "surface.ply", frontier::to_ply(outer, comment + ": outer boundary")},
                   {p->dir / "surface.obj", frontier::to_obj(outer, comment + ": outer boundary")},
                   {p->dir / "interior.ply", frontier::to_ply(interior, comment + ": interior sheets")},
@@ -463,9 +490,7 @@ int run_surface(const CommonArgs& args, int count) {
   fmt::print("{:<22} {:.6f} (slice integral {:.6f})\n", "volume", volume, slice_integral);
   fmt::print("{:<22} {:.1f} ms\n", "wall time", 1e3 * seconds);
   fmt::print("{:<22} {}\n", "written to", p->dir.string());
-  print_notes(notes, p->dir / "surface.json");
-  for (const std::string& f : failures) fmt::print(stderr, "frontier: incomplete: {}\n", f);
-  return failures.empty() ? kOk : kPartial;
+  return finish(notes, failures, p->dir / "surface.json");
 }
 
 void add_common_options(CLI::App* command, CommonArgs& args) {
@@ -523,12 +548,21 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    // --help and --version end the parse successfully: CLI11 prints them. Anything else is a usage error.
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    const std::vector<CLI::App*> chosen = app.get_subcommands();
+    if (chosen.empty() && (argc < 2 || argv[1][0] != '-')) {
+      std::vector<std::string> names;
+      for (const CLI::App* c : std::as_const(app).get_subcommands([](const CLI::App*) { return true; }))
+        names.push_back(c->get_name());
+      const std::string what = argc < 2 ? "no command given" : fmt::format("'{}' is not a command", argv[1]);
+      print_error(fmt::format("{}; the commands are {}; run 'frontier --help' for the usage", what,
+                              fmt::join(names, ", ")));
+      return kUsage;
+    }
+    const std::string command = chosen.empty() ? "frontier" : "frontier " + chosen.front()->get_name();
+    print_error(fmt::format("{}; run '{} --help' for the usage", e.what(), command));
     return kUsage;
   }
   try {
@@ -538,7 +572,11 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("surface")) return run_surface(args, surface_levels);
     return run_boundary(args);
   } catch (const frontier::MechanismError& e) {
-    fmt::print(stderr, "frontier: error: {}\n", e.what());
+    print_error(e.what());
+    return kMechanism;
+  } catch (const std::exception& e) {
+    print_error(fmt::format("unexpected failure: {}; please report it with the command line that caused it",
+                            e.what()));
     return kMechanism;
   }
 }

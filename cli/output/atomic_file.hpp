@@ -13,6 +13,10 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Checks, creating nothing, that `dir` is a folder that can be written in, or can be created in the nearest
+/// folder on its path that exists; throws OutputError saying why not. For a check before a long computation.
+void check_output_directory(const std::filesystem::path& dir);
+
 /// Creates `dir` if needed and checks that a file can be written in it; throws OutputError saying why not.
 void prepare_output_directory(const std::filesystem::path& dir);
 
