@@ -2,50 +2,86 @@
 # message and the files it leaves. Run by CTest as `cmake -DFRONTIER=... -DWORK=... -P cli_test.cmake`.
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
-set(failures)
-
-function(expect name expected_status pattern)
-  execute_process(COMMAND ${FRONTIER} ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err
-                  WORKING_DIRECTORY ${WORK})
-  if(NOT status EQUAL expected_status)
-    list(APPEND failures "${name}: exit ${status}, expected ${expected_status}\n${out}${err}")
-  elseif(NOT "${out}${err}" MATCHES "${pattern}")
-    list(APPEND failures "${name}: output does not match '${pattern}':\n${out}${err}")
-  endif()
-  set(failures ${failures} PARENT_SCOPE)
+# The failures found, as one text: a run's output may hold semicolons, which would split a list.
+set(failures "")
+function(fail text)
+  set(failures "${failures}\n---\n${text}" PARENT_SCOPE)
 endfunction()
 
-# A run whose status the checks below decide, kept as ${name}_status and ${name}_output.
+# A run whose status the checks below decide, kept as ${name}_status and ${name}_output (stdout, then
+# stderr). Whatever it is, every line it prints on stderr starts with "frontier: " or is indented under one:
+# a message of several lines (or several messages) never leaves a line that does not say where it is from.
 function(run name)
   execute_process(COMMAND ${FRONTIER} ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err
                   WORKING_DIRECTORY ${WORK})
+  string(REGEX REPLACE "\n(frontier: | )[^\n]*" "" unprefixed "\n${err}")
+  if(NOT unprefixed MATCHES "^\n*$")
+    fail("${name}: stderr lines without 'frontier: ' and not indented:${unprefixed}")
+  endif()
   set(${name}_status "${status}" PARENT_SCOPE)
   set(${name}_output "${out}${err}" PARENT_SCOPE)
+  set(failures "${failures}" PARENT_SCOPE)
 endfunction()
 
-# Every file named is in `dir`, and no temporary file is left beside them (each is written atomically).
+# A run that must end with `expected_status` and print (on stdout or stderr) something matching `pattern`.
+function(expect name expected_status pattern)
+  run(${name} ${ARGN})
+  if(NOT ${name}_status EQUAL expected_status)
+    fail("${name}: exit ${${name}_status}, expected ${expected_status}\n${${name}_output}")
+  elseif(NOT "${${name}_output}" MATCHES "${pattern}")
+    fail("${name}: output does not match '${pattern}':\n${${name}_output}")
+  endif()
+  set(failures "${failures}" PARENT_SCOPE)
+endfunction()
+
+# A run refused with `expected_status` and a message matching `pattern` leaves no output folder (it is made
+# only when there is something to write in it): ${WORK}/${name}, passed as --out right after the command.
+function(expect_refused name expected_status pattern command)
+  expect(${name} ${expected_status} "${pattern}" ${command} --out ${WORK}/${name} ${ARGN})
+  if(EXISTS ${WORK}/${name})
+    fail("${name}: the refused run left its output folder behind")
+  endif()
+  set(failures "${failures}" PARENT_SCOPE)
+endfunction()
+
+# The text of a file that a run wrote, or "" if it is missing (expect_files reports that).
+function(read_output var path)
+  set(text "")
+  if(EXISTS ${path})
+    file(READ ${path} text)
+  endif()
+  set(${var} "${text}" PARENT_SCOPE)
+endfunction()
+
+# Every file named is in `dir` but those named after NOT, which are not, and no temporary file is left
+# beside them (each is written atomically).
 function(expect_files name dir)
+  set(wanted TRUE)
   foreach(f ${ARGN})
-    if(NOT EXISTS ${dir}/${f})
-      list(APPEND failures "${name} did not write ${f}")
+    if(f STREQUAL "NOT")
+      set(wanted FALSE)
+    elseif(wanted AND NOT EXISTS ${dir}/${f})
+      fail("${name} did not write ${f}")
+    elseif(NOT wanted AND EXISTS ${dir}/${f})
+      fail("${name} wrote ${f}, which it has nothing to put in")
     endif()
   endforeach()
   file(GLOB leftovers ${dir}/*.tmp-*)
   if(leftovers)
-    list(APPEND failures "${name}: temporary files left: ${leftovers}")
+    fail("${name}: temporary files left: ${leftovers}")
   endif()
-  set(failures ${failures} PARENT_SCOPE)
+  set(failures "${failures}" PARENT_SCOPE)
 endfunction()
 
 # A value from a JSON document; a malformed document or a missing key is a failure and gives "".
 function(json_get var name json)
   string(JSON value ERROR_VARIABLE error GET "${json}" ${ARGN})
   if(error)
-    list(APPEND failures "${name}: ${error}")
+    fail("${name}: ${error}")
     set(value "")
   endif()
   set(${var} "${value}" PARENT_SCOPE)
-  set(failures ${failures} PARENT_SCOPE)
+  set(failures "${failures}" PARENT_SCOPE)
 endfunction()
 
 # CMake's math() knows only 64-bit integers, so numbers are compared as integer counts of 1e-12.
@@ -78,7 +114,7 @@ endfunction()
 function(expect_near what text expected tolerance)
   to_pico(value "${text}")
   if(value STREQUAL "")
-    list(APPEND failures "${what} is '${text}', not a plain decimal number")
+    fail("${what} is '${text}', not a plain decimal number")
   else()
     math(EXPR difference "${value} - (${expected})")
     if(difference LESS 0)
@@ -87,87 +123,98 @@ function(expect_near what text expected tolerance)
     if(difference GREATER tolerance)
       from_pico(expected_text ${expected})
       from_pico(tolerance_text ${tolerance})
-      list(APPEND failures "${what} is ${text}, expected ${expected_text} within ${tolerance_text}")
+      fail("${what} is ${text}, expected ${expected_text} within ${tolerance_text}")
     endif()
   endif()
-  set(failures ${failures} PARENT_SCOPE)
+  set(failures "${failures}" PARENT_SCOPE)
 endfunction()
 
 # An incomplete result is still written, and says so: the status is 1 (with "incomplete" on stderr) exactly
-# when the written document records a failure, 0 otherwise.
-function(expect_status_follows_document name incomplete)
+# when the written document records a failure (at the keys given after `json`, if there), 0 otherwise.
+function(expect_status_follows_document name json)
+  string(JSON incomplete ERROR_VARIABLE missing GET "${json}" ${ARGN})
+  if(missing)
+    set(incomplete "")
+  endif()
   if(incomplete)
     if(NOT ${name}_status EQUAL 1 OR NOT "${${name}_output}" MATCHES "frontier: incomplete: ")
       string(CONCAT message "${name}: the document records a failure, but exit ${${name}_status}, expected 1 "
              "and 'frontier: incomplete:'\n${${name}_output}")
-      list(APPEND failures "${message}")
+      fail("${message}")
     endif()
   elseif(NOT ${name}_status EQUAL 0)
-    list(APPEND failures "${name}: exit ${${name}_status}, expected 0\n${${name}_output}")
+    fail("${name}: exit ${${name}_status}, expected 0\n${${name}_output}")
   endif()
-  set(failures ${failures} PARENT_SCOPE)
+  set(failures "${failures}" PARENT_SCOPE)
 endfunction()
 
 expect(list 0 "rrr.*planar RRR" list)
 expect(help 0 "boundary" --help)
-expect(unknown_mechanism 3 "no mechanism called 'scara'.*rrr" boundary scara --out ${WORK}/scara)
-expect(unknown_parameter 3 "no parameter 'l9'.*l1, l2, l3" boundary rrr --param l9=2 --out ${WORK}/p)
-expect(bad_number 2 "not a finite number" boundary rrr --param l1=4x --out ${WORK}/n)
-expect(bad_order 2 "order" boundary rrr --order 0 --out ${WORK}/o)
-file(WRITE ${WORK}/a-file "not a folder")
-expect(unwritable_output 4 "not a folder" boundary rrr --out ${WORK}/a-file)
-expect(start_off_the_boundary 3 "start point does not solve" boundary rrr --param l1=5 --out ${WORK}/s)
-foreach(dir scara p n o s)
-  if(EXISTS ${WORK}/${dir}/boundary.json)
-    list(APPEND failures "a failed run wrote ${dir}/boundary.json")
-  endif()
-endforeach()
-
-expect(boundary 0 "branches.*bifurcation points.*max residual" boundary rrr --quiet --out ${WORK}/rrr)
-foreach(f boundary.json branches.csv boundary.svg)
-  if(NOT EXISTS ${WORK}/rrr/${f})
-    list(APPEND failures "boundary rrr did not write ${f}")
-  endif()
-endforeach()
-file(GLOB leftovers ${WORK}/rrr/*.tmp-*)
-if(leftovers)
-  list(APPEND failures "temporary files left: ${leftovers}")
+expect(command_help 0 "Usage: [^\n]*frontier slices .*--z" slices --help)
+if(command_help_output MATCHES "error")
+  fail("slices --help printed an error:\n${command_help_output}")
 endif()
 
-# The 3-D commands refuse what does not apply before they compute anything, with status 2 and what to do.
-expect(slices_of_a_planar_mechanism 2 "slices cut a workspace with three outputs. 'rrr' has 2.*boundary rrr"
-       slices rrr --z 0.5 --out ${WORK}/e-planar)
-expect(slices_bad_level 2 "Could not convert: --z = abc" slices orthoglide --z abc --out ${WORK}/e-level)
-expect(unknown_kind 2 "--kind: bogus not in \\{serial,parallel,both\\}"
-       singularities fivebar --kind bogus --out ${WORK}/e-kind)
+# What CLI11 rejects is a command line error like any other: one line with the prefix, what to do, status 2.
+set(see_boundary_help "; run 'frontier boundary --help' for the usage\n$")
+expect_refused(unknown_option 2 "^frontier: error: [^\n]*not expected: --bogus${see_boundary_help}"
+               boundary rrr --bogus)
+expect_refused(missing_value 2 "^frontier: error: --z: [^\n]*missing; run 'frontier slices --help'"
+               slices orthoglide --z)
+expect_refused(missing_name 2 "^frontier: error: name is required${see_boundary_help}" boundary)
+expect(no_command 2 "^frontier: error: no command given; the commands are list, boundary, .*'frontier --help")
+expect(unknown_command 2 "^frontier: error: 'bogus' is not a command; the commands are list, boundary" bogus)
+
+expect_refused(unknown_mechanism 3 "no mechanism called 'scara'.*rrr" boundary scara)
+expect_refused(unknown_parameter 3 "no parameter 'l9'.*l1, l2, l3" boundary rrr --param l9=2)
+expect_refused(bad_number 2 "not a finite number" boundary rrr --param l1=4x)
+expect_refused(bad_order 2 "^frontier: error: --order: [^\n]*1 to 60${see_boundary_help}"
+               boundary rrr --order 0)
+file(WRITE ${WORK}/a-file "not a folder")
+expect(unwritable_output 4 "not a folder; give another --out" boundary rrr --out ${WORK}/a-file)
+# Checked before the computation, and nothing is created on the way.
+expect(output_below_a_file 4 "cannot create the output folder .*a-file is not a folder" boundary rrr
+       --out ${WORK}/a-file/sub)
+# The mechanism error comes from the computation itself, after the arguments were accepted.
+expect_refused(start_off_the_boundary 3
+               "^frontier: boundary of 'rrr'[^\n]*\nfrontier: error: .*start point does not solve"
+               boundary rrr --param l1=5)
+
+expect(boundary 0 "branches.*bifurcation points.*max residual" boundary rrr --quiet --out ${WORK}/rrr)
+expect_files("boundary rrr" ${WORK}/rrr boundary.json branches.csv boundary.svg)
+
+# The 3-D commands refuse what does not apply before they compute anything, with status 2 and what to do,
+# and leave no output folder behind.
+expect_refused(slices_of_a_planar_mechanism 2
+               "slices cut a workspace with three outputs. 'rrr' has 2.*boundary rrr" slices rrr --z 0.5)
+expect_refused(slices_bad_level 2
+               "^frontier: error: Could not convert: --z = abc; run 'frontier slices --help'"
+               slices orthoglide --z abc)
+expect_refused(unknown_kind 2 "^frontier: error: --kind: bogus not in \\{serial,parallel,both\\}; run"
+               singularities fivebar --kind bogus)
 # Orthoglide's serial singularities are surfaces: they are traced only in slices.
-expect(surfaces_without_levels 2 "serial singularities of 'orthoglide' are surfaces: give slice levels"
-       singularities orthoglide --out ${WORK}/e-surfaces)
-expect(curves_with_levels 2 "serial singularities of 'fivebar' are curves: slice levels.*only to surfaces"
-       singularities fivebar --z 0.5 --out ${WORK}/e-curves)
-expect(surface_of_a_planar_mechanism 2 "boundary surface needs three outputs. 'rrr' has 2.*boundary rrr"
-       surface rrr --out ${WORK}/e-surface)
-foreach(dir e-planar e-level e-kind e-surfaces e-curves e-surface)
-  file(GLOB written ${WORK}/${dir}/*.json)
-  if(written)
-    list(APPEND failures "a failed run wrote ${written}")
-  endif()
-endforeach()
+expect_refused(surfaces_without_levels 2
+               "serial singularities of 'orthoglide' are surfaces: give slice levels"
+               singularities orthoglide)
+# Both systems of the five-bar are refused, each on a line of its own, before either is traced.
+string(CONCAT both_curves "^frontier: error: the serial singularities of 'fivebar' are curves: slice levels"
+       "[^\n]*only to surfaces\nfrontier: error: the parallel singularities of 'fivebar' are curves")
+expect_refused(curves_with_levels 2 "${both_curves}" singularities fivebar --z 0.5)
+expect_refused(surface_of_a_planar_mechanism 2
+               "boundary surface needs three outputs. 'rrr' has 2.*boundary rrr" surface rrr)
 
 # Two z slices of the Orthoglide, the intersection of three capsules of radius 1 around [0, 2 e_i]. For
 # z >= 1/sqrt(2) the slice of the z capsule is the unit disk and those of the x and y capsules are bands of
 # half-width r = sqrt(1 - z^2) ending in disks of radius r at the origin: they meet in the square [0, r]^2
 # and three quarter disks, of area r^2 (1 + 3 pi / 4). The engine traces that boundary exactly (to 1e-9).
 expect(slices 0 "slices +2\n.*written to" slices orthoglide --z 0.8,0.99 --quiet --out ${WORK}/ortho)
-expect_files("slices orthoglide" ${WORK}/ortho slices.json slices.csv slices.svg)
-if(EXISTS ${WORK}/ortho/slices_phi.svg)
-  list(APPEND failures "slices with z levels only drew a phi figure")
-endif()
-if(EXISTS ${WORK}/ortho/slices.json)
-  file(READ ${WORK}/ortho/slices.json json)
+# z levels only: no figure of phi slices.
+expect_files("slices orthoglide" ${WORK}/ortho slices.json slices.csv slices.svg NOT slices_phi.svg)
+read_output(json ${WORK}/ortho/slices.json)
+if(json)
   string(JSON count ERROR_VARIABLE error LENGTH "${json}" slices)
   if(NOT count EQUAL 2)
-    list(APPEND failures "slices.json: ${count} slices, expected 2 ${error}")
+    fail("slices.json: ${count} slices, expected 2 ${error}")
   else()
     set(i 0)
     foreach(z_percent 80 99)  # the levels in units of 0.01
@@ -176,7 +223,7 @@ if(EXISTS ${WORK}/ortho/slices.json)
       json_get(level slices.json "${slice}" level)
       json_get(area slices.json "${json}" slices ${i} workspace area)
       if(NOT family STREQUAL "z")
-        list(APPEND failures "slices.json: slice ${i} is of family '${family}', expected z")
+        fail("slices.json: slice ${i} is of family '${family}', expected z")
       endif()
       math(EXPR expected_level "${z_percent} * 10000000000")
       expect_near("slice ${i}: level" "${level}" ${expected_level} 1000)
@@ -187,17 +234,17 @@ if(EXISTS ${WORK}/ortho/slices.json)
     endforeach()
   endif()
 endif()
-if(EXISTS ${WORK}/ortho/slices.csv)
-  # One header, then the branch samples of both slices, each row tagged with its system, family and level.
-  file(READ ${WORK}/ortho/slices.csv csv)
+# One header, then the branch samples of both slices, each row tagged with its system, family and level.
+read_output(csv ${WORK}/ortho/slices.csv)
+if(csv)
   if(NOT csv MATCHES "^system,slice,level,branch,")
-    list(APPEND failures "slices.csv does not begin with its header")
+    fail("slices.csv does not begin with its header")
   endif()
   string(REGEX MATCHALL "\nserial,z,[^,\n]*," tags "${csv}")
   list(REMOVE_DUPLICATES tags)
   list(LENGTH tags tag_count)
   if(NOT tag_count EQUAL 2)
-    list(APPEND failures "slices.csv has rows for ${tag_count} levels, expected 2: ${tags}")
+    fail("slices.csv has rows for ${tag_count} levels, expected 2: ${tags}")
   endif()
 endif()
 
@@ -205,49 +252,47 @@ endif()
 # every phi slice today (at 0 a branch ends at a singular point of the solution set), so completeness is
 # not asked, only that the status tells the truth about it.
 run(phi_slice slices orthoglide --phi 0 --quiet --out ${WORK}/phi)
-expect_files("slices --phi" ${WORK}/phi slices.json slices.csv slices_phi.svg)
-if(EXISTS ${WORK}/phi/slices.svg)
-  list(APPEND failures "slices with a phi level only drew a z figure")
-endif()
-if(EXISTS ${WORK}/phi/slices.json)
-  file(READ ${WORK}/phi/slices.json json)
+expect_files("slices --phi" ${WORK}/phi slices.json slices.csv slices_phi.svg NOT slices.svg)
+read_output(json ${WORK}/phi/slices.json)
+if(json)
   json_get(family "slices --phi" "${json}" slices 0 slice family)
   json_get(level "slices --phi" "${json}" slices 0 slice level)
   if(NOT family STREQUAL "phi" OR NOT level EQUAL 0)
-    list(APPEND failures "slices --phi 0: the slice is '${family}' at ${level}, expected phi at 0")
+    fail("slices --phi 0: the slice is '${family}' at ${level}, expected phi at 0")
   endif()
+  expect_status_follows_document(phi_slice "${json}" slices 0 failure)
+  # A failure of several lines (one a branch that ended early) is one message: its first line has the
+  # prefix and the slice, the others are indented under it (run() checks that no line goes without either).
   string(JSON failure ERROR_VARIABLE missing GET "${json}" slices 0 failure)
-  if(missing)
-    set(failure "")
+  if(NOT missing AND failure MATCHES "\n" AND NOT phi_slice_output MATCHES
+                                                "\nfrontier: incomplete: phi = 0 deg: [^\n]*\n +[^ \n]")
+    fail("slices --phi: a failure of several lines is not shown as one:\n${phi_slice_output}")
   endif()
-  expect_status_follows_document(phi_slice "${failure}")
 else()
-  list(APPEND failures "slices --phi: exit ${phi_slice_status}\n${phi_slice_output}")
+  fail("slices --phi: exit ${phi_slice_status}\n${phi_slice_output}")
 endif()
 
 # Both kinds of singularity of the five-bar: planar curves, one document per system.
 expect(singularities 0 "mechanism +fivebar.*written to" singularities fivebar --quiet --out ${WORK}/fivebar)
 expect_files("singularities fivebar" ${WORK}/fivebar singularities.json singularities.csv singularities.svg)
-if(EXISTS ${WORK}/fivebar/singularities.json)
-  file(READ ${WORK}/fivebar/singularities.json json)
+read_output(json ${WORK}/fivebar/singularities.json)
+if(json)
   foreach(system serial parallel)
     string(JSON count ERROR_VARIABLE error LENGTH "${json}" ${system})
     if(NOT count EQUAL 1)
-      list(APPEND failures "singularities.json: '${system}' has ${count} documents, expected 1 ${error}")
+      fail("singularities.json: '${system}' has ${count} documents, expected 1 ${error}")
       continue()
     endif()
     json_get(name singularities.json "${json}" ${system} 0 system)
     string(JSON branches ERROR_VARIABLE error LENGTH "${json}" ${system} 0 branches)
     if(NOT name STREQUAL system OR NOT branches GREATER 0)
-      list(APPEND failures "singularities.json: '${system}' holds '${name}' with ${branches} branches")
+      fail("singularities.json: '${system}' holds '${name}' with ${branches} branches")
     endif()
   endforeach()
 endif()
-if(EXISTS ${WORK}/fivebar/singularities.csv)
-  file(READ ${WORK}/fivebar/singularities.csv csv)
-  if(NOT csv MATCHES "\nserial,none," OR NOT csv MATCHES "\nparallel,none,")
-    list(APPEND failures "singularities.csv lacks the rows of one of the systems")
-  endif()
+read_output(csv ${WORK}/fivebar/singularities.csv)
+if(csv AND (NOT csv MATCHES "\nserial,none," OR NOT csv MATCHES "\nparallel,none,"))
+  fail("singularities.csv lacks the rows of one of the systems")
 endif()
 
 # The 2R arm's outputs are its joint-driven end-effector: R_u is the identity, never singular. Asking for
@@ -255,14 +300,14 @@ endif()
 expect(no_parallel_singularities 0 "no joint-space sample projects onto the parallel system.*none at all"
        singularities rr --kind parallel --out ${WORK}/rr-parallel)
 expect_files("singularities rr --kind parallel" ${WORK}/rr-parallel singularities.json singularities.csv)
-if(EXISTS ${WORK}/rr-parallel/singularities.json)
-  file(READ ${WORK}/rr-parallel/singularities.json json)
+read_output(json ${WORK}/rr-parallel/singularities.json)
+if(json)
   string(JSON branches ERROR_VARIABLE error LENGTH "${json}" parallel 0 branches)
   string(JSON serial ERROR_VARIABLE not_traced GET "${json}" serial)
   if(NOT branches EQUAL 0 OR NOT not_traced)
     string(CONCAT message "singularities rr --kind parallel: ${branches} parallel branches (expected 0), "
            "serial traced: ${serial}")
-    list(APPEND failures "${message}")
+    fail("${message}")
   endif()
 endif()
 
@@ -273,11 +318,7 @@ expect_files("surface orthoglide" ${WORK}/surface surface.json surface.ply surfa
              interior.ply interior.obj)
 if(EXISTS ${WORK}/surface/surface.json AND EXISTS ${WORK}/surface/surface.ply)
   file(READ ${WORK}/surface/surface.json json)
-  string(JSON failure ERROR_VARIABLE missing GET "${json}" failures)
-  if(missing)
-    set(failure "")
-  endif()
-  expect_status_follows_document(surface "${failure}")
+  expect_status_follows_document(surface "${json}" failures)
   json_get(vertices surface.json "${json}" outer vertices)
   json_get(triangles surface.json "${json}" outer triangles)
   # A well-formed ASCII PLY header, then exactly the vertices and triangles it announces, as surface.json.
@@ -292,7 +333,7 @@ if(EXISTS ${WORK}/surface/surface.json AND EXISTS ${WORK}/surface/surface.ply)
      OR NOT m GREATER 0)
     list(SUBLIST ply 0 10 head)
     list(JOIN head "\n" head)
-    list(APPEND failures "surface.ply: a malformed header (vertices '${n}', faces '${m}'):\n${head}")
+    fail("surface.ply: a malformed header (vertices '${n}', faces '${m}'):\n${head}")
   else()
     # After the header: n lines of three numbers, then m lines "3 i j k", and nothing else.
     set(number "-?[0-9.]+(e[-+][0-9]+)?")
@@ -308,12 +349,12 @@ if(EXISTS ${WORK}/surface/surface.json AND EXISTS ${WORK}/surface/surface.ply)
     if(NOT vertex_count EQUAL n OR NOT face_count EQUAL m OR NOT rest_count EQUAL m)
       string(CONCAT message "surface.ply announces ${n} vertices and ${m} faces, but its header is followed "
              "by ${vertex_count} vertex lines, then ${face_count} faces in ${rest_count} lines")
-      list(APPEND failures "${message}")
+      fail("${message}")
     endif()
     if(NOT n EQUAL vertices OR NOT m EQUAL triangles)
       string(CONCAT message "surface.ply has ${n} vertices and ${m} faces, surface.json says ${vertices} and "
              "${triangles}")
-      list(APPEND failures "${message}")
+      fail("${message}")
     endif()
   endif()
   # The OBJ holds the same mesh.
@@ -324,13 +365,12 @@ if(EXISTS ${WORK}/surface/surface.json AND EXISTS ${WORK}/surface/surface.ply)
   if(NOT obj_n EQUAL vertices OR NOT obj_m EQUAL triangles)
     string(CONCAT message "surface.obj has ${obj_n} vertices and ${obj_m} faces, surface.json says "
            "${vertices} and ${triangles}")
-    list(APPEND failures "${message}")
+    fail("${message}")
   endif()
 else()
-  list(APPEND failures "surface orthoglide: exit ${surface_status}\n${surface_output}")
+  fail("surface orthoglide: exit ${surface_status}\n${surface_output}")
 endif()
 
-if(failures)
-  list(JOIN failures "\n---\n" text)
-  message(FATAL_ERROR "${text}")
+if(NOT failures STREQUAL "")
+  message(FATAL_ERROR "${failures}")
 endif()
