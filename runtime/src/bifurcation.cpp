@@ -76,6 +76,57 @@ class SecondOrder {
   ScratchTape tape_;
 };
 
+// The unit roots ξ of ξ^T A_i ξ = 0 (i < m - 1) in R^m, mapped to tangents t = Φ ξ, equal up to sign kept
+// once: Newton's method on (ξ^T A_i ξ, |ξ|² - 1) from points spread over the sphere. MaxM bounds m at
+// compile time (Eigen::Dynamic: no bound), so that the iteration's matrices live on the stack.
+constexpr int kSmallSphere = 8;
+template <int MaxM>
+std::vector<Eigen::VectorXd> sphere_roots(const std::vector<Eigen::MatrixXd>& A, const Eigen::MatrixXd& Phi) {
+  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxM, 1>;
+  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, MaxM, MaxM>;
+  const Eigen::Index m = Phi.cols();
+  std::vector<Matrix> quadrics;
+  for (const Eigen::MatrixXd& a : A) quadrics.emplace_back(a);
+  std::vector<Eigen::VectorXd> roots;
+  constexpr int kStarts = 400;
+  Vector xi(m), F(m), step(m), Axi(m);
+  Matrix D(m, m);
+  Eigen::ColPivHouseholderQR<Matrix> qr(m, m);
+  for (int s = 0; s < kStarts; ++s) {
+    // Points spread over the sphere: a deterministic low-discrepancy sequence of directions.
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const double q = std::fmod((s + 1) * std::sqrt(2.0 + 3.0 * static_cast<double>(j)), 1.0);
+      xi[j] = 2 * q - 1;
+    }
+    if (xi.norm() < 1e-3) continue;
+    xi.normalize();
+    bool converged = false;
+    for (int it = 0; it < 50; ++it) {
+      for (Eigen::Index i = 0; i + 1 < m; ++i) {
+        Axi.noalias() = quadrics[static_cast<std::size_t>(i)] * xi;
+        F[i] = xi.dot(Axi);
+        D.row(i) = 2 * Axi.transpose();
+      }
+      F[m - 1] = xi.squaredNorm() - 1;
+      D.row(m - 1) = 2 * xi.transpose();
+      qr.compute(D);
+      step = qr.solve(-F);
+      if (!step.allFinite()) break;
+      xi += step;
+      if (step.norm() < 1e-14) {
+        converged = F.norm() < 1e-10;
+        break;
+      }
+    }
+    if (!converged) continue;
+    const Eigen::VectorXd t = (Phi * xi).normalized();
+    bool known = false;
+    for (const Eigen::VectorXd& r : roots) known = known || std::fabs(std::fabs(r.dot(t)) - 1) < 1e-8;
+    if (!known) roots.push_back(t);
+  }
+  return roots;
+}
+
 // Branch tangents at a point of co-rank c >= 2: t = Φ ξ with |ξ| = 1 and ψ_i^T R''[t, t] = 0 for each of the
 // c left null vectors, i.e. c quadratic forms ξ^T A_i ξ = 0 on the unit sphere of R^(c+1). Newton's method on
 // (ξ^T A_i ξ = 0, |ξ|² = 1) from points spread over the sphere finds every root; roots equal up to sign are
@@ -100,43 +151,10 @@ std::vector<Eigen::VectorXd> degenerate_tangents(const Residual& residual, const
       }
     }
   }
-  std::vector<Eigen::VectorXd> roots;
-  constexpr int kStarts = 400;
-  for (int s = 0; s < kStarts; ++s) {
-    // Points spread over the sphere: a deterministic low-discrepancy sequence of directions.
-    Eigen::VectorXd xi(m);
-    for (Eigen::Index j = 0; j < m; ++j) {
-      const double q = std::fmod((s + 1) * std::sqrt(2.0 + 3.0 * static_cast<double>(j)), 1.0);
-      xi[j] = 2 * q - 1;
-    }
-    if (xi.norm() < 1e-3) continue;
-    xi.normalize();
-    bool converged = false;
-    for (int it = 0; it < 50; ++it) {
-      Eigen::VectorXd F(m);
-      Eigen::MatrixXd D(m, m);
-      for (Eigen::Index i = 0; i + 1 < m; ++i) {
-        F[i] = xi.dot(A[static_cast<std::size_t>(i)] * xi);
-        D.row(i) = 2 * (A[static_cast<std::size_t>(i)] * xi).transpose();
-      }
-      F[m - 1] = xi.squaredNorm() - 1;
-      D.row(m - 1) = 2 * xi.transpose();
-      const Eigen::VectorXd step = D.colPivHouseholderQr().solve(-F);
-      if (!step.allFinite()) break;
-      xi += step;
-      if (step.norm() < 1e-14) {
-        converged = F.norm() < 1e-10;
-        break;
-      }
-    }
-    if (!converged) continue;
-    const Eigen::VectorXd t = (Phi * xi).normalized();
-    bool known = false;
-    for (const Eigen::VectorXd& r : roots) known = known || std::fabs(std::fabs(r.dot(t)) - 1) < 1e-8;
-    if (!known) {
-      roots.push_back(t);
-    }
-  }
+  // Each start costs up to 50 small QR solves: with matrices of a bounded size on the stack the 400 starts
+  // allocate nothing (they were a third of the time of an Orthoglide slice, where the roots form a curve).
+  std::vector<Eigen::VectorXd> roots =
+      m <= kSmallSphere ? sphere_roots<kSmallSphere>(A, Phi) : sphere_roots<Eigen::Dynamic>(A, Phi);
   std::vector<Eigen::VectorXd> tangents;
   for (const Eigen::VectorXd& r : roots) {
     tangents.push_back(r);
