@@ -448,27 +448,33 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     Eigen::VectorXd t = start.t.normalized();
     Patch lead_in;
     const bool from_node = start.node >= 0;
-    bool auxiliary_only = false;  // this branch moves only ξ: it ends at its first node
+    bool xi_only = false;         // this start moves only ξ
+    bool auxiliary_only = false;  // ... on a surface of solutions: it ends at its first node
+    std::size_t visit = 0;
     if (options.configuration) {
       const Eigen::VectorXd m = configuration_motion(options, start.U, t, scale);
-      const std::size_t k = visit_at(start.U);
-      if (m.norm() < kStill) {
-        auxiliary_only = true;
-        if (from_node) {
-          if (visits[k].auxiliary_from >= 0 && visits[k].auxiliary_from != start.node) continue;
-          visits[k].auxiliary_from = start.node;
-        }
-      } else if (from_node && !claim(k, m)) {
-        continue;
-      }
+      visit = visit_at(start.U);
+      xi_only = m.norm() < kStill;
+      if (!xi_only && from_node && !claim(visit, m)) continue;
+      auxiliary_only = xi_only && !from_node;
     }
     std::optional<Residual> sheet;  // the pinned system, where this start lies on a surface of solutions
     if (from_node) {
       double offset = options.start_offset * scale;
       if (options.configuration) {
         if (const std::optional<Eigen::VectorXd> P = project(residual, start.U + offset * t, eps)) {
-          sheet = sheet_system(residual, options, *P, scale, auxiliary_only);
+          sheet = sheet_system(residual, options, *P, scale, xi_only);
         }
+      }
+      // A circle of ξ at a configuration that is a point of its own (the joints of an arm all at their
+      // limits: R_v = 0 there, and every unit ξ solves) is a curve like any other, traced whole through
+      // its nodes. Where ξ is free along a whole curve of configurations (a sheet), there is such a circle
+      // at every configuration of the curve and every crossing would start more: there the tangents that
+      // move only ξ are followed from one node of the configuration, each to its first node.
+      if (xi_only && sheet) {
+        auxiliary_only = true;
+        if (visits[visit].auxiliary_from >= 0 && visits[visit].auxiliary_from != start.node) continue;
+        visits[visit].auxiliary_from = start.node;
       }
       const Residual& system = sheet ? *sheet : residual;
       // The bridge from the node to the first corrected point must stay on the curve to the tolerance.

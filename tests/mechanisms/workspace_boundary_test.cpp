@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "frontier/inverse_kinematics.hpp"
 #include "output/boundary_json.hpp"
@@ -33,6 +35,47 @@ TEST(WorkspaceBoundary, RrrEverySampleSatisfiesTheBoundarySystem) {
   EXPECT_LE(worst, bound);
   EXPECT_NEAR(worst, b.max_residual, 1e-15);
   EXPECT_TRUE(b.failure.empty()) << b.failure;
+}
+
+// With every joint at a limit (v_i = ±π/2, where dθ_i/dv_i = 0) R_v vanishes, and every unit ξ solves the
+// boundary system at that configuration: a circle of ξ, met by the branches that reach the configuration.
+// Each such circle is a curve of the graph, traced whole (up to the sign of ξ) through its nodes, as
+// AUTO-07p traces it (bench/peers): every point of it lies within the sample spacing of a branch.
+TEST(WorkspaceBoundary, RrrCirclesOfXiAtTheJointLimitsAreTracedWhole) {
+  const WorkspaceBoundary& b = rrr();
+  const double spacing = 0.005 * b.scale;
+  std::vector<Eigen::VectorXd> samples;
+  for (const auto& branch : b.graph.branches) {
+    for (const Eigen::VectorXd& U : branch.samples(spacing)) samples.push_back(U);
+  }
+  const double l[3] = {4.0, 2.0, 1.0};
+  for (int signs = 0; signs < 8; ++signs) {
+    Eigen::VectorXd U(7);
+    double theta = 0.0;
+    U[0] = U[1] = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double v = (signs >> i & 1) ? M_PI / 2 : -M_PI / 2;
+      U[2 + i] = v;
+      theta += M_PI / 3 * std::sin(v);
+      U[0] += l[i] * std::cos(theta);
+      U[1] += l[i] * std::sin(theta);
+    }
+    double worst = 0.0;
+    for (int k = 0; k < 64; ++k) {
+      const double phi = M_PI * k / 64;  // half the circle: ξ and -ξ are the same point
+      U[5] = std::cos(phi);
+      U[6] = std::sin(phi);
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const Eigen::VectorXd& S : samples) {
+        nearest = std::min(nearest, (S - U).norm());
+        Eigen::VectorXd mirrored = S;
+        mirrored.tail(2) *= -1.0;
+        nearest = std::min(nearest, (mirrored - U).norm());
+      }
+      worst = std::max(worst, nearest);
+    }
+    EXPECT_LE(worst, spacing) << "joints at v = " << U.segment(2, 3).transpose();
+  }
 }
 
 // Every configuration of the joint space, sampled on a grid and rasterised: the pixels on the edge of the
