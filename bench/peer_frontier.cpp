@@ -1,8 +1,9 @@
 // Frontier's side of bench/run-peers: the complete boundary graph of a mechanism, repeated, as one JSON
 // object on stdout (median wall and CPU time, branches, distinct points, residuals), so that the script can
-// set it beside AUTO-07p's summary. The graph only: AUTO-07p computes no classification either.
+// set it beside AUTO-07p's summary. The graph only (seeds included): AUTO-07p computes no classification
+// either. With --z, the slice z = LEVEL of a spatial workspace (the Orthoglide rows of bench/run-peers).
 //
-//   peer_frontier NAME ORDER REPEAT
+//   peer_frontier NAME ORDER REPEAT [--z LEVEL]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -24,14 +25,19 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::fprintf(stderr, "usage: peer_frontier NAME ORDER REPEAT\n");
+  if (argc != 4 && !(argc == 6 && std::string(argv[4]) == "--z")) {
+    std::fprintf(stderr, "usage: peer_frontier NAME ORDER REPEAT [--z LEVEL]\n");
     return 2;
   }
   const frontier::MechanismModel& m = frontier::find_mechanism(argv[1]);
   frontier::BoundaryRequest request;
   request.order = std::stoi(argv[2]);
   request.classify = false;
+  std::vector<frontier::MechanismModel::Slice> slices;
+  if (argc == 6) {
+    request.slice = frontier::z_slice(std::stod(argv[5]));
+    slices.push_back(request.slice->equation());
+  }
   const int repeat = std::max(1, std::stoi(argv[3]));
   std::vector<double> wall, cpu;
   frontier::WorkspaceBoundary b;
@@ -44,7 +50,7 @@ int main(int argc, char** argv) {
   }
   // The points each method puts on the curve by construction: the patch starts, each corrected by Newton (for
   // order 1, the corrected end of the previous step).
-  const frontier::Residual R = m.boundary(b.parameters);
+  const frontier::Residual R = m.boundary(b.parameters, slices);
   double at_steps = 0;
   for (const frontier::Branch& branch : b.graph.branches) {
     for (const frontier::Patch& p : branch.patches) {
@@ -72,9 +78,12 @@ int main(int argc, char** argv) {
   std::printf(
       "{\"method\": \"Frontier %s\", \"order\": %d, \"repetitions\": %d, \"wall_s_median\": %.6f, "
       "\"cpu_s_median\": %.6f, \"branches\": %zu, \"points\": %zu, \"points_distinct\": %d, \"patches\": %d, "
-      "\"max_residual_samples\": %.3e, \"max_residual_steps\": %.3e, \"bound\": %.3e}\n",
+      "\"max_residual_samples\": %.3e, \"max_residual_steps\": %.3e, \"bound\": %.3e, \"z\": %s, "
+      "\"complete\": %s}\n",
       request.order == 1 ? "first order (Euler-Newton)" : "ANM", request.order, repeat, median(wall),
       median(cpu), b.graph.branches.size(), b.graph.nodes.size(), distinct, b.patches, b.max_residual,
-      at_steps, b.anm.tolerance * b.scale);
+      at_steps, b.anm.tolerance * b.scale,
+      request.slice ? std::to_string(request.slice->level).c_str() : "null",
+      b.failure.empty() ? "true" : "false");
   return 0;
 }
