@@ -51,8 +51,9 @@ constexpr double kStagnation = 1e-10;
 }  // namespace
 
 InverseKinematics::InverseKinematics(LoopResidual residual, int outputs, int inputs, int equations,
-                                     InverseKinematicsOptions options)
+                                     InverseKinematicsOptions options, LoopJacobian jacobian)
     : residual_(std::move(residual)),
+      jacobian_(std::move(jacobian)),
       outputs_(outputs),
       inputs_(inputs),
       equations_(equations),
@@ -133,7 +134,10 @@ bool InverseKinematics::iterate(const Eigen::VectorXd& u, Eigen::VectorXd& v, Wo
   }
   for (int it = 0; it < options_.max_iterations; ++it) {
     if (R.lpNorm<Eigen::Infinity>() <= options_.tolerance) return true;
-    for (int j = 0; j < inputs_; ++j) {
+    if (jacobian_) {
+      jacobian_(u.data(), v.data(), w.Rp.data(), J.data());
+    }
+    for (int j = 0; !jacobian_ && j < inputs_; ++j) {
       const double h = kDifferenceStep * std::max(1.0, std::fabs(v[j]));
       w.vp = v;
       w.vm = v;

@@ -16,14 +16,15 @@ std::string count(int n, const char* what) { return std::to_string(n) + " " + wh
 const char* to_string(Singularity kind) { return kind == Singularity::kSerial ? "serial" : "parallel"; }
 
 MechanismModel::MechanismModel(std::string name, std::string source, MechanismSpec spec, Sizes sizes,
-                               System serial, System parallel, Loop loop)
+                               System serial, System parallel, Loop loop, LoopJacobian loop_jacobian)
     : name_(std::move(name)),
       source_(std::move(source)),
       spec_(std::move(spec)),
       sizes_(sizes),
       serial_(std::move(serial)),
       parallel_(std::move(parallel)),
-      loop_(std::move(loop)) {
+      loop_(std::move(loop)),
+      loop_jacobian_(std::move(loop_jacobian)) {
   const std::string where = source_ + ": mechanism '" + name_ + "': ";
   std::vector<std::string> problems;
   if (!serial_ && !parallel_) problems.push_back("neither a serial nor a parallel system was generated");
@@ -163,6 +164,14 @@ std::function<void(const double*, const double*, double*)> MechanismModel::loop(
     const std::vector<double>& parameters) const {
   return [f = loop_, parameters](const double* u, const double* v, double* RW) {
     f(u, v, parameters.data(), RW);
+  };
+}
+
+std::function<void(const double*, const double*, double*, double*)> MechanismModel::loop_jacobian(
+    const std::vector<double>& parameters) const {
+  if (!loop_jacobian_) return {};
+  return [f = loop_jacobian_, parameters](const double* u, const double* v, double* RW, double* Rv) {
+    f(u, v, parameters.data(), RW, Rv);
   };
 }
 

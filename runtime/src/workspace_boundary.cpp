@@ -217,6 +217,7 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
   const Residual residual = mechanism.boundary(out.parameters, slices, request.kind);
   const bool serial = request.kind == Singularity::kSerial;
   const auto loop = mechanism.loop(out.parameters);
+  const auto loop_rv = mechanism.loop_jacobian(out.parameters);
   const MechanismModel::Sizes& sizes = mechanism.sizes();
   const int nu = sizes.outputs, nv = sizes.inputs, ne = sizes.equations;
 
@@ -283,7 +284,7 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
   // it starts in, so the outer boundary is always seeded.
   InverseKinematicsOptions ik_options;
   ik_options.tolerance = 1e-10 * out.scale;
-  const InverseKinematics ik(loop, nu, nv, ne, ik_options);
+  const InverseKinematics ik(loop, nu, nv, ne, ik_options, loop_rv);
   if (serial && (nu == 2 || request.slice) && request.ray_seeds > 0) {
     // The bisection only needs to come near the boundary: the projection puts the point on it. Few starts
     // keep the unreachable half of the steps cheap; a point wrongly taken as unreachable only moves the
@@ -297,7 +298,7 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
     // quadratically, so a start whose |R|^2 has not halved in three iterations is given up.
     ray_options.min_progress = 0.5;
     ray_options.progress_window = 3;
-    const InverseKinematics ray_ik(loop, nu, nv, ne, ray_options);
+    const InverseKinematics ray_ik(loop, nu, nv, ne, ray_options, loop_rv);
     // The plane's coordinates of u, and back.
     auto to_u = [&out](const Eigen::Vector2d& p) { return out.output_point(p); };
     auto to_plane = [&out](const Eigen::VectorXd& u) { return out.plane_point(u); };

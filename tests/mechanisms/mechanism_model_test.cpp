@@ -118,6 +118,35 @@ TEST(Mechanisms, BoundaryJacobianOnJetsMatchesTheTape) {
   }
 }
 
+// Inverse kinematics takes R_v from the generated tangent (MechanismModel::loop_jacobian), where the serial
+// system exists: checked against central differences of the mechanism's own RW, the independent route.
+TEST(Mechanisms, LoopJacobianIsTheCentralDifferenceOfTheLoop) {
+  for (const MechanismModel& m : frontier::registered_mechanisms()) {
+    const auto Rv = m.loop_jacobian(m.parameters());
+    ASSERT_EQ(static_cast<bool>(Rv), m.has(frontier::Singularity::kSerial)) << m.name();
+    if (!Rv) continue;
+    const auto loop = m.loop(m.parameters());
+    const int nu = m.sizes().outputs, nv = m.sizes().inputs, ne = m.sizes().equations;
+    const Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(nu, 0.3, 1.1),
+                          v = Eigen::VectorXd::LinSpaced(nv, -0.6, 0.8);
+    Eigen::VectorXd RW(ne), expected(ne);
+    Eigen::MatrixXd J(ne, nv);
+    Rv(u.data(), v.data(), RW.data(), J.data());
+    loop(u.data(), v.data(), expected.data());
+    EXPECT_LE((RW - expected).lpNorm<Eigen::Infinity>(), 1e-14) << m.name();
+    constexpr double h = 1e-6;
+    for (int k = 0; k < nv; ++k) {
+      Eigen::VectorXd vp = v, vm = v, Rp(ne), Rm(ne);
+      vp[k] += h;
+      vm[k] -= h;
+      loop(u.data(), vp.data(), Rp.data());
+      loop(u.data(), vm.data(), Rm.data());
+      EXPECT_LE(((Rp - Rm) / (2 * h) - J.col(k)).lpNorm<Eigen::Infinity>(), 1e-7)
+          << m.name() << " column " << k;
+    }
+  }
+}
+
 // The parallel system is RW = 0, (R_u)^T xi = 0, xi.xi = 1: for the five-bar, whose rows of R_u are
 // 2 (P - B_i), checked against that closed form at an arbitrary point.
 TEST(Mechanisms, ParallelSystemIsTheOutputJacobianTransposedTimesXi) {

@@ -64,28 +64,45 @@ TEST(InverseKinematics, ReachesEveryPointOfAGridInsideTheRRWorkspace) {
   }
 }
 
-TEST(InverseKinematics, TellsTheInsideFromTheOutsideOfEveryRRSideAtTheClassificationOffset) {
-  const InverseKinematics ik(kRR, 2, 2, 2);
-  // The middle of each of the four sides: (joint at a limit, direction out of the range).
-  struct Side {
-    double q1, q2;
-    int joint;
-    double outward;
-  };
-  const Side sides[] = {{-M_PI / 2, M_PI / 2, 0, -1.0},
-                        {M_PI / 2, M_PI / 2, 0, 1.0},
-                        {0.0, M_PI / 6, 1, -1.0},
-                        {0.0, 5 * M_PI / 6, 1, 1.0}};
-  for (const Side& side : sides) {
-    // Moving along +-dp/dq_joint crosses the side transversally; the map q -> p is one-to-one on the joint
-    // box (sin q2 > 0), so the point just outside has no other preimage.
-    const Eigen::Vector2d out = side.outward * rr_partial(side.q1, side.q2, side.joint).normalized();
-    const Eigen::Vector2d p = rr_point(side.q1, side.q2);
-    EXPECT_TRUE(ik.reachable(p - kSideOffset * out)) << "just inside, joint " << side.joint;
-    EXPECT_FALSE(ik.reachable(p + kSideOffset * out)) << "just outside, joint " << side.joint;
+// R and its exact R_v, for the solver's Jacobian route (MechanismModel::loop_jacobian gives it from the
+// generated tangent); without it the solver differentiates R by central differences.
+const frontier::LoopJacobian kRRJacobian = [](const double* u, const double* v, double* R, double* J) {
+  kRR(u, v, R);
+  const double q1 = kC1 + kR1 * std::sin(v[0]);
+  const double q2 = kC2 + kR2 * std::sin(v[1]);
+  const double dq[2] = {kR1 * std::cos(v[0]), kR2 * std::cos(v[1])};
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector2d d = -dq[k] * rr_partial(q1, q2, k);
+    J[0 + 2 * k] = d.x();
+    J[1 + 2 * k] = d.y();
   }
-  EXPECT_FALSE(ik.reachable(Eigen::Vector2d(3.0, 0.0)));  // beyond l1 + l2
-  EXPECT_FALSE(ik.reachable(Eigen::Vector2d(0.0, 0.0)));  // the base: needs q2 = pi
+};
+
+TEST(InverseKinematics, TellsTheInsideFromTheOutsideOfEveryRRSideAtTheClassificationOffset) {
+  for (const bool exact : {false, true}) {
+    SCOPED_TRACE(exact ? "exact Jacobian" : "central differences");
+    const InverseKinematics ik(kRR, 2, 2, 2, {}, exact ? kRRJacobian : frontier::LoopJacobian());
+    // The middle of each of the four sides: (joint at a limit, direction out of the range).
+    struct Side {
+      double q1, q2;
+      int joint;
+      double outward;
+    };
+    const Side sides[] = {{-M_PI / 2, M_PI / 2, 0, -1.0},
+                          {M_PI / 2, M_PI / 2, 0, 1.0},
+                          {0.0, M_PI / 6, 1, -1.0},
+                          {0.0, 5 * M_PI / 6, 1, 1.0}};
+    for (const Side& side : sides) {
+      // Moving along +-dp/dq_joint crosses the side transversally; the map q -> p is one-to-one on the joint
+      // box (sin q2 > 0), so the point just outside has no other preimage.
+      const Eigen::Vector2d out = side.outward * rr_partial(side.q1, side.q2, side.joint).normalized();
+      const Eigen::Vector2d p = rr_point(side.q1, side.q2);
+      EXPECT_TRUE(ik.reachable(p - kSideOffset * out)) << "just inside, joint " << side.joint;
+      EXPECT_FALSE(ik.reachable(p + kSideOffset * out)) << "just outside, joint " << side.joint;
+    }
+    EXPECT_FALSE(ik.reachable(Eigen::Vector2d(3.0, 0.0)));  // beyond l1 + l2
+    EXPECT_FALSE(ik.reachable(Eigen::Vector2d(0.0, 0.0)));  // the base: needs q2 = pi
+  }
 }
 
 TEST(InverseKinematics, IsDeterministic) {

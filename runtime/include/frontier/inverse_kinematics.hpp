@@ -38,6 +38,9 @@ namespace frontier {
 
 /// R(u, v): writes the n_e residuals from the n_u outputs and the n_v inputs.
 using LoopResidual = std::function<void(const double* u, const double* v, double* R)>;
+/// R(u, v) and ∂R/∂v into J (column-major, equations x inputs); without it the Jacobian is taken by central
+/// differences of the residual.
+using LoopJacobian = std::function<void(const double* u, const double* v, double* R, double* J)>;
 
 struct InverseKinematicsOptions {
   int starts = 64;             // v = 0 and starts - 1 pseudo-random points of [-pi, pi]^n_v
@@ -59,7 +62,7 @@ class InverseKinematics {
  public:
   /// Throws std::invalid_argument for an empty residual, non-positive sizes or meaningless options.
   InverseKinematics(LoopResidual residual, int outputs, int inputs, int equations,
-                    InverseKinematicsOptions options = {});
+                    InverseKinematicsOptions options = {}, LoopJacobian jacobian = {});
 
   /// Some v with |R(u, v)|_inf <= tolerance, or nothing when no start converges. `hint`, when given, is a v
   /// near the answer (for a point just off a boundary sample: that sample's v) and is tried first.
@@ -83,6 +86,7 @@ class InverseKinematics {
   void evaluate(const Eigen::VectorXd& u, const Eigen::VectorXd& v, Eigen::VectorXd& R) const;
 
   LoopResidual residual_;
+  LoopJacobian jacobian_;  // may be empty
   int outputs_, inputs_, equations_;
   InverseKinematicsOptions options_;
   std::vector<Eigen::VectorXd> starts_;              // fixed at construction

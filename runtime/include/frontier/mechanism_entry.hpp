@@ -103,6 +103,30 @@ MechanismModel::System augmented_system(const MechanismModel::Sizes& s, Tangent 
       [evaluate](const Taylor* U, const double* p, Taylor* R) { evaluate(U, p, R); }, std::move(jacobian)};
 }
 
+/// RW and R_v from the serial system's generated tangent, on double: with the seed the identity, RWd is
+/// R_v (row i, direction k at RWd[i * n_v + k]); ξ is not needed and is 0.
+template <bool kHasParameters, class Tangent>
+MechanismModel::LoopJacobian loop_jacobian(const MechanismModel::Sizes& s, Tangent tangent) {
+  const int nv = s.inputs, ne = s.equations;
+  return [=](const double* u, const double* v, const double* p, double* RW, double* Rv) {
+    LocalArray<double, 64> seed(static_cast<std::size_t>(nv * nv), 0.0);
+    for (int k = 0; k < nv; ++k) seed[static_cast<std::size_t>(k * nv + k)] = 1.0;
+    LocalArray<double, 16> xi(static_cast<std::size_t>(ne), 0.0);
+    LocalArray<double, 64> rwd(static_cast<std::size_t>(ne * nv), 0.0);
+    LocalArray<double, 16> rwtxid(static_cast<std::size_t>(nv), 0.0);
+    double rwtxi = 0.0, nxi = 0.0;
+    if constexpr (kHasParameters) {
+      tangent(u, v, seed.data(), xi.data(), RW, rwd.data(), rwtxi, rwtxid.data(), nxi, p, nv);
+    } else {
+      (void)p;
+      tangent(u, v, seed.data(), xi.data(), RW, rwd.data(), rwtxi, rwtxid.data(), nxi, nv);
+    }
+    for (int i = 0; i < ne; ++i) {
+      for (int k = 0; k < nv; ++k) Rv[i + ne * k] = rwd[static_cast<std::size_t>(i * nv + k)];
+    }
+  };
+}
+
 }  // namespace detail
 
 /// `serial` and `parallel` call ResidualW_d of the augmented systems (or are nullptr when that system was
@@ -119,8 +143,10 @@ MechanismModel make_mechanism_model(std::string name, std::string source, Mechan
   s.equations = sizes[2];
   s.parameters = kHasParameters ? sizes[N - 1] : 0;
   MechanismModel::System serial_system, parallel_system;
+  MechanismModel::LoopJacobian loop_jacobian;
   if constexpr (!std::is_same_v<Serial, std::nullptr_t>) {
     serial_system = detail::augmented_system<false, kHasParameters>(s, serial);
+    loop_jacobian = detail::loop_jacobian<kHasParameters>(s, serial);
   }
   if constexpr (!std::is_same_v<Parallel, std::nullptr_t>) {
     parallel_system = detail::augmented_system<true, kHasParameters>(s, parallel);
@@ -134,7 +160,7 @@ MechanismModel make_mechanism_model(std::string name, std::string source, Mechan
     }
   };
   return MechanismModel(std::move(name), std::move(source), std::move(spec), s, std::move(serial_system),
-                        std::move(parallel_system), loop);
+                        std::move(parallel_system), loop, std::move(loop_jacobian));
 }
 
 }  // namespace frontier

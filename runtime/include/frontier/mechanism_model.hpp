@@ -48,6 +48,10 @@ class MechanismModel {
   using JacobianBoundary =
       std::function<void(const double* U, const double* p, double* R, double* J, int ld)>;
   using Loop = std::function<void(const double* u, const double* v, const double* p, double* RW)>;
+  /// RW(u, v) and R_v = ∂RW/∂v into Rv (column-major n_e x n_v): the generated tangent of the serial
+  /// system evaluated on double, seeded with the identity.
+  using LoopJacobian =
+      std::function<void(const double* u, const double* v, const double* p, double* RW, double* Rv)>;
 
   struct Sizes {
     int outputs = 0, inputs = 0, equations = 0, parameters = 0;
@@ -64,7 +68,7 @@ class MechanismModel {
   /// Checks `spec` against the generated sizes; throws MechanismError saying what is inconsistent. Either
   /// system may be empty (add_workspace_mechanism(... WRT v) or WRT u alone), not both.
   MechanismModel(std::string name, std::string source, MechanismSpec spec, Sizes sizes, System serial,
-                 System parallel, Loop loop);
+                 System parallel, Loop loop, LoopJacobian loop_jacobian = {});
 
   const std::string& name() const { return name_; }
   const std::string& source() const { return source_; }
@@ -94,6 +98,10 @@ class MechanismModel {
   /// RW(u, v) for these parameter values: the mechanism's own equations, for inverse kinematics.
   std::function<void(const double* u, const double* v, double* RW)> loop(
       const std::vector<double>& parameters) const;
+  /// RW(u, v) and R_v (column-major n_e x n_v) for these parameter values, for the Newton steps of inverse
+  /// kinematics; empty for a mechanism with no serial system (its loop is differentiated numerically).
+  std::function<void(const double* u, const double* v, double* RW, double* Rv)> loop_jacobian(
+      const std::vector<double>& parameters) const;
 
   /// The physical identity of U: joint coordinates θ(v) (cos and sin for a free joint), u, and ξ up to its
   /// sign (the products ξ_i ξ_j).
@@ -122,6 +130,7 @@ class MechanismModel {
   const System& system(Singularity kind) const { return kind == Singularity::kSerial ? serial_ : parallel_; }
   System serial_, parallel_;
   Loop loop_;
+  LoopJacobian loop_jacobian_;
 };
 
 // The registry is written by add_workspace_mechanism() (cmake/FrontierMechanisms.cmake) and lives in the
