@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "frontier/jet.hpp"
 #include "frontier/taylor.hpp"
@@ -39,7 +40,7 @@ class Residual {
     }
   }
 
-  /// `f` is a generic callable `f(const T* U, T* R)`, called with T = double and T = Taylor.
+  /// `f` is a generic callable `f(const T* U, T* R)`, called with T = double, Taylor and Jet<N>.
   template <class F>
   static Residual from(int unknowns, F f) {
     return Residual(
@@ -47,17 +48,15 @@ class Residual {
         jet_route(unknowns, unknowns - 1, f));
   }
 
-  /// The Jacobian route on Jets of a generic `f(const T* U, T* R)` with n unknowns and m equations, J
-  /// column-major with leading dimension `ld` >= m; nullptr beyond kMaxJetUnknowns.
+  /// The Jacobian route on Jets of a generic `f(const T* U, T* R)` with n unknowns and m equations;
+  /// nullptr beyond kMaxJetUnknowns.
   template <class F>
-  static std::function<void(const double* U, double* R, double* J)> jet_route(int n, int m, F f,
-                                                                              int ld = -1) {
-    if (ld < 0) ld = m;
+  static JacobianFn jet_route(int n, int m, F f) {
     if (n <= 8)
-      return [f, n, m, ld](const double* U, double* R, double* J) { jet_jacobian<8>(f, n, m, U, R, J, ld); };
+      return [f, n, m](const double* U, double* R, double* J) { jet_jacobian<8>(f, n, m, U, R, J, m); };
     if (n <= kMaxJetUnknowns) {
-      return [f, n, m, ld](const double* U, double* R, double* J) {
-        jet_jacobian<kMaxJetUnknowns>(f, n, m, U, R, J, ld);
+      return [f, n, m](const double* U, double* R, double* J) {
+        jet_jacobian<kMaxJetUnknowns>(f, n, m, U, R, J, m);
       };
     }
     return nullptr;
@@ -185,8 +184,10 @@ inline Eigen::MatrixXd Residual::tape_jacobian(const Eigen::VectorXd& U0) const 
 inline Eigen::MatrixXd Residual::jacobian(const Eigen::VectorXd& U0) const {
   if (!jacobian_) return tape_jacobian(U0);
   Eigen::MatrixXd J(equations(), unknowns_);
-  double R[kMaxJetUnknowns];  // the value comes with the Jacobian; here it is not needed
-  jacobian_(U0.data(), R, J.data());
+  // The value comes with the Jacobian and is not needed here: on the stack for the sizes of the Jet route.
+  double local[kMaxJetUnknowns];
+  std::vector<double> heap(equations() > kMaxJetUnknowns ? static_cast<std::size_t>(equations()) : 0);
+  jacobian_(U0.data(), heap.empty() ? local : heap.data(), J.data());
   return J;
 }
 
