@@ -299,8 +299,8 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
   // sphere), every point of that curve is a node for every ξ, and the same physical curve leaves each of
   // them. A start is therefore one (configuration, direction of the configuration's motion), not one
   // (node, tangent): a direction already followed from or through a configuration is not followed again,
-  // and the tangents that move only ξ are followed from one node of each configuration, each to its first
-  // node (where ξ is free on a circle, that is the node at the other end of the circle).
+  // and on such a surface the tangents that move only ξ are followed from one node of each configuration,
+  // each to its first node. A circle of ξ at an isolated configuration is traced whole (below).
   struct ConfigurationVisit {
     Eigen::VectorXd c;
     std::vector<Eigen::VectorXd> directions;  // unit motions of the configuration, followed or arrived
@@ -449,7 +449,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     Patch lead_in;
     const bool from_node = start.node >= 0;
     bool xi_only = false;         // this start moves only ξ
-    bool auxiliary_only = false;  // ... on a surface of solutions: it ends at its first node
+    bool auxiliary_only = false;  // ... from a seed, or on a sheet (below): it ends at its first node
     std::size_t visit = 0;
     if (options.configuration) {
       const Eigen::VectorXd m = configuration_motion(options, start.U, t, scale);
