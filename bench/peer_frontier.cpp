@@ -1,9 +1,10 @@
 // Frontier's side of bench/run-peers: the complete boundary graph of a mechanism, repeated, as one JSON
 // object on stdout (median wall and CPU time, branches, distinct points, residuals), so that the script can
 // set it beside AUTO-07p's summary. The graph only (seeds included): AUTO-07p computes no classification
-// either. With --z, the slice z = LEVEL of a spatial workspace (the Orthoglide rows of bench/run-peers).
+// either. With --z, the slice z = LEVEL of a spatial workspace (the Orthoglide rows of bench/run-peers); with
+// --tolerance, ε in place of the mechanism's own (the run at AUTO-07p's accuracy).
 //
-//   peer_frontier NAME ORDER REPEAT [--z LEVEL]
+//   peer_frontier NAME ORDER REPEAT [--z LEVEL] [--tolerance EPS]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -25,18 +26,26 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 4 && !(argc == 6 && std::string(argv[4]) == "--z")) {
-    std::fprintf(stderr, "usage: peer_frontier NAME ORDER REPEAT [--z LEVEL]\n");
+  const auto usage = [] {
+    std::fprintf(stderr, "usage: peer_frontier NAME ORDER REPEAT [--z LEVEL] [--tolerance EPS]\n");
     return 2;
-  }
+  };
+  if (argc < 4 || argc % 2 != 0) return usage();
   const frontier::MechanismModel& m = frontier::find_mechanism(argv[1]);
   frontier::BoundaryRequest request;
   request.order = std::stoi(argv[2]);
   request.classify = false;
   std::vector<frontier::MechanismModel::Slice> slices;
-  if (argc == 6) {
-    request.slice = frontier::z_slice(std::stod(argv[5]));
-    slices.push_back(request.slice->equation());
+  for (int a = 4; a + 1 < argc; a += 2) {
+    const std::string option = argv[a];
+    if (option == "--z") {
+      request.slice = frontier::z_slice(std::stod(argv[a + 1]));
+      slices.push_back(request.slice->equation());
+    } else if (option == "--tolerance") {
+      request.tolerance = std::stod(argv[a + 1]);
+    } else {
+      return usage();
+    }
   }
   const int repeat = std::max(1, std::stoi(argv[3]));
   std::vector<double> wall, cpu;
@@ -78,11 +87,12 @@ int main(int argc, char** argv) {
   std::printf(
       "{\"method\": \"Frontier %s\", \"order\": %d, \"repetitions\": %d, \"wall_s_median\": %.6f, "
       "\"cpu_s_median\": %.6f, \"branches\": %zu, \"points\": %zu, \"points_distinct\": %d, \"patches\": %d, "
-      "\"max_residual_samples\": %.3e, \"max_residual_steps\": %.3e, \"bound\": %.3e, \"z\": %s, "
+      "\"max_residual_samples\": %.3e, \"max_residual_steps\": %.3e, \"tolerance\": %.3e, \"bound\": %.3e, "
+      "\"z\": %s, "
       "\"complete\": %s}\n",
       request.order == 1 ? "first order (Euler-Newton)" : "ANM", request.order, repeat, median(wall),
       median(cpu), b.graph.branches.size(), b.graph.nodes.size(), distinct, b.patches, b.max_residual,
-      at_steps, b.anm.tolerance * b.scale,
+      at_steps, b.anm.tolerance, b.anm.tolerance * b.scale,
       request.slice ? std::to_string(request.slice->level).c_str() : "null",
       b.failure.empty() ? "true" : "false");
   return 0;

@@ -210,9 +210,11 @@ namespace {
 
 double sign_of(double x) { return x < 0 ? -1.0 : 1.0; }
 
-bool ball_inside(const Box& box, const Eigen::VectorXd& center, double radius) {
-  return ((center.array() - radius) >= box.lower.array()).all() &&
-         ((center.array() + radius) <= box.upper.array()).all();
+// Whether the whole patch is provably inside the box: each component stays within its reach of the start.
+bool provably_inside(const Box& box, const Patch& p) {
+  const Eigen::VectorXd r = p.component_reach();
+  const auto c = p.coefficients.col(0).array();
+  return ((c - r.array()) >= box.lower.array()).all() && ((c + r.array()) <= box.upper.array()).all();
 }
 
 // The classical method (Haug et al.): Euler predictor U + h t, Newton corrector on the hyperplane through the
@@ -296,11 +298,14 @@ CorrectedEnd limit_gap(const Residual& residual, Patch& p, double max_gap, doubl
 
 // Records a crossing located on `piece` (the last patch of the branch) between a = lo and a = hi.
 Crossing crossing_on(const Residual& residual, const Branch& branch, const Patch& piece, double lo, double hi,
-                     double eps) {
+                     double eps, const BranchOptions& options) {
   Crossing c;
-  c.U = locate_bifurcation(
-      residual, [&](double a) { return piece.at(a); }, [&](double a) { return piece.derivative(a); }, lo, hi,
-      eps);
+  std::optional<Eigen::VectorXd> known;
+  if (options.known_point) known = options.known_point(piece, lo, hi);
+  c.U = known ? *std::move(known)
+              : locate_bifurcation(
+                    residual, [&](double a) { return piece.at(a); },
+                    [&](double a) { return piece.derivative(a); }, lo, hi, eps);
   // The parameter of the closest point of the piece gives the direction and the arclength.
   const double best = piece.closest_parameter(c.U, lo, hi, 64);
   c.tangent = piece.derivative(best).normalized();
@@ -495,7 +500,7 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
     if (!branch.patches.empty()) {
       const Patch& last = branch.patches.back();
       if (last.kind != Patch::Kind::kBridge && sign_of(last.determinant) != sign_of(p.determinant)) {
-        Crossing c = crossing_on(residual, branch, last, 0.0, last.a_max, eps);
+        Crossing c = crossing_on(residual, branch, last, 0.0, last.a_max, eps, options);
         branch.crossings.push_back(c);
         if (options.on_crossing && !options.on_crossing(c)) {
           branch.end = BranchEnd::kReachedTraced;
@@ -505,9 +510,9 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
       }
     }
 
-    // The patch lies in the ball of radius reach() around its start: when that ball is inside the box, so
-    // is the patch, and the scan below is not needed.
-    if (options.box && !ball_inside(*options.box, p.coefficients.col(0), p.reach())) {
+    // Each component of the patch stays within its reach of the start: when those intervals are inside the
+    // box, so is the patch, and the scan below is not needed.
+    if (options.box && !provably_inside(*options.box, p)) {
       constexpr int kScan = 32;
       double inside = 0.0;
       bool left = false;
@@ -527,8 +532,8 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
         const bool crossed = p.kind != Patch::Kind::kBridge && sign_of(det_exit) != sign_of(p.determinant);
         branch.append(std::move(p));
         if (crossed) {
-          Crossing c =
-              crossing_on(residual, branch, branch.patches.back(), 0.0, branch.patches.back().a_max, eps);
+          Crossing c = crossing_on(residual, branch, branch.patches.back(), 0.0, branch.patches.back().a_max,
+                                   eps, options);
           branch.crossings.push_back(c);
           if (options.on_crossing) options.on_crossing(c);
         }
@@ -564,7 +569,7 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
       bridge.kind = Patch::Kind::kBridge;
       bridge.determinant = det_P;
       branch.append(bridge);
-      Crossing c = crossing_on(residual, branch, branch.patches.back(), 0.0, bridge.a_max, eps);
+      Crossing c = crossing_on(residual, branch, branch.patches.back(), 0.0, bridge.a_max, eps, options);
       branch.crossings.push_back(c);
       if (options.on_crossing && !options.on_crossing(c)) {
         branch.end = BranchEnd::kReachedTraced;

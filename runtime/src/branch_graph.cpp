@@ -532,6 +532,16 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       node.traced[static_cast<std::size_t>(in)] = true;
       return !already;
     };
+    branch_options.known_point = [&](const Patch& piece, double lo,
+                                     double hi) -> std::optional<Eigen::VectorXd> {
+      const double near = options.node_distance * scale;
+      for (const GraphNode& node : graph.nodes) {
+        if ((node.U - piece.start()).norm() - piece.reach() > near) continue;
+        const double a = piece.closest_parameter(node.U, lo, hi);
+        if ((piece.at(a) - node.U).norm() <= near) return node.U;
+      }
+      return std::nullopt;
+    };
     Branch branch =
         trace_branch(sheet ? *sheet : residual, U, t, branch_options, from_node ? &lead_in : nullptr);
     if (sheet) {

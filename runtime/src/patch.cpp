@@ -156,6 +156,17 @@ double Patch::reach() const {
   return rational() ? r / denominator_floor : r;
 }
 
+Eigen::VectorXd Patch::component_reach() const {
+  const Eigen::MatrixXd& c = rational() ? numerator : coefficients;
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(c.rows());
+  double power = 1.0;
+  for (Eigen::Index k = 1; k < c.cols(); ++k) {
+    power *= a_max;
+    r += power * c.col(k).cwiseAbs();
+  }
+  return rational() ? Eigen::VectorXd(r / denominator_floor) : r;
+}
+
 double Patch::closest_parameter(const Eigen::VectorXd& point, double lo, double hi, int scan) const {
   const Eigen::Index n = coefficients.rows();
   // Stack storage for the usual sizes; the heap only for large systems.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 namespace {
 
@@ -97,6 +98,61 @@ TEST(Branch, LeavesTheBoundingBox) {
   const Branch b = trace_branch(line, Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0.5), options);
   ASSERT_EQ(b.end, BranchEnd::kLeftBox) << b.message;
   EXPECT_NEAR(b.patches.back().end()[0], 1.0, 1e-12);
+}
+
+TEST(Branch, ComponentReachBoundsEachCoordinateAndIsTighterThanTheBall) {
+  // On the ellipse x² + 100 y² = 1, from (1, 0) upwards, y moves ten times less than x: the bound of each
+  // coordinate holds at dense samples, and the one of y is far below the ball's radius.
+  const Residual ellipse =
+      Residual::from(2, [](const auto* U, auto* R) { R[0] = U[0] * U[0] + 100.0 * U[1] * U[1] - 1.0; });
+  frontier::AnmOptions o;
+  const frontier::Patch p = frontier::compute_patch(ellipse, Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), o);
+  const Eigen::VectorXd r = p.component_reach();
+  for (int j = 0; j <= 200; ++j) {
+    const Eigen::VectorXd d = p.at(p.a_max * j / 200) - p.start();
+    for (int i = 0; i < 2; ++i) EXPECT_LE(std::fabs(d[i]), r[i] * (1 + 1e-12)) << "sample " << j;
+  }
+  EXPECT_LE(r.norm(), p.reach() * (1 + 1e-12));  // |Σ a^k |c_k|| <= Σ a^k |c_k|
+  EXPECT_LT(r[1], 0.5 * p.reach());
+}
+
+TEST(Branch, KnownPointOnThePatchIsTheCrossingWithoutLocatingIt) {
+  // The two circles of DeterminantChangesSignAcrossASimpleBifurcation cross at (0, ±1). A caller that
+  // knows (0, 1) hands it over when asked: the crossing there is that very point, to the last bit, and is
+  // asked for on the patch that holds it; where the caller knows nothing, the crossing is located.
+  const Residual two_circles = Residual::from(2, [](const auto* U, auto* R) {
+    const auto a = (U[0] - 1.0) * (U[0] - 1.0) + U[1] * U[1] - 2.0;
+    const auto b = (U[0] + 1.0) * (U[0] + 1.0) + U[1] * U[1] - 2.0;
+    R[0] = a * b;
+  });
+  const Eigen::Vector2d known(0.0, 1.0);
+  int asked = 0;
+  BranchOptions options;
+  options.max_patches = 200;
+  options.known_point = [&](const frontier::Patch& piece, double lo,
+                            double hi) -> std::optional<Eigen::VectorXd> {
+    ++asked;
+    const double a = piece.closest_parameter(known, lo, hi);
+    if ((piece.at(a) - known).norm() <= 1e-7) return Eigen::VectorXd(known);
+    return std::nullopt;
+  };
+  const Branch b =
+      trace_branch(two_circles, Eigen::Vector2d(1 + std::sqrt(2.0), 0), Eigen::Vector2d(0, 1), options);
+  ASSERT_EQ(b.crossings.size(), 2u) << b.message;
+  EXPECT_GE(asked, 2);
+  int exact = 0;
+  for (const frontier::Crossing& c : b.crossings) {
+    if (c.U == known) {
+      ++exact;
+    } else {
+      EXPECT_NEAR(c.U[0], 0.0, 1e-12);  // (0, -1), located
+      EXPECT_NEAR(c.U[1], -1.0, 1e-12);
+    }
+    EXPECT_NEAR(c.tangent.norm(), 1.0, 1e-12);
+    EXPECT_NEAR(b.at(c.s)[0], c.U[0], kGeometry);  // the arclength of the crossing points at it
+    EXPECT_NEAR(b.at(c.s)[1], c.U[1], kGeometry);
+  }
+  EXPECT_EQ(exact, 1);
 }
 
 TEST(Branch, StartPointOffTheCurveIsReported) {

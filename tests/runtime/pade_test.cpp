@@ -122,6 +122,8 @@ TEST(Pade, RationalPatchIsEvaluatedAndDifferentiated) {
     EXPECT_LE((dU - central).norm(), 1e-8);  // O(h²) truncation
     EXPECT_LE((d2U - second).norm(), 1e-4);  // O(h²) truncation and rounding / h²
     EXPECT_LE((U - p.start()).norm(), p.reach() * (1 + 1e-12));
+    const Eigen::VectorXd r_i = p.component_reach();
+    for (int i = 0; i < 2; ++i) EXPECT_LE(std::fabs(U[i] - p.start()[i]), r_i[i] * (1 + 1e-12));
     EXPECT_NEAR(p.closest_parameter(U, 0.0, p.a_max), a, 1e-9);
     EXPECT_LE(std::fabs(r(U)[0]), 1e-10);
   }

@@ -61,6 +61,11 @@ struct BranchOptions {
   double corank_zero = 1e-9;
   /// Called at every crossing; returning false ends the branch there (BranchEnd::kReachedTraced).
   std::function<bool(const Crossing&)> on_crossing;
+  /// Asked before a crossing is located on `piece` between a = lo and a = hi: a point already located to
+  /// rounding that lies on the piece there (a node of the graph the branch comes back to), which is then
+  /// the crossing. Locating a simple bifurcation point costs several patches; the graph meets most of its
+  /// nodes once per branch through them. Empty, or no point: the crossing is located.
+  std::function<std::optional<Eigen::VectorXd>(const Patch& piece, double lo, double hi)> known_point;
 };
 
 enum class BranchEnd { kClosed, kLeftBox, kPatchLimit, kFailed, kReachedTraced };

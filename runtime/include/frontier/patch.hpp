@@ -84,6 +84,9 @@ struct Patch {
   /// floor of the denominator). A point farther than this from start() plus a
   /// margin cannot be near the patch, which spares the closest-point search.
   double reach() const;
+  /// The same bound component by component: entry i bounds |U_i(a) - U_i(0)| on [0, a_max]. Far tighter than
+  /// reach() for a box on a few unknowns (the joints' v), where the others (ξ) move much.
+  Eigen::VectorXd component_reach() const;
   /// The parameter in [lo, hi] of the patch point closest to `point`: a scan, then Newton's method on
   /// <U(a) - point, U'(a)> = 0 inside the bracket around the best sample (golden-section search where the
   /// bracket does not hold a sign change).
