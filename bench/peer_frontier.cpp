@@ -1,8 +1,8 @@
 // Frontier's side of bench/run-peers: the complete boundary graph of a mechanism, repeated, as one JSON
-// object on stdout (median wall and CPU time, branches, distinct points, residuals), so that the script can
-// set it beside AUTO-07p's summary. The graph only (seeds included): AUTO-07p computes no classification
-// either. With --z, the slice z = LEVEL of a spatial workspace (the Orthoglide rows of bench/run-peers); with
-// --tolerance, ε in place of the mechanism's own (the run at AUTO-07p's accuracy).
+// object on stdout (median and least wall and CPU time, branches, distinct points, residuals), so that the
+// script can set it beside AUTO-07p's summary. The graph only (seeds included): AUTO-07p computes no
+// classification either. With --z, the slice z = LEVEL of a spatial workspace (the Orthoglide rows of
+// bench/run-peers); with --tolerance, ε in place of the mechanism's own (the run at AUTO-07p's accuracy).
 //
 //   peer_frontier NAME ORDER REPEAT [--z LEVEL] [--tolerance EPS]
 #include <algorithm>
@@ -86,13 +86,15 @@ int main(int argc, char** argv) {
   for (const frontier::GraphNode& n : b.graph.nodes) distinct += n.mirror_of < 0 ? 1 : 0;
   std::printf(
       "{\"method\": \"Frontier %s\", \"order\": %d, \"repetitions\": %d, \"wall_s_median\": %.6f, "
-      "\"cpu_s_median\": %.6f, \"branches\": %zu, \"points\": %zu, \"points_distinct\": %d, \"patches\": %d, "
+      "\"cpu_s_median\": %.6f, \"wall_s_min\": %.6f, \"cpu_s_min\": %.6f, \"branches\": %zu, \"points\": "
+      "%zu, \"points_distinct\": %d, \"patches\": %d, "
       "\"max_residual_samples\": %.3e, \"max_residual_steps\": %.3e, \"tolerance\": %.3e, \"bound\": %.3e, "
       "\"z\": %s, "
       "\"complete\": %s}\n",
       request.order == 1 ? "first order (Euler-Newton)" : "ANM", request.order, repeat, median(wall),
-      median(cpu), b.graph.branches.size(), b.graph.nodes.size(), distinct, b.patches, b.max_residual,
-      at_steps, b.anm.tolerance, b.anm.tolerance * b.scale,
+      median(cpu), *std::min_element(wall.begin(), wall.end()), *std::min_element(cpu.begin(), cpu.end()),
+      b.graph.branches.size(), b.graph.nodes.size(), distinct, b.patches, b.max_residual, at_steps,
+      b.anm.tolerance, b.anm.tolerance * b.scale,
       request.slice ? std::to_string(request.slice->level).c_str() : "null",
       b.failure.empty() ? "true" : "false");
   return 0;
