@@ -67,12 +67,20 @@ namespace {
 std::vector<double> squared_speed(const Patch& p) {
   const Eigen::Index K = p.coefficients.cols() - 1;
   if (K < 1) return {0.0};
-  Eigen::MatrixXd D = p.coefficients.rightCols(K);
-  for (Eigen::Index j = 0; j < K; ++j) D.col(j) *= static_cast<double>(j + 1);
-  const Eigen::MatrixXd G = D.transpose() * D;
+  // |U'(a)|² = Σ_{i,j} (i+1)(j+1) <U_{i+1}, U_{j+1}> a^{i+j}: the Gram matrix is symmetric, so each pair
+  // i < j is counted twice from one dot product.
+  const Eigen::Index n = p.coefficients.rows();
+  const double* c = p.coefficients.data() + n;  // column k + 1 holds U_{k+1}
   std::vector<double> q(static_cast<std::size_t>(2 * K - 1), 0.0);
   for (Eigen::Index i = 0; i < K; ++i) {
-    for (Eigen::Index j = 0; j < K; ++j) q[static_cast<std::size_t>(i + j)] += G(i, j);
+    const double* ui = c + i * n;
+    for (Eigen::Index j = i; j < K; ++j) {
+      const double* uj = c + j * n;
+      double g = 0.0;
+      for (Eigen::Index r = 0; r < n; ++r) g += ui[r] * uj[r];
+      g *= static_cast<double>((i + 1) * (j + 1));
+      q[static_cast<std::size_t>(i + j)] += i == j ? g : 2.0 * g;
+    }
   }
   return q;
 }

@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 namespace frontier {
 
@@ -264,6 +265,19 @@ void jet_jacobian(const F& f, int n, int m, const double* U, double* R, double* 
     R[i] = r.value();
     for (int j = 0; j < n; ++j) J[i + ld * j] = r.derivative(j);
   }
+}
+
+/// The Jet sizes the Jacobian routes are compiled for: the smallest of them holding n unknowns is used.
+constexpr int kSmallJet = 8;
+constexpr int kLargeJet = 16;
+
+/// make(std::integral_constant<int, N>()) for the Jet size N that holds n unknowns (kSmallJet or
+/// kLargeJet), or Route() (no Jacobian on Jets) beyond kLargeJet. One rule for every Jacobian route.
+template <class Route, class Make>
+Route for_jet_size(int n, Make make) {
+  if (n <= kSmallJet) return make(std::integral_constant<int, kSmallJet>());
+  if (n <= kLargeJet) return make(std::integral_constant<int, kLargeJet>());
+  return Route();
 }
 
 }  // namespace frontier

@@ -86,18 +86,13 @@ MechanismModel::System augmented_system(const MechanismModel::Sizes& s, Tangent 
     R[ne + directions] = nxi;
   };
   const int n = nu + nv + ne, m = ne + directions + 1;
-  auto on_jets = [evaluate, n, m](auto directions_tag) {
-    constexpr int kN = decltype(directions_tag)::value;
-    return [evaluate, n, m](const double* U, const double* p, double* R, double* J, int ld) {
-      jet_jacobian<kN>([&](const auto* Uj, auto* Rj) { evaluate(Uj, p, Rj); }, n, m, U, R, J, ld);
-    };
-  };
-  MechanismModel::JacobianBoundary jacobian;
-  if (n <= 8) {
-    jacobian = on_jets(std::integral_constant<int, 8>());
-  } else if (n <= Residual::kMaxJetUnknowns) {
-    jacobian = on_jets(std::integral_constant<int, Residual::kMaxJetUnknowns>());
-  }
+  MechanismModel::JacobianBoundary jacobian = for_jet_size<MechanismModel::JacobianBoundary>(
+      n, [evaluate, n, m](auto size) -> MechanismModel::JacobianBoundary {
+        return [evaluate, n, m](const double* U, const double* p, double* R, double* J, int ld) {
+          jet_jacobian<decltype(size)::value>([&](const auto* Uj, auto* Rj) { evaluate(Uj, p, Rj); }, n, m, U,
+                                              R, J, ld);
+        };
+      });
   return MechanismModel::System{
       [evaluate](const double* U, const double* p, double* R) { evaluate(U, p, R); },
       [evaluate](const Taylor* U, const double* p, Taylor* R) { evaluate(U, p, R); }, std::move(jacobian)};

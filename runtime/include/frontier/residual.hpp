@@ -27,7 +27,7 @@ class Residual {
   using JacobianFn = std::function<void(const double* U, double* R, double* J)>;
 
   /// The largest number of unknowns whose Jacobian `from` computes on Jets.
-  static constexpr int kMaxJetUnknowns = 16;
+  static constexpr int kMaxJetUnknowns = kLargeJet;
 
   Residual(int unknowns, DoubleFn value, TaylorFn series, JacobianFn jacobian = nullptr)
       : unknowns_(unknowns),
@@ -52,14 +52,11 @@ class Residual {
   /// nullptr beyond kMaxJetUnknowns.
   template <class F>
   static JacobianFn jet_route(int n, int m, F f) {
-    if (n <= 8)
-      return [f, n, m](const double* U, double* R, double* J) { jet_jacobian<8>(f, n, m, U, R, J, m); };
-    if (n <= kMaxJetUnknowns) {
+    return for_jet_size<JacobianFn>(n, [f, n, m](auto size) -> JacobianFn {
       return [f, n, m](const double* U, double* R, double* J) {
-        jet_jacobian<kMaxJetUnknowns>(f, n, m, U, R, J, m);
+        jet_jacobian<decltype(size)::value>(f, n, m, U, R, J, m);
       };
-    }
-    return nullptr;
+    });
   }
 
   int unknowns() const { return unknowns_; }
