@@ -136,7 +136,16 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
       json columns = json::array();
       for (Eigen::Index k = 0; k < p.coefficients.cols(); ++k)
         columns.push_back(vector_json(p.coefficients.col(k)));
-      patches.push_back({{"kind", patch_kind(p.kind)}, {"a_max", p.a_max}, {"coefficients", columns}});
+      json patch = {{"kind", patch_kind(p.kind)}, {"a_max", p.a_max}, {"coefficients", columns}};
+      // A Padé patch is the rational function, not its Taylor polynomial, on [0, a_max]: both parts are
+      // written, or a reader would rebuild a curve that leaves the tolerance inside the range.
+      if (p.rational()) {
+        json numerator = json::array();
+        for (Eigen::Index k = 0; k < p.numerator.cols(); ++k)
+          numerator.push_back(vector_json(p.numerator.col(k)));
+        patch["pade"] = {{"numerator", numerator}, {"denominator", vector_json(p.denominator)}};
+      }
+      patches.push_back(patch);
     }
     json pieces = json::array();
     auto add_piece = [&](const char* kind, double s0, double s1) {

@@ -227,4 +227,55 @@ TEST(WorkspaceBoundary, JsonDocumentHoldsPointsBranchesAndPieces) {
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
 }
 
+// A reader rebuilds every patch from the document alone: the Taylor polynomial Σ a^k U_k of a series
+// patch, and U_0 + N(a) / Q(a) of a Padé patch (a branch of one is added to the RRR graph here; the
+// polynomial of such a patch leaves the tolerance inside its range).
+TEST(WorkspaceBoundary, JsonPatchesRebuildTheCurvesTheyDescribe) {
+  WorkspaceBoundary b = rrr();
+  const auto& m = frontier::find_mechanism("rrr");
+  const frontier::Residual R = m.boundary(b.parameters);
+  frontier::AnmOptions pade = b.anm;
+  pade.pade = true;
+  const frontier::Patch& first = b.graph.branches.front().patches.front();
+  const frontier::Patch rational = frontier::compute_patch(R, first.start(), first.tangent(), pade);
+  ASSERT_TRUE(rational.rational()) << "the Padé form should extend this patch";
+  frontier::Branch added;
+  added.append(rational);
+  added.end = frontier::BranchEnd::kPatchLimit;
+  b.graph.branches.push_back(added);
+  const nlohmann::json doc = frontier::output::boundary_json(m, b);
+  ASSERT_EQ(doc["branches"].size(), b.graph.branches.size());
+  auto column = [](const nlohmann::json& c) {
+    Eigen::VectorXd v(static_cast<Eigen::Index>(c.size()));
+    for (std::size_t i = 0; i < c.size(); ++i) v[static_cast<Eigen::Index>(i)] = c[i].get<double>();
+    return v;
+  };
+  int rebuilt_pade = 0;
+  for (std::size_t i = 0; i < b.graph.branches.size(); ++i) {
+    const auto& patches = doc["branches"][i]["patches"];
+    ASSERT_EQ(patches.size(), b.graph.branches[i].patches.size());
+    for (std::size_t j = 0; j < patches.size(); ++j) {
+      const frontier::Patch& p = b.graph.branches[i].patches[j];
+      const double a = 0.75 * patches[j]["a_max"].get<double>();
+      auto polynomial = [&](const nlohmann::json& columns) {
+        Eigen::VectorXd sum = Eigen::VectorXd::Zero(column(columns[0]).size());
+        for (std::size_t k = columns.size(); k-- > 0;) sum = sum * a + column(columns[k]);
+        return sum;
+      };
+      Eigen::VectorXd U;
+      if (patches[j].contains("pade")) {
+        const Eigen::VectorXd q = column(patches[j]["pade"]["denominator"]);
+        double Q = 0;
+        for (Eigen::Index k = q.size(); k-- > 0;) Q = Q * a + q[k];
+        U = column(patches[j]["coefficients"][0]) + polynomial(patches[j]["pade"]["numerator"]) / Q;
+        ++rebuilt_pade;
+      } else {
+        U = polynomial(patches[j]["coefficients"]);
+      }
+      EXPECT_LE((U - p.at(a)).norm(), 1e-12 * (1 + p.at(a).norm())) << "branch " << i << " patch " << j;
+    }
+  }
+  EXPECT_EQ(rebuilt_pade, 1);
+}
+
 }  // namespace
