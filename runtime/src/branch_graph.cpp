@@ -532,13 +532,18 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       node.traced[static_cast<std::size_t>(in)] = true;
       return !already;
     };
+    // A crossing is a node already found when the piece passes through a simple bifurcation node inside
+    // its range (where the determinant changes sign). Not a degenerate node, whose determinant need not
+    // change sign, nor one at an end of the piece (the node the branch leaves): the sign change may come
+    // from another point of the piece, which is then located.
     branch_options.known_point = [&](const Patch& piece, double lo,
                                      double hi) -> std::optional<Eigen::VectorXd> {
       const double near = options.node_distance * scale;
+      const double margin = 1e-3 * (hi - lo);
       for (const GraphNode& node : graph.nodes) {
-        if ((node.U - piece.start()).norm() - piece.reach() > near) continue;
+        if (node.corank != 1 || (node.U - piece.start()).norm() - piece.reach() > near) continue;
         const double a = piece.closest_parameter(node.U, lo, hi);
-        if ((piece.at(a) - node.U).norm() <= near) return node.U;
+        if (a > lo + margin && a < hi - margin && (piece.at(a) - node.U).norm() <= near) return node.U;
       }
       return std::nullopt;
     };

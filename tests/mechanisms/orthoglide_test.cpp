@@ -7,8 +7,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <map>
 #include <random>
+#include <vector>
 
 #include "frontier/workspace_boundary.hpp"
 #include "frontier/workspace_surface.hpp"
@@ -121,6 +124,63 @@ TEST_P(OrthoglideSlice, OuterBoundaryIsTheBoundaryOfTheCapsuleIntersection) {
     EXPECT_NEAR(outside(Eigen::Vector3d(q.x(), q.y(), z)), 0.0, 1e-9);
   // Chord integration error, O(h^1.5) with h = 5e-6, below 1e-7; the traced area is exact to rounding.
   EXPECT_NEAR(b.planar->area, analytic_slice_area(z), 1e-6);
+}
+
+// Every singular curve of the slice inside the workspace is traced, interior barriers included: the
+// cylinders (leg i orthogonal to its axis, ρ_i = P_i in [0, 2]) and the spheres around the joints at a
+// limit, in closed form, sampled strictly inside the workspace, each point within a chord's error of the
+// traced curves (samples 0.01 apart: sagitta below 2e-5).
+TEST_P(OrthoglideSlice, EveryAnalyticSingularCurveInsideTheWorkspaceIsTraced) {
+  const double z = GetParam();
+  const WorkspaceBoundary& b = slice(z);
+  std::vector<Eigen::Vector2d> traced;
+  std::vector<std::size_t> breaks;  // polyline ends
+  for (const frontier::Branch& branch : b.graph.branches) {
+    for (const Eigen::VectorXd& U : branch.samples(0.01 * b.scale)) traced.emplace_back(U[0], U[1]);
+    breaks.push_back(traced.size());
+  }
+  auto distance = [&](const Eigen::Vector2d& q) {
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t start = 0;
+    for (std::size_t end : breaks) {
+      for (std::size_t k = start; k + 1 < end; ++k) {
+        const Eigen::Vector2d a = traced[k], d = traced[k + 1] - a;
+        const double t = d.squaredNorm() > 0 ? std::clamp((q - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+        best = std::min(best, (a + t * d - q).norm());
+      }
+      start = end;
+    }
+    return best;
+  };
+  // The curves as points (x, y) of the slice, by a parameter in [0, 1].
+  std::vector<std::function<Eigen::Vector2d(double)>> curves;
+  const double c = std::sqrt(1 - z * z);  // the cylinders of the x and y legs meet the slice on lines
+  for (double sign : {-1.0, 1.0}) {
+    curves.push_back([=](double t) { return Eigen::Vector2d(2 * t, sign * c); });  // leg x, ρ_x = x
+    curves.push_back([=](double t) { return Eigen::Vector2d(sign * c, 2 * t); });  // leg y, ρ_y = y
+  }
+  auto circle = [&](Eigen::Vector2d centre, double r2) {
+    if (r2 > 0)
+      curves.push_back([=](double t) {
+        return Eigen::Vector2d(centre + std::sqrt(r2) *
+                                            Eigen::Vector2d(std::cos(2 * M_PI * t), std::sin(2 * M_PI * t)));
+      });
+  };
+  if (z <= 2) circle({0, 0}, 1);          // leg z orthogonal, ρ_z = z
+  circle({0, 0}, 1 - z * z);              // |P| = 1: any leg at ρ_i = 0
+  circle({2, 0}, 1 - z * z);              // |P - 2 e_x| = 1
+  circle({0, 2}, 1 - z * z);              // |P - 2 e_y| = 1
+  circle({0, 0}, 1 - (z - 2) * (z - 2));  // |P - 2 e_z| = 1
+  int checked = 0;
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    for (int k = 1; k < 2000; ++k) {
+      const Eigen::Vector2d q = curves[i](k / 2000.0);
+      if (outside(Eigen::Vector3d(q.x(), q.y(), z)) > -1e-3) continue;  // strictly inside
+      EXPECT_LE(distance(q), 1e-4) << "curve " << i << " at (" << q.transpose() << "), z = " << z;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
 }
 
 // The levels whose graph the engine completes today: of the paper's 0, 0.4, 0.6, 0.8, 0.9, 0.99 all but
