@@ -76,39 +76,50 @@ class SecondOrder {
   ScratchTape tape_;
 };
 
-// The unit roots ξ of ξ^T A_i ξ = 0 (i < m - 1) in R^m, mapped to tangents t = Φ ξ, equal up to sign kept
-// once: Newton's method on (ξ^T A_i ξ, |ξ|² - 1) from points spread over the sphere. MaxM bounds m at
-// compile time (Eigen::Dynamic: no bound), so that the iteration's matrices live on the stack.
+// The unit roots ξ of ξ^T A_i ξ = 0 (q quadrics) in R^m, mapped to tangents t = Φ ξ, equal up to sign
+// kept once: Gauss-Newton on (ξ^T A_i ξ, |ξ|² - 1) from points spread over the sphere (Newton's method
+// when q = m - 1; with more quadrics, as on a subspace of the null space, the least-squares steps stop
+// where no exact root is). A root where that system's Jacobian has a null direction is no isolated root:
+// it is a sample of a continuum of roots (or a double root), and is kept apart. MaxRows bounds q + 1 and m
+// at compile time (Eigen::Dynamic: no bound), so that the iteration's matrices live on the stack.
 constexpr int kSmallSphere = 8;
-template <int MaxM>
-std::vector<Eigen::VectorXd> sphere_roots(const std::vector<Eigen::MatrixXd>& A, const Eigen::MatrixXd& Phi) {
-  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxM, 1>;
-  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, MaxM, MaxM>;
-  const Eigen::Index m = Phi.cols();
+// The Jacobian of the sphere system at a root is singular below this relative smallest singular value.
+constexpr double kSingularRoot = 1e-6;
+struct SphereRoots {
+  std::vector<Eigen::VectorXd> isolated, singular;
+};
+template <int MaxRows>
+SphereRoots sphere_roots(const std::vector<Eigen::MatrixXd>& A, const Eigen::MatrixXd& Phi) {
+  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1>;
+  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, MaxRows, MaxRows>;
+  const Eigen::Index m = Phi.cols(), q = static_cast<Eigen::Index>(A.size());
   std::vector<Matrix> quadrics;
   for (const Eigen::MatrixXd& a : A) quadrics.emplace_back(a);
-  std::vector<Eigen::VectorXd> roots;
+  SphereRoots roots;
   constexpr int kStarts = 400;
-  Vector xi(m), F(m), step(m), Axi(m);
-  Matrix D(m, m);
-  Eigen::ColPivHouseholderQR<Matrix> qr(m, m);
+  Vector xi(m), F(q + 1), step(m), Axi(m);
+  Matrix D(q + 1, m);
+  Eigen::ColPivHouseholderQR<Matrix> qr(q + 1, m);
+  auto evaluate = [&] {
+    for (Eigen::Index i = 0; i < q; ++i) {
+      Axi.noalias() = quadrics[static_cast<std::size_t>(i)] * xi;
+      F[i] = xi.dot(Axi);
+      D.row(i) = 2 * Axi.transpose();
+    }
+    F[q] = xi.squaredNorm() - 1;
+    D.row(q) = 2 * xi.transpose();
+  };
   for (int s = 0; s < kStarts; ++s) {
     // Points spread over the sphere: a deterministic low-discrepancy sequence of directions.
     for (Eigen::Index j = 0; j < m; ++j) {
-      const double q = std::fmod((s + 1) * std::sqrt(2.0 + 3.0 * static_cast<double>(j)), 1.0);
-      xi[j] = 2 * q - 1;
+      const double r = std::fmod((s + 1) * std::sqrt(2.0 + 3.0 * static_cast<double>(j)), 1.0);
+      xi[j] = 2 * r - 1;
     }
     if (xi.norm() < 1e-3) continue;
     xi.normalize();
     bool converged = false;
     for (int it = 0; it < 50; ++it) {
-      for (Eigen::Index i = 0; i + 1 < m; ++i) {
-        Axi.noalias() = quadrics[static_cast<std::size_t>(i)] * xi;
-        F[i] = xi.dot(Axi);
-        D.row(i) = 2 * Axi.transpose();
-      }
-      F[m - 1] = xi.squaredNorm() - 1;
-      D.row(m - 1) = 2 * xi.transpose();
+      evaluate();
       qr.compute(D);
       step = qr.solve(-F);
       if (!step.allFinite()) break;
@@ -121,8 +132,14 @@ std::vector<Eigen::VectorXd> sphere_roots(const std::vector<Eigen::MatrixXd>& A,
     if (!converged) continue;
     const Eigen::VectorXd t = (Phi * xi).normalized();
     bool known = false;
-    for (const Eigen::VectorXd& r : roots) known = known || std::fabs(std::fabs(r.dot(t)) - 1) < 1e-8;
-    if (!known) roots.push_back(t);
+    for (const std::vector<Eigen::VectorXd>* kind : {&roots.isolated, &roots.singular}) {
+      for (const Eigen::VectorXd& r : *kind) known = known || std::fabs(std::fabs(r.dot(t)) - 1) < 1e-8;
+    }
+    if (known) continue;
+    evaluate();
+    const Eigen::JacobiSVD<Matrix> svd(D);
+    const bool singular = svd.singularValues()[m - 1] <= kSingularRoot * svd.singularValues()[0];
+    (singular ? roots.singular : roots.isolated).push_back(t);
   }
   return roots;
 }
@@ -131,8 +148,13 @@ std::vector<Eigen::VectorXd> sphere_roots(const std::vector<Eigen::MatrixXd>& A,
 // c left null vectors, i.e. c quadratic forms ξ^T A_i ξ = 0 on the unit sphere of R^(c+1). Newton's method on
 // (ξ^T A_i ξ = 0, |ξ|² = 1) from points spread over the sphere finds every root; roots equal up to sign are
 // kept once (both orientations are returned).
-std::vector<Eigen::VectorXd> degenerate_tangents(const Residual& residual, const Eigen::VectorXd& Ub,
-                                                 const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& Psi) {
+//
+// Where the roots form a continuum (a manifold of solutions through the point: every direction of its
+// tangent space solves the equations to second order), the continuum is returned as an orthonormal basis
+// of the directions its roots span, not as tangents: which curves of the manifold matter, and their
+// tangents, the caller finds (branch_graph.cpp).
+void degenerate_tangents(const Residual& residual, const Eigen::VectorXd& Ub, const Eigen::MatrixXd& Phi,
+                         const Eigen::MatrixXd& Psi, BifurcationAnalysis& result) {
   const Eigen::Index m = Phi.cols();
   std::vector<Eigen::MatrixXd> A(static_cast<std::size_t>(Psi.cols()), Eigen::MatrixXd::Zero(m, m));
   std::vector<Eigen::VectorXd> diag(static_cast<std::size_t>(m));
@@ -153,14 +175,28 @@ std::vector<Eigen::VectorXd> degenerate_tangents(const Residual& residual, const
   }
   // Each start costs up to 50 small QR solves: with matrices of a bounded size on the stack the 400 starts
   // allocate nothing (they were a third of the time of an Orthoglide slice, where the roots form a curve).
-  std::vector<Eigen::VectorXd> roots =
+  SphereRoots roots =
       m <= kSmallSphere ? sphere_roots<kSmallSphere>(A, Phi) : sphere_roots<Eigen::Dynamic>(A, Phi);
-  std::vector<Eigen::VectorXd> tangents;
-  for (const Eigen::VectorXd& r : roots) {
-    tangents.push_back(r);
-    tangents.push_back(-r);
+  // Singular roots that all lie along one direction are a double root (two branches tangent there), an
+  // isolated root like the others; spanning two or more directions, they sample a continuum.
+  if (!roots.singular.empty()) {
+    Eigen::MatrixXd S(Phi.rows(), static_cast<Eigen::Index>(roots.singular.size()));
+    for (std::size_t k = 0; k < roots.singular.size(); ++k)
+      S.col(static_cast<Eigen::Index>(k)) = roots.singular[k];
+    const Eigen::JacobiSVD<Eigen::MatrixXd> span(S, Eigen::ComputeThinU);
+    Eigen::Index rank = 0;
+    for (Eigen::Index k = 0; k < span.singularValues().size(); ++k)
+      rank += span.singularValues()[k] > kSingularRoot * span.singularValues()[0] ? 1 : 0;
+    if (rank >= 2) {
+      result.continuum = span.matrixU().leftCols(rank);
+    } else {
+      roots.isolated.push_back(roots.singular.front());
+    }
   }
-  return tangents;
+  for (const Eigen::VectorXd& r : roots.isolated) {
+    result.tangents.push_back(r);
+    result.tangents.push_back(-r);
+  }
 }
 
 }  // namespace
@@ -292,8 +328,8 @@ BifurcationAnalysis analyse_bifurcation(const Residual& residual, const Eigen::V
   result.corank = nullity - 1;
   if (nullity < 2) return result;  // a regular point
   if (nullity > 2) {
-    result.tangents = degenerate_tangents(residual, Ub, svd.matrixV().rightCols(nullity),
-                                          svd.matrixU().rightCols(nullity - 1));
+    degenerate_tangents(residual, Ub, svd.matrixV().rightCols(nullity), svd.matrixU().rightCols(nullity - 1),
+                        result);
     result.perturbation_used = result.tangents.empty();
     return result;
   }

@@ -82,6 +82,11 @@ std::vector<double> squared_speed(const Patch& p) {
       q[static_cast<std::size_t>(i + j)] += i == j ? g : 2.0 * g;
     }
   }
+  // Coefficients that grow fast with the order (a patch ending near a singular point) can overflow in
+  // these products where the series itself does not: then the arclength comes from the derivative.
+  for (const double v : q) {
+    if (!std::isfinite(v)) return {};
+  }
   return q;
 }
 
@@ -106,7 +111,7 @@ double Branch::arclength_in_patch(std::size_t i, double a) const {
     }
     return s;
   }
-  // A patch put in `patches` without append(): the derivative itself.
+  // A patch put in `patches` without append(), or whose polynomial overflowed: the derivative itself.
   Eigen::VectorXd U(p.coefficients.rows()), dU(p.coefficients.rows());
   for (int piece = 0; piece < kQuadraturePieces; ++piece) {
     const double mid = h * (piece + 0.5);

@@ -237,6 +237,10 @@ std::vector<Eigen::VectorXd> perturbed_tangents(const Residual& residual, const 
 constexpr double kStill = 1e-3;
 // How far above the corrector's tolerance R may be on a branch of a pinned system (sheet_system below).
 constexpr double kPinnedSlack = 10.0;
+// A degenerate node is refined to this residual (times the scale), and moved only this far (times the
+// scale): farther, Gauss-Newton went to another point.
+constexpr double kRefinedResidual = 1e-12;
+constexpr double kRefinedDistance = 1e-3;
 // Steps off a node tried for its bridge: GraphOptions::start_offset, then 10, 100, ... times shorter.
 constexpr int kBridgeAttempts = 4;
 Eigen::VectorXd configuration_motion(const GraphOptions& options, const Eigen::VectorXd& U,
@@ -256,27 +260,115 @@ Eigen::MatrixXd null_space(const Eigen::MatrixXd& J) {
   return svd.matrixV().rightCols(nullity);
 }
 
-// Where the solutions through U form a surface rather than a curve (J of rank n - 2, and one of its two
-// null directions moves only the auxiliary unknowns: ξ free along a whole curve of configurations, as
-// where two legs of a mechanism sit at their limits on one sphere), R alone has no tangent there and its
-// corrections are singular. Its two curves through U are traced on R pinned along the other's direction
-// (Residual::pinned): the curve of configurations with ξ held (`turn_xi` false), or the circle of ξ at the
-// configuration held (`turn_xi` true). Both systems are regular there. nullopt where U is no such point.
+// Where the solutions through U form a manifold rather than a curve (J of rank n - 1 - p, p >= 1) on which
+// exactly one null direction moves the configuration and the other p move only the auxiliary unknowns (ξ
+// free along a whole curve of configurations: on a circle where two legs of a mechanism sit at their
+// limits on one sphere, p = 1; on a sphere where three do, p = 2), R alone has no tangent there and its
+// corrections are singular. Its curves through U are traced on R pinned along the other directions
+// (Residual::pinned): the curve of configurations with ξ held (`turn_xi` false: the p directions of ξ
+// pinned), or on a surface (p = 1) the circle of ξ at the configuration held (`turn_xi` true). These
+// systems are regular there. nullopt where U is no such point.
 std::optional<Residual> sheet_system(const Residual& residual, const GraphOptions& options,
                                      const Eigen::VectorXd& U, double scale, bool turn_xi) {
   const Eigen::MatrixXd J = residual.jacobian(U);
   const Eigen::MatrixXd N = null_space(J);
-  if (N.cols() != 2) return std::nullopt;
-  Eigen::MatrixXd M(options.configuration(U).size(), 2);
-  for (Eigen::Index k = 0; k < 2; ++k) M.col(k) = configuration_motion(options, U, N.col(k), scale);
+  const Eigen::Index p = N.cols() - 1;
+  if (p < 1 || (turn_xi && p != 1)) return std::nullopt;
+  Eigen::MatrixXd M(options.configuration(U).size(), N.cols());
+  for (Eigen::Index k = 0; k < N.cols(); ++k) M.col(k) = configuration_motion(options, U, N.col(k), scale);
   Eigen::JacobiSVD<Eigen::MatrixXd> moved(M, Eigen::ComputeFullV);
-  if (moved.singularValues()[1] >= kStill || moved.singularValues()[0] < kStill) return std::nullopt;
-  const Eigen::VectorXd w = (N * moved.matrixV().col(turn_xi ? 0 : 1)).normalized();
-  Eigen::MatrixXd A(J.rows() + 1, J.cols());
+  const Eigen::VectorXd& sigma = moved.singularValues();
+  if (sigma[0] < kStill || (sigma.size() > 1 && sigma[1] >= kStill)) return std::nullopt;
+  const Eigen::MatrixXd W = turn_xi ? Eigen::MatrixXd(N * moved.matrixV().col(0))
+                                    : Eigen::MatrixXd(N * moved.matrixV().rightCols(p));
+  Eigen::MatrixXd A(J.rows() + W.cols(), J.cols());
   A.topRows(J.rows()) = J;
-  A.row(J.rows()) = w.transpose();
+  A.bottomRows(W.cols()) = W.transpose();
   Eigen::JacobiSVD<Eigen::MatrixXd> range(A, Eigen::ComputeFullU);
-  return residual.pinned(w, U, range.matrixU().leftCols(J.rows()));
+  return residual.pinned(W, U, range.matrixU().leftCols(J.rows()));
+}
+
+// The unit tangents at Ub of the curves of R on which the auxiliary unknowns (those that do not move
+// options.configuration) keep their values at Ub. Gauss-Newton with minimum-norm steps on R(U) = 0, the
+// auxiliary unknowns pinned, and |U - Ub| = r, from points spread over the circle or sphere of the null
+// directions that hold them, finds where those curves cross the sphere of radius r; each direction
+// (Y - Ub)/r is then refined at radii shrinking by 4 with Richardson extrapolation, as for the
+// perturbation fallback. Empty where there is no such direction.
+std::vector<Eigen::VectorXd> held_tangents(const Residual& residual, const Eigen::VectorXd& Ub,
+                                           const GraphOptions& options) {
+  const Eigen::Index n = Ub.size();
+  const double scale = options.branch.anm.scale;
+  const double eps = options.branch.anm.tolerance * scale;
+  std::vector<Eigen::Index> auxiliary;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (configuration_motion(options, Ub, Eigen::VectorXd::Unit(n, j), scale).norm() < kStill)
+      auxiliary.push_back(j);
+  }
+  const Eigen::Index a = static_cast<Eigen::Index>(auxiliary.size());
+  if (a == 0) return {};
+  Eigen::MatrixXd pins = Eigen::MatrixXd::Zero(a, n);
+  for (Eigen::Index k = 0; k < a; ++k) pins(k, auxiliary[static_cast<std::size_t>(k)]) = 1.0;
+  // The null directions of J that hold the auxiliary unknowns.
+  const Eigen::MatrixXd N = null_space(residual.jacobian(Ub));
+  const Eigen::JacobiSVD<Eigen::MatrixXd> holds(pins * N, Eigen::ComputeFullV);
+  Eigen::Index moving = 0;
+  for (Eigen::Index k = 0; k < holds.singularValues().size(); ++k) moving += holds.singularValues()[k] > 1e-7;
+  const Eigen::MatrixXd H = N * holds.matrixV().rightCols(N.cols() - moving);
+  if (H.cols() == 0) return {};
+
+  // The point of R = 0 with the pins held at distance r from Ub, from the estimate Y.
+  auto on_sphere = [&](Eigen::VectorXd Y, double r) -> std::optional<Eigen::VectorXd> {
+    const Eigen::Index m = n - 1;
+    Eigen::VectorXd G(m + a + 1);
+    Eigen::MatrixXd DG(m + a + 1, n);
+    for (int it = 0; it < 30; ++it) {
+      const Eigen::VectorXd R = residual(Y);
+      G.head(m) = R;
+      G.segment(m, a) = pins * (Y - Ub);
+      G[m + a] = ((Y - Ub).squaredNorm() - r * r) / (2 * r);
+      if (!G.allFinite()) return std::nullopt;
+      if (R.lpNorm<Eigen::Infinity>() <= 1e-3 * eps && std::fabs(G[m + a]) <= 1e-10 * r) return Y;
+      DG.topRows(m) = residual.jacobian(Y);
+      DG.middleRows(m, a) = pins;
+      DG.row(m + a) = (Y - Ub).transpose() / r;
+      Y -= DG.completeOrthogonalDecomposition().solve(G);
+    }
+    return std::nullopt;
+  };
+
+  const double r = options.perturbation_radius * scale;
+  std::mt19937 random(options.perturbation_seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  constexpr int kStartsPerDirection = 12;
+  std::vector<Eigen::VectorXd> exits;
+  for (Eigen::Index s = 0; s < kStartsPerDirection * H.cols(); ++s) {
+    Eigen::VectorXd c(H.cols());
+    for (Eigen::Index k = 0; k < c.size(); ++k) c[k] = normal(random);
+    const std::optional<Eigen::VectorXd> Y = on_sphere(Ub + r * H * c.normalized(), r);
+    if (!Y) continue;
+    const Eigen::VectorXd d = (*Y - Ub).normalized();
+    bool known = false;
+    for (const Eigen::VectorXd& e : exits) known = known || e.dot(d) > 1 - 1e-4;
+    if (!known) exits.push_back(d);
+  }
+  std::vector<Eigen::VectorXd> tangents;
+  for (const Eigen::VectorXd& exit : exits) {
+    Eigen::VectorXd d = exit, previous = exit;
+    double radius = r;
+    int refined = 0;
+    for (int j = 0; j < 5; ++j) {
+      radius *= 0.25;
+      const std::optional<Eigen::VectorXd> Y = on_sphere(Ub + radius * d, radius);
+      if (!Y) break;
+      const Eigen::VectorXd next = (*Y - Ub).normalized();
+      if (next.dot(d) < 0.99) break;  // Gauss-Newton went to another curve: keep what was found
+      previous = d;
+      d = next;
+      ++refined;
+    }
+    tangents.push_back(refined >= 2 ? Eigen::VectorXd(((4 * d - previous) / 3).normalized()) : d);
+  }
+  return tangents;
 }
 
 }  // namespace
@@ -342,12 +434,40 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
         if ((*P - U).norm() <= options.node_distance * scale) U = *P;
       }
     }
+    BifurcationAnalysis analysis = analyse_bifurcation(residual, U);
+    // A degenerate point is located on the curve only to about the square root of the tolerance (J
+    // vanishes there to first order). Tangents computed that far from it are those of a nearby regular
+    // point, and where a surface of solutions passes through it a configuration off by that much is not
+    // on the surface: Gauss-Newton on the extended system of its co-rank, or of one more (the co-rank
+    // read at an estimate can be one short), brings it to the point itself, which may be a node found
+    // already from another branch.
+    if (analysis.corank >= 2) {
+      for (int c = analysis.corank + 1; c >= analysis.corank; --c) {
+        const std::optional<Eigen::VectorXd> P =
+            refine_singular_point(residual, U, c, kRefinedResidual * scale);
+        if (!P || (*P - U).norm() > kRefinedDistance * scale) continue;
+        U = *P;
+        if (const int k = find_node(U); k >= 0) return k;
+        analysis = analyse_bifurcation(residual, U);
+        break;
+      }
+    }
     GraphNode node;
     node.U = U;
-    const BifurcationAnalysis analysis = analyse_bifurcation(residual, U);
     node.corank = analysis.corank;
     node.tangents = analysis.tangents;
     node.type = analysis.corank >= 2 ? NodeType::kDegenerate : NodeType::kBifurcation;
+    // Where a manifold of solutions passes through the node (ξ free on it), the bifurcation equations
+    // hold along the whole of its tangent space and say nothing of its curves. The ones that matter hold
+    // ξ still (the manifold's curves of configurations, and curves that leave it with ξ as it is): they
+    // are the curves of R with ξ pinned at the node's, found where they cross a small sphere around it.
+    if (analysis.continuum.cols() > 0 && options.configuration) {
+      for (const Eigen::VectorXd& t : held_tangents(residual, U, options)) {
+        bool known = false;
+        for (const Eigen::VectorXd& k : node.tangents) known = known || k.dot(t) > 1 - 1e-4;
+        if (!known) node.tangents.push_back(t);
+      }
+    }
     const int id = static_cast<int>(graph.nodes.size());
     if (analysis.corank >= 1 && (node.tangents.empty() || options.force_perturbation)) {
       double epsilon = 0.0;
@@ -484,7 +604,8 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       std::optional<Eigen::VectorXd> tU;
       for (int attempt = 0; attempt < kBridgeAttempts; ++attempt, offset *= 0.1) {
         Eigen::VectorXd V = start.U + offset * t;
-        if (!correct(system, V, t, eps)) continue;
+        // Where J is near singular the correction may converge far away, on another part of the set.
+        if (!correct(system, V, t, eps) || (V - start.U).norm() > 2 * offset) continue;
         const std::optional<Eigen::VectorXd> tV = tangent_at(system.jacobian(V), t);
         if (!tV) continue;
         Patch bridge = hermite_bridge(system, start.U, t, V, *tV);

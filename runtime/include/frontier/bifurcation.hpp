@@ -60,9 +60,14 @@ struct BifurcationAnalysis {
   int corank = 0;                         // dimension of the null space of J minus one
   std::vector<Eigen::VectorXd> tangents;  // unit tangents of the branches, both orientations
   bool perturbation_used = false;         // the bifurcation equation had no usable roots
+  /// At a point of co-rank >= 2 where the roots of the bifurcation equations form a continuum (a surface
+  /// of solutions passes through the point), an orthonormal basis of the directions they span: its
+  /// directions are not in `tangents`. Empty (no columns) elsewhere.
+  Eigen::MatrixXd continuum;
 };
 
-/// The tangents of all branches through the singular point U_b, from the bifurcation equation(s).
+/// The tangents of all branches through the singular point U_b, from the bifurcation equation(s), and
+/// where their roots form a continuum, the directions it spans.
 BifurcationAnalysis analyse_bifurcation(const Residual& residual, const Eigen::VectorXd& Ub);
 
 }  // namespace frontier

@@ -93,46 +93,50 @@ class Residual {
                   : JacobianFn());
   }
 
-  /// B^T [R(U); w . (U - U0)], B an n x (n - 1) matrix: R with one linear equation added and the n
-  /// equations combined into n - 1. Where the solutions of R are a surface (J of rank n - 2) and w fixes
-  /// the position on it, the pair has rank n - 1; B spans its range at U0, so that this system is regular
-  /// there and its curve through U0 is the curve of R on which w . U stays put (branch_graph.cpp).
-  Residual pinned(const Eigen::VectorXd& w, const Eigen::VectorXd& U0, const Eigen::MatrixXd& B) const {
-    if (w.size() != unknowns_ || U0.size() != unknowns_ || B.rows() != unknowns_ || B.cols() != equations()) {
+  /// B^T [R(U); W^T (U - U0)], W an n x p matrix and B an (n - 1 + p) x (n - 1) one: R with p linear
+  /// equations added and the n - 1 + p equations combined into n - 1. Where the solutions of R form a
+  /// manifold of dimension p + 1 (J of rank n - 1 - p) and the columns of W fix the position on it but for
+  /// one direction, the stack has rank n - 1; B spans its range at U0, so that this system is regular there
+  /// and its curve through U0 is the curve of R on which W^T U stays put (branch_graph.cpp).
+  Residual pinned(const Eigen::MatrixXd& W, const Eigen::VectorXd& U0, const Eigen::MatrixXd& B) const {
+    const int m = equations();
+    const int p = static_cast<int>(W.cols());
+    if (W.rows() != unknowns_ || p < 1 || U0.size() != unknowns_ || B.rows() != m + p || B.cols() != m) {
       throw std::invalid_argument("Residual::pinned: wrong sizes");
     }
     DoubleFn value = value_;
     TaylorFn series = series_;
-    const int m = equations();
     return Residual(
         unknowns_,
-        [value, w, U0, B, m](const double* U, double* R) {
-          Eigen::VectorXd full(m + 1);
+        [value, W, U0, B, m, p](const double* U, double* R) {
+          Eigen::VectorXd full(m + p);
           value(U, full.data());
-          full[m] = w.dot(Eigen::Map<const Eigen::VectorXd>(U, U0.size()) - U0);
+          full.tail(p) = W.transpose() * (Eigen::Map<const Eigen::VectorXd>(U, U0.size()) - U0);
           Eigen::Map<Eigen::VectorXd>(R, m) = B.transpose() * full;
         },
-        [series, w, U0, B, m](const Taylor* U, Taylor* R) {
-          std::vector<Taylor> full(static_cast<std::size_t>(m + 1));
+        [series, W, U0, B, m, p](const Taylor* U, Taylor* R) {
+          std::vector<Taylor> full(static_cast<std::size_t>(m + p));
           series(U, full.data());
-          Taylor pin(-w.dot(U0));
-          for (Eigen::Index j = 0; j < w.size(); ++j) pin = pin + Taylor(w[j]) * U[j];
-          full[static_cast<std::size_t>(m)] = pin;
+          for (int k = 0; k < p; ++k) {
+            Taylor pin(-W.col(k).dot(U0));
+            for (Eigen::Index j = 0; j < W.rows(); ++j) pin = pin + Taylor(W(j, k)) * U[j];
+            full[static_cast<std::size_t>(m + k)] = pin;
+          }
           for (int i = 0; i < m; ++i) {
             Taylor r(0.0);
-            for (int j = 0; j <= m; ++j) r = r + Taylor(B(j, i)) * full[static_cast<std::size_t>(j)];
+            for (int j = 0; j < m + p; ++j) r = r + Taylor(B(j, i)) * full[static_cast<std::size_t>(j)];
             R[i] = r;
           }
         },
-        jacobian_ ? JacobianFn([jacobian = jacobian_, w, U0, B, m](const double* U, double* R, double* J) {
+        jacobian_ ? JacobianFn([jacobian = jacobian_, W, U0, B, m, p](const double* U, double* R, double* J) {
           const Eigen::Index n = U0.size();
-          Eigen::VectorXd full(m + 1);
-          Eigen::MatrixXd Jfull(m + 1, n);
+          Eigen::VectorXd full(m + p);
+          Eigen::MatrixXd Jfull(m + p, n);
           Eigen::MatrixXd Jm(m, n);
           jacobian(U, full.data(), Jm.data());
           Jfull.topRows(m) = Jm;
-          Jfull.row(m) = w.transpose();
-          full[m] = w.dot(Eigen::Map<const Eigen::VectorXd>(U, n) - U0);
+          Jfull.bottomRows(p) = W.transpose();
+          full.tail(p) = W.transpose() * (Eigen::Map<const Eigen::VectorXd>(U, n) - U0);
           Eigen::Map<Eigen::VectorXd>(R, m) = B.transpose() * full;
           Eigen::Map<Eigen::MatrixXd>(J, m, n) = B.transpose() * Jfull;
         })
