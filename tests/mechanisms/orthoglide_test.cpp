@@ -180,15 +180,21 @@ TEST_P(OrthoglideSlice, EveryAnalyticSingularCurveInsideTheWorkspaceIsTraced) {
       ++checked;
     }
   }
-  EXPECT_GT(checked, 100);
+  // Near the bottom the slice is the small disc |P| <= 1 and every such curve lies on its boundary or
+  // outside: there is nothing inside to check. Elsewhere the curves cross the slice's interior.
+  if (z > -0.99) {
+    EXPECT_GT(checked, 100);
+  }
 }
 
 // The levels whose graph the engine completes today: of the paper's 0, 0.4, 0.6, 0.8, 0.9, 0.99 all but
-// two, and 0.2. Every slice meets curves where two legs sit at their limits on the sphere |P| = 1 and ξ
-// is free between them (a surface of solutions, traced on pinned systems). At 0.4 such a curve also meets
-// a leg orthogonal to its axis at its limit, where a branch that turns only ξ is still lost; at 0 every
-// boundary point is such a point (issue 5).
-INSTANTIATE_TEST_SUITE_P(Levels, OrthoglideSlice, ::testing::Values(0.2, 0.6, 0.8, 0.9, 0.99));
+// z = 0, with 0.2 and one level near the bottom of the workspace. Every slice meets curves where two legs
+// sit at their limits on the sphere |P| = 1 and ξ is free between them (a surface of solutions, traced on
+// pinned systems); at 0.4 (the paper's level) such a curve also meets a leg orthogonal to its axis at its
+// limit, a node where the bifurcation equations vanish on a whole plane. Near z = -1 all three legs sit at
+// ρ_i = 0 along a quarter of the boundary (ξ free on a sphere). At z = 0 every boundary point is such a
+// point and the graph is still incomplete (issue 5).
+INSTANTIATE_TEST_SUITE_P(Levels, OrthoglideSlice, ::testing::Values(-0.999, 0.2, 0.4, 0.6, 0.8, 0.9, 0.99));
 
 // The boundary surface from 12 levels. The extent is bisected to 1e-4 of its length (the CLI's 1e-6 costs
 // some twenty slices more and changes nothing below).

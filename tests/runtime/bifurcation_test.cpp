@@ -110,6 +110,27 @@ TEST(Bifurcation, CorankTwoPointHasEveryBranchTangent) {
   }
 }
 
+// x z = 0 and y z = 0: the plane z = 0 (a surface of solutions) and the z axis, through the origin where J
+// vanishes. Every direction of the plane solves the bifurcation equations: that continuum is reported as
+// the plane itself, and only the axis, an isolated root, gives tangents.
+TEST(Bifurcation, AContinuumOfRootsIsThePlaneOfASurfaceNotTangents) {
+  const Residual plane_and_axis = Residual::from(3, [](const auto* U, auto* R) {
+    R[0] = U[0] * U[2];
+    R[1] = U[1] * U[2];
+  });
+  const frontier::BifurcationAnalysis analysis =
+      frontier::analyse_bifurcation(plane_and_axis, Eigen::Vector3d(0, 0, 0));
+  EXPECT_EQ(analysis.corank, 2);
+  ASSERT_EQ(analysis.tangents.size(), 2u);
+  for (const Eigen::VectorXd& t : analysis.tangents) EXPECT_NEAR(std::fabs(t[2]), 1.0, kTangent);
+  ASSERT_EQ(analysis.continuum.cols(), 2);
+  // An orthonormal basis of z = 0: no z component, and e_x, e_y in its span.
+  EXPECT_LE(analysis.continuum.row(2).norm(), kTangent);
+  EXPECT_NEAR((analysis.continuum.transpose() * Eigen::Vector3d::UnitX()).norm(), 1.0, kTangent);
+  EXPECT_NEAR((analysis.continuum.transpose() * Eigen::Vector3d::UnitY()).norm(), 1.0, kTangent);
+  EXPECT_FALSE(analysis.perturbation_used);
+}
+
 // The curved version of the lines above: cubic terms bend the four branches, the origin stays a point where
 // J = 0. From an estimate 1e-3 away (where |R| is about 1e-6: R is quadratic there) Gauss-Newton on the
 // extended system of co-rank 2 lands on the origin to rounding.

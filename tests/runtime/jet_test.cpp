@@ -190,11 +190,21 @@ TEST(Jet, ShiftedAndPinnedResidualsKeepTheRoute) {
   const Eigen::Vector3d w(0.0, 1.0, 0.0), U0(0.6, 0.0, 0.12);
   Eigen::MatrixXd B(3, 2);
   B << 1, 0, 0.5, 1, 0, -2;
-  for (const Residual& r : {sphere.shifted(shift), sphere.pinned(w, U0, B)}) {
+  // Two pins: W is 3 x 2, B (2 + 2) x 2.
+  Eigen::MatrixXd W(3, 2);
+  W << 0.0, 1.0, 1.0, 0.0, 0.0, 0.5;
+  Eigen::MatrixXd B2(4, 2);
+  B2 << 1, 0, 0.5, 1, 0, -2, 0.3, 0.7;
+  for (const Residual& r : {sphere.shifted(shift), sphere.pinned(w, U0, B), sphere.pinned(W, U0, B2)}) {
     ASSERT_TRUE(r.has_jet_jacobian());
     const Eigen::Vector3d U(0.3, -0.5, 0.7);
     EXPECT_LE((r.jacobian(U) - r.tape_jacobian(U)).lpNorm<Eigen::Infinity>(), 1e-15);
   }
+  // The two-pin system's value is B^T [R(U); W^T (U - U0)], written out here.
+  const Eigen::Vector3d U(0.3, -0.5, 0.7);
+  Eigen::Vector4d full;
+  full << U.squaredNorm() - 1.0, U[2] - 0.2 * U[0], W.col(0).dot(U - U0), W.col(1).dot(U - U0);
+  EXPECT_LE((sphere.pinned(W, U0, B2)(U) - B2.transpose() * full).lpNorm<Eigen::Infinity>(), 1e-15);
 }
 
 }  // namespace
