@@ -120,6 +120,12 @@ SphereRoots sphere_roots(const std::vector<Eigen::MatrixXd>& A, const Eigen::Mat
     bool converged = false;
     for (int it = 0; it < 50; ++it) {
       evaluate();
+      // Near a continuum of roots Newton converges only linearly, and the steps would not fall below the
+      // threshold below within the iterations: a root is taken once the equations hold to rounding.
+      if (F.norm() <= 1e-13) {
+        converged = true;
+        break;
+      }
       qr.compute(D);
       step = qr.solve(-F);
       if (!step.allFinite()) break;

@@ -202,6 +202,10 @@ def main():
             os.remove("exetime.log")
     os.environ.setdefault("AUTO_DIR", AUTO_DIR)
     sys.path.insert(0, os.path.join(AUTO_DIR, "python"))
+    # Debian 12's AUTO-07p reads its solutions with numpy when it can import it, and then calls numpy.bool,
+    # which numpy 1.24 (Debian 12's) no longer has: with python3-numpy installed every run fails. Its own
+    # array code, the one every figure here was measured with, is used instead.
+    sys.modules["numpy"] = None
     import auto  # noqa: E402  (AUTO's CLUI: run(), solutions of bifurcation diagrams)
 
     window = math.pi / 2 + args.margin
