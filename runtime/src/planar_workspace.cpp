@@ -45,6 +45,9 @@ constexpr double kSameParameter = 1e-9;
 // Two solutions of point(s_a) = point(s_b) on one curve closer than this (times its length) are the trivial
 // solution s_a = s_b, which every curve has; Newton converges slowly to it near a fold.
 constexpr double kTrivialSelf = 1e-6;
+// A closed chain whose enclosed area is below this times its perimeter squared encloses nothing (a circle
+// has 1 / (4 pi) = 0.08).
+constexpr double kEmptyLoop = 1e-8;
 // Newton iterations for crossings and closest points; both converge in a handful where they converge at all.
 constexpr int kNewtonIterations = 60;
 
@@ -1256,7 +1259,6 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
       banned[first] = true;
       continue;
     }
-    bridged.insert(bridged.end(), gaps.begin(), gaps.end());
     RegionLoop loop;
     const int loop_index = static_cast<int>(out.loops.size());
     for (std::size_t i = 0; i < chain.size(); ++i) {
@@ -1274,6 +1276,19 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
       for (std::size_t j = 0; j + 1 < n; ++j)
         loop.outline.push_back(reversed ? p.points[n - 1 - j] : p.points[j]);
     }
+    // A chain that runs out along a curve and back along another trace of it (two branches on one arc,
+    // classified apart) closes without enclosing anything: no loop, and its pieces stay unchained.
+    double perimeter = 0.0;
+    for (std::size_t j = 0; j < loop.outline.size(); ++j)
+      perimeter += (loop.outline[(j + 1) % loop.outline.size()] - loop.outline[j]).norm();
+    if (std::fabs(loop.signed_area) <= kEmptyLoop * perimeter * perimeter) {
+      for (int k : chain) out.pieces[k].loop = -1;
+      out.notes.push_back(
+          "a chain of outer pieces closes without enclosing any area (it runs back along "
+          "itself); it is no loop");
+      continue;
+    }
+    bridged.insert(bridged.end(), gaps.begin(), gaps.end());
     out.area += loop.signed_area;
     out.loops.push_back(std::move(loop));
   }

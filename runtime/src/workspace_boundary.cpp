@@ -412,6 +412,14 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
     try {
       out.planar = analyse_planar_workspace(curves, reachable);
       for (const std::string& n : out.planar->notes) out.notes.push_back(n);
+      bool outer = false;
+      for (const auto& piece : out.planar->pieces) outer = outer || piece.kind == PieceKind::kOuter;
+      if (outer && out.planar->loops.empty()) {
+        out.failure += (out.failure.empty() ? "" : "\n") +
+                       std::string(
+                           "the outer pieces close into no loop that encloses an area (overlapping "
+                           "traces of one curve?): the area is missing");
+      }
       say("area " + std::to_string(out.planar->area) + " in " + std::to_string(out.planar->loops.size()) +
           " loops");
     } catch (const std::exception& e) {

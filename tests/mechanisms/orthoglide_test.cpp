@@ -196,6 +196,23 @@ TEST_P(OrthoglideSlice, EveryAnalyticSingularCurveInsideTheWorkspaceIsTraced) {
 // point and the graph is still incomplete (issue 5).
 INSTANTIATE_TEST_SUITE_P(Levels, OrthoglideSlice, ::testing::Values(-0.999, 0.2, 0.4, 0.6, 0.8, 0.9, 0.99));
 
+// At z = -0.99 several branches trace the same circle |P| = 1 (a regular curve, curves on surfaces of
+// solutions, curves on the sphere where all three legs sit at rho = 0) and their pieces overlap; the region
+// analysis once chained them into a loop that ran out and back and enclosed nothing, and the slice was
+// called complete with area 0. A slice either has the analytic area or says that it is incomplete.
+TEST(OrthoglideSliceNearTheBottom, HasTheAnalyticAreaOrSaysItIsIncomplete) {
+  for (double z : {-0.995, -0.99, -0.98}) {
+    const WorkspaceBoundary& b = slice(z);
+    ASSERT_TRUE(b.planar.has_value()) << "z = " << z;
+    if (b.failure.empty()) {
+      EXPECT_NEAR(b.planar->area, analytic_slice_area(z), 1e-6) << "z = " << z;
+    } else {
+      EXPECT_TRUE(b.planar->loops.empty() || std::fabs(b.planar->area - analytic_slice_area(z)) <= 1e-5)
+          << "z = " << z << ": " << b.failure;
+    }
+  }
+}
+
 // The boundary surface from 12 levels. The extent is bisected to 1e-4 of its length (the CLI's 1e-6 costs
 // some twenty slices more and changes nothing below).
 const frontier::WorkspaceSurface& surface() {
