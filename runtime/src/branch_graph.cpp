@@ -150,6 +150,28 @@ int best_match(const GraphNode& node, const Eigen::VectorXd& direction) {
   return best;
 }
 
+// The tangent at Ub of the branch that leaves it towards `exit` (a unit direction seen at radius r). The
+// direction d(r) = (Y - Ub)/|Y - Ub| of the branch's point Y at distance r is t + r c + O(r²): `point(d, r)`
+// finds that point near Ub + r d at radii shrinking by 4, up to `steps` times, and Richardson extrapolation
+// of the last two, (4 d(r/4) - d(r)) / 3, is t + O(r²).
+Eigen::VectorXd extrapolated_tangent(
+    const Eigen::VectorXd& Ub, const Eigen::VectorXd& exit, double r, int steps,
+    const std::function<std::optional<Eigen::VectorXd>(const Eigen::VectorXd&, double)>& point) {
+  Eigen::VectorXd d = exit, previous = exit;
+  int refined = 0;
+  for (int j = 0; j < steps; ++j) {
+    r *= 0.25;
+    const std::optional<Eigen::VectorXd> Y = point(d, r);
+    if (!Y) break;
+    const Eigen::VectorXd next = (*Y - Ub).normalized();
+    if (next.dot(d) < 0.99) break;  // the point is on another branch: keep what was found
+    previous = d;
+    d = next;
+    ++refined;
+  }
+  return refined >= 2 ? Eigen::VectorXd(((4 * d - previous) / 3).normalized()) : d;
+}
+
 // The directions of the branches leaving the singular point Ub, by the random-perturbation fallback
 // (GraphOptions::perturbation_radius). Empty when no perturbed curve leads out.
 std::vector<Eigen::VectorXd> perturbed_tangents(const Residual& residual, const Eigen::VectorXd& Ub,
@@ -209,25 +231,13 @@ std::vector<Eigen::VectorXd> perturbed_tangents(const Residual& residual, const 
     }
   }
 
-  // Each exit direction d(r) = (Y - Ub)/|Y - Ub| of the branch point Y at distance r is t + r c + O(r²):
-  // points at radii shrinking by 4 (Newton on the branch across the direction), then Richardson
-  // extrapolation of the last two, (4 d(r/4) - d(r)) / 3 = t + O(r²).
+  // Newton on the branch across the direction, at each radius.
   std::vector<Eigen::VectorXd> tangents;
   for (const Eigen::VectorXd& exit : exits) {
-    Eigen::VectorXd d = exit, previous = exit;
-    double r = rho;
-    int refined = 0;
-    for (int j = 0; j < 7; ++j) {
-      r *= 0.25;
+    tangents.push_back(extrapolated_tangent(Ub, exit, rho, 7, [&](const Eigen::VectorXd& d, double r) {
       Eigen::VectorXd P = Ub + r * d;
-      if (!correct(residual, P, d, 1e-3 * eps, 30)) break;
-      const Eigen::VectorXd next = (P - Ub).normalized();
-      if (next.dot(d) < 0.99) break;  // Newton went to another branch: keep what was found
-      previous = d;
-      d = next;
-      ++refined;
-    }
-    tangents.push_back(refined >= 2 ? Eigen::VectorXd(((4 * d - previous) / 3).normalized()) : d);
+      return correct(residual, P, d, 1e-3 * eps, 30) ? std::optional<Eigen::VectorXd>(P) : std::nullopt;
+    }));
   }
   return tangents;
 }
@@ -292,8 +302,7 @@ std::optional<Residual> sheet_system(const Residual& residual, const GraphOption
 // options.configuration) keep their values at Ub. Gauss-Newton with minimum-norm steps on R(U) = 0, the
 // auxiliary unknowns pinned, and |U - Ub| = r, from points spread over the circle or sphere of the null
 // directions that hold them, finds where those curves cross the sphere of radius r; each direction
-// (Y - Ub)/r is then refined at radii shrinking by 4 with Richardson extrapolation, as for the
-// perturbation fallback. Empty where there is no such direction.
+// (Y - Ub)/r is then refined into a tangent (extrapolated_tangent). Empty where there is no such direction.
 std::vector<Eigen::VectorXd> held_tangents(const Residual& residual, const Eigen::VectorXd& Ub,
                                            const GraphOptions& options) {
   const Eigen::Index n = Ub.size();
@@ -353,20 +362,9 @@ std::vector<Eigen::VectorXd> held_tangents(const Residual& residual, const Eigen
   }
   std::vector<Eigen::VectorXd> tangents;
   for (const Eigen::VectorXd& exit : exits) {
-    Eigen::VectorXd d = exit, previous = exit;
-    double radius = r;
-    int refined = 0;
-    for (int j = 0; j < 5; ++j) {
-      radius *= 0.25;
-      const std::optional<Eigen::VectorXd> Y = on_sphere(Ub + radius * d, radius);
-      if (!Y) break;
-      const Eigen::VectorXd next = (*Y - Ub).normalized();
-      if (next.dot(d) < 0.99) break;  // Gauss-Newton went to another curve: keep what was found
-      previous = d;
-      d = next;
-      ++refined;
-    }
-    tangents.push_back(refined >= 2 ? Eigen::VectorXd(((4 * d - previous) / 3).normalized()) : d);
+    tangents.push_back(extrapolated_tangent(Ub, exit, r, 5, [&](const Eigen::VectorXd& d, double radius) {
+      return on_sphere(Ub + radius * d, radius);
+    }));
   }
   return tangents;
 }
