@@ -150,26 +150,39 @@ int best_match(const GraphNode& node, const Eigen::VectorXd& direction) {
   return best;
 }
 
-// The tangent at Ub of the branch that leaves it towards `exit` (a unit direction seen at radius r). The
-// direction d(r) = (Y - Ub)/|Y - Ub| of the branch's point Y at distance r is t + r c + O(r²): `point(d, r)`
-// finds that point near Ub + r d at radii shrinking by 4, up to `steps` times, and Richardson extrapolation
-// of the last two, (4 d(r/4) - d(r)) / 3, is t + O(r²).
-Eigen::VectorXd extrapolated_tangent(
-    const Eigen::VectorXd& Ub, const Eigen::VectorXd& exit, double r, int steps,
-    const std::function<std::optional<Eigen::VectorXd>(const Eigen::VectorXd&, double)>& point) {
-  Eigen::VectorXd d = exit, previous = exit;
-  int refined = 0;
-  for (int j = 0; j < steps; ++j) {
-    r *= 0.25;
-    const std::optional<Eigen::VectorXd> Y = point(d, r);
-    if (!Y) break;
-    const Eigen::VectorXd next = (*Y - Ub).normalized();
-    if (next.dot(d) < 0.99) break;  // the point is on another branch: keep what was found
-    previous = d;
-    d = next;
-    ++refined;
+// Adds the unit direction d to `directions` unless one within 1e-4 of it is there already.
+void insert_direction(std::vector<Eigen::VectorXd>& directions, const Eigen::VectorXd& d) {
+  for (const Eigen::VectorXd& e : directions) {
+    if (e.dot(d) > 1 - 1e-4) return;
   }
-  return refined >= 2 ? Eigen::VectorXd(((4 * d - previous) / 3).normalized()) : d;
+  directions.push_back(d);
+}
+
+// The tangents at Ub of the branches that leave it towards `exits` (unit directions seen at radius r).
+// The direction d(r) = (Y - Ub)/|Y - Ub| of a branch's point Y at distance r is t + r c + O(r²):
+// `point(d, r)` finds that point near Ub + r d at radii shrinking by 4, up to `steps` times, and Richardson
+// extrapolation of the last two, (4 d(r/4) - d(r)) / 3, is t + O(r²).
+std::vector<Eigen::VectorXd> extrapolated_tangents(
+    const Eigen::VectorXd& Ub, const std::vector<Eigen::VectorXd>& exits, double r, int steps,
+    const std::function<std::optional<Eigen::VectorXd>(const Eigen::VectorXd&, double)>& point) {
+  std::vector<Eigen::VectorXd> tangents;
+  for (const Eigen::VectorXd& exit : exits) {
+    Eigen::VectorXd d = exit, previous = exit;
+    double radius = r;
+    int refined = 0;
+    for (int j = 0; j < steps; ++j) {
+      radius *= 0.25;
+      const std::optional<Eigen::VectorXd> Y = point(d, radius);
+      if (!Y) break;
+      const Eigen::VectorXd next = (*Y - Ub).normalized();
+      if (next.dot(d) < 0.99) break;  // the point is on another branch: keep what was found
+      previous = d;
+      d = next;
+      ++refined;
+    }
+    tangents.push_back(refined >= 2 ? Eigen::VectorXd(((4 * d - previous) / 3).normalized()) : d);
+  }
+  return tangents;
 }
 
 // The directions of the branches leaving the singular point Ub, by the random-perturbation fallback
@@ -223,23 +236,15 @@ std::vector<Eigen::VectorXd> perturbed_tangents(const Residual& residual, const 
         if (b.end != BranchEnd::kLeftBox) continue;
         const std::optional<Eigen::VectorXd> Y = project(residual, b.patches.back().end(), 1e-3 * eps);
         if (!Y || (*Y - Ub).norm() < 0.5 * rho) continue;
-        const Eigen::VectorXd d = (*Y - Ub).normalized();
-        bool known = false;
-        for (const Eigen::VectorXd& e : exits) known = known || e.dot(d) > 1 - 1e-4;
-        if (!known) exits.push_back(d);
+        insert_direction(exits, (*Y - Ub).normalized());
       }
     }
   }
-
   // Newton on the branch across the direction, at each radius.
-  std::vector<Eigen::VectorXd> tangents;
-  for (const Eigen::VectorXd& exit : exits) {
-    tangents.push_back(extrapolated_tangent(Ub, exit, rho, 7, [&](const Eigen::VectorXd& d, double r) {
-      Eigen::VectorXd P = Ub + r * d;
-      return correct(residual, P, d, 1e-3 * eps, 30) ? std::optional<Eigen::VectorXd>(P) : std::nullopt;
-    }));
-  }
-  return tangents;
+  return extrapolated_tangents(Ub, exits, rho, 7, [&](const Eigen::VectorXd& d, double r) {
+    Eigen::VectorXd P = Ub + r * d;
+    return correct(residual, P, d, 1e-3 * eps, 30) ? std::optional<Eigen::VectorXd>(P) : std::nullopt;
+  });
 }
 
 // How fast the configuration moves along the unit direction t at U: a difference quotient over the first
@@ -302,7 +307,7 @@ std::optional<Residual> sheet_system(const Residual& residual, const GraphOption
 // options.configuration) keep their values at Ub. Gauss-Newton with minimum-norm steps on R(U) = 0, the
 // auxiliary unknowns pinned, and |U - Ub| = r, from points spread over the circle or sphere of the null
 // directions that hold them, finds where those curves cross the sphere of radius r; each direction
-// (Y - Ub)/r is then refined into a tangent (extrapolated_tangent). Empty where there is no such direction.
+// (Y - Ub)/r is then refined into a tangent (extrapolated_tangents). Empty where there is no such direction.
 std::vector<Eigen::VectorXd> held_tangents(const Residual& residual, const Eigen::VectorXd& Ub,
                                            const GraphOptions& options) {
   const Eigen::Index n = Ub.size();
@@ -354,19 +359,11 @@ std::vector<Eigen::VectorXd> held_tangents(const Residual& residual, const Eigen
     Eigen::VectorXd c(H.cols());
     for (Eigen::Index k = 0; k < c.size(); ++k) c[k] = normal(random);
     const std::optional<Eigen::VectorXd> Y = on_sphere(Ub + r * H * c.normalized(), r);
-    if (!Y) continue;
-    const Eigen::VectorXd d = (*Y - Ub).normalized();
-    bool known = false;
-    for (const Eigen::VectorXd& e : exits) known = known || e.dot(d) > 1 - 1e-4;
-    if (!known) exits.push_back(d);
+    if (Y) insert_direction(exits, (*Y - Ub).normalized());
   }
-  std::vector<Eigen::VectorXd> tangents;
-  for (const Eigen::VectorXd& exit : exits) {
-    tangents.push_back(extrapolated_tangent(Ub, exit, r, 5, [&](const Eigen::VectorXd& d, double radius) {
-      return on_sphere(Ub + radius * d, radius);
-    }));
-  }
-  return tangents;
+  return extrapolated_tangents(Ub, exits, r, 5, [&](const Eigen::VectorXd& d, double radius) {
+    return on_sphere(Ub + radius * d, radius);
+  });
 }
 
 }  // namespace
@@ -460,11 +457,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     // ξ still (the manifold's curves of configurations, and curves that leave it with ξ as it is): they
     // are the curves of R with ξ pinned at the node's, found where they cross a small sphere around it.
     if (analysis.continuum.cols() > 0 && options.configuration) {
-      for (const Eigen::VectorXd& t : held_tangents(residual, U, options)) {
-        bool known = false;
-        for (const Eigen::VectorXd& k : node.tangents) known = known || k.dot(t) > 1 - 1e-4;
-        if (!known) node.tangents.push_back(t);
-      }
+      for (const Eigen::VectorXd& t : held_tangents(residual, U, options)) insert_direction(node.tangents, t);
     }
     const int id = static_cast<int>(graph.nodes.size());
     if (analysis.corank >= 1 && (node.tangents.empty() || options.force_perturbation)) {
