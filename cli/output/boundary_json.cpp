@@ -22,6 +22,7 @@ json vector_json(const Eigen::VectorXd& x) {
 std::vector<std::pair<double, Eigen::VectorXd>> samples_between(const Branch& b, double s_begin, double s_end,
                                                                 double spacing) {
   std::vector<std::pair<double, Eigen::VectorXd>> out;
+  if (b.patches.empty()) return out;  // a start that went nowhere
   auto run = [&](double lo, double hi) {
     if (!(std::isfinite(lo) && std::isfinite(hi) && hi >= lo)) return;
     lo = std::clamp(lo, 0.0, b.length());
@@ -159,7 +160,8 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
       pieces.push_back(piece);
     };
     bool any = false;
-    if (boundary.planar) {
+    // A branch that went nowhere (no patches) has no curve in the analysis (compute_boundary skips it).
+    if (boundary.planar && !b.patches.empty() && b.length() > 0) {
       const std::function<double(double)> arclength = planar_curve(b, static_cast<int>(i)).arclength;
       for (const PlanarPiece& piece : boundary.planar->pieces) {
         if (boundary.planar_curves[static_cast<std::size_t>(piece.curve)] != static_cast<int>(i) ||

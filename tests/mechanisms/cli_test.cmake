@@ -248,13 +248,18 @@ if(csv)
   endif()
 endif()
 
-# A phi slice (the plane y = 0 through the z axis) runs and writes its files. The engine does not complete
-# every phi slice today (at 0 a branch ends at a singular point of the solution set), so completeness is
-# not asked, only that the status tells the truth about it.
-run(phi_slice slices orthoglide --phi 0 --quiet --out ${WORK}/phi)
+# Two phi slices (the half-planes at 0 and 45 degrees through the z axis) run and write their files. The
+# engine does not complete every phi slice today (at 0 a branch ends at a singular point of the solution
+# set), so completeness is not asked, only that the status tells the truth about it. At 45 degrees one start
+# goes nowhere (a branch without patches), which the writers once took for an unexpected failure.
+run(phi_slice slices orthoglide --phi 0,45 --quiet --out ${WORK}/phi)
 expect_files("slices --phi" ${WORK}/phi slices.json slices.csv slices_phi.svg NOT slices.svg)
 read_output(json ${WORK}/phi/slices.json)
 if(json)
+  string(JSON phi_count ERROR_VARIABLE missing LENGTH "${json}" slices)
+  if(missing OR NOT phi_count EQUAL 2)
+    fail("slices --phi 0,45: ${phi_count} slices in slices.json, expected 2")
+  endif()
   json_get(family "slices --phi" "${json}" slices 0 slice family)
   json_get(level "slices --phi" "${json}" slices 0 slice level)
   if(NOT family STREQUAL "phi" OR NOT level EQUAL 0)
