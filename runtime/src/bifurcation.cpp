@@ -76,12 +76,11 @@ class SecondOrder {
   ScratchTape tape_;
 };
 
-// The unit roots ξ of ξ^T A_i ξ = 0 (q quadrics) in R^m, mapped to tangents t = Φ ξ, equal up to sign
-// kept once: Gauss-Newton on (ξ^T A_i ξ, |ξ|² - 1) from points spread over the sphere (Newton's method
-// when q = m - 1; with more quadrics, as on a subspace of the null space, the least-squares steps stop
-// where no exact root is). A root where that system's Jacobian has a null direction is no isolated root:
-// it is a sample of a continuum of roots (or a double root), and is kept apart. MaxRows bounds q + 1 and m
-// at compile time (Eigen::Dynamic: no bound), so that the iteration's matrices live on the stack.
+// The unit roots ξ of ξ^T A_i ξ = 0 (q = m - 1 quadrics) in R^m, mapped to tangents t = Φ ξ, equal up to
+// sign kept once: Newton's method on (ξ^T A_i ξ, |ξ|² - 1) from points spread over the sphere. A root where
+// that system's Jacobian has a null direction is no isolated root: it is a sample of a continuum of roots
+// (or a double root), and is kept apart. MaxRows bounds q + 1 = m at compile time (Eigen::Dynamic: no
+// bound), so that the iteration's matrices live on the stack.
 constexpr int kSmallSphere = 8;
 // The Jacobian of the sphere system at a root is singular below this relative smallest singular value.
 constexpr double kSingularRoot = 1e-6;
