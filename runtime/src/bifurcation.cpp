@@ -76,37 +76,37 @@ class SecondOrder {
   ScratchTape tape_;
 };
 
-// The unit roots ξ of ξ^T A_i ξ = 0 (q = m - 1 quadrics) in R^m, mapped to tangents t = Φ ξ, equal up to
-// sign kept once: Newton's method on (ξ^T A_i ξ, |ξ|² - 1) from points spread over the sphere. A root where
-// that system's Jacobian has a null direction is no isolated root: it is a sample of a continuum of roots
-// (or a double root), and is kept apart. MaxRows bounds q + 1 = m at compile time (Eigen::Dynamic: no
-// bound), so that the iteration's matrices live on the stack.
+// The unit roots ξ of ξ^T A_i ξ = 0 (i < m - 1) in R^m, mapped to tangents t = Φ ξ, equal up to sign kept
+// once: Newton's method on (ξ^T A_i ξ, |ξ|² - 1) from points spread over the sphere. A root where that
+// system's Jacobian has a null direction is no isolated root: it is a sample of a continuum of roots (or a
+// double root), and is kept apart. MaxM bounds m at compile time (Eigen::Dynamic: no bound), so that the
+// iteration's matrices live on the stack.
 constexpr int kSmallSphere = 8;
 // The Jacobian of the sphere system at a root is singular below this relative smallest singular value.
 constexpr double kSingularRoot = 1e-6;
 struct SphereRoots {
   std::vector<Eigen::VectorXd> isolated, singular;
 };
-template <int MaxRows>
+template <int MaxM>
 SphereRoots sphere_roots(const std::vector<Eigen::MatrixXd>& A, const Eigen::MatrixXd& Phi) {
-  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxRows, 1>;
-  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, MaxRows, MaxRows>;
-  const Eigen::Index m = Phi.cols(), q = static_cast<Eigen::Index>(A.size());
+  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, MaxM, 1>;
+  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, MaxM, MaxM>;
+  const Eigen::Index m = Phi.cols();
   std::vector<Matrix> quadrics;
   for (const Eigen::MatrixXd& a : A) quadrics.emplace_back(a);
   SphereRoots roots;
   constexpr int kStarts = 400;
-  Vector xi(m), F(q + 1), step(m), Axi(m);
-  Matrix D(q + 1, m);
-  Eigen::ColPivHouseholderQR<Matrix> qr(q + 1, m);
+  Vector xi(m), F(m), step(m), Axi(m);
+  Matrix D(m, m);
+  Eigen::ColPivHouseholderQR<Matrix> qr(m, m);
   auto evaluate = [&] {
-    for (Eigen::Index i = 0; i < q; ++i) {
+    for (Eigen::Index i = 0; i + 1 < m; ++i) {
       Axi.noalias() = quadrics[static_cast<std::size_t>(i)] * xi;
       F[i] = xi.dot(Axi);
       D.row(i) = 2 * Axi.transpose();
     }
-    F[q] = xi.squaredNorm() - 1;
-    D.row(q) = 2 * xi.transpose();
+    F[m - 1] = xi.squaredNorm() - 1;
+    D.row(m - 1) = 2 * xi.transpose();
   };
   for (int s = 0; s < kStarts; ++s) {
     // Points spread over the sphere: a deterministic low-discrepancy sequence of directions.
