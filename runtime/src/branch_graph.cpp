@@ -275,32 +275,106 @@ Eigen::MatrixXd null_space(const Eigen::MatrixXd& J) {
   return svd.matrixV().rightCols(nullity);
 }
 
-// Where the solutions through U form a manifold rather than a curve (J of rank n - 1 - p, p >= 1) on which
-// exactly one null direction moves the configuration and the other p move only the auxiliary unknowns (ξ
-// free along a whole curve of configurations: on a circle where two legs of a mechanism sit at their
-// limits on one sphere, p = 1; on a sphere where three do, p = 2), R alone has no tangent there and its
-// corrections are singular. Its curves through U are traced on R pinned along the other directions
-// (Residual::pinned): the curve of configurations with ξ held (`turn_xi` false: the p directions of ξ
-// pinned), or on a surface (p = 1) the circle of ξ at the configuration held (`turn_xi` true). These
-// systems are regular there. nullopt where U is no such point.
+// A column of J below this (relative to the largest singular value, or to 1) is zero: the coordinate is
+// stuck at a multiple root (held_coordinates below).
+constexpr double kZeroColumn = 1e-8;
+
+// The coordinates of the configuration that every equation ignores at U to first order (their columns of J
+// vanish), as unit directions. Where a joint sits at its limit (θ stationary in v) while its leg is also
+// singular there (a leg orthogonal to its axis at the limit: ρ - z and cos v vanish together), R is flat in
+// that v to third order along a whole curve of configurations, and J is rank deficient all along it. The
+// curve itself holds v at the limit; ξ's coordinates are left to the manifold's own logic (sheet_system).
+Eigen::MatrixXd held_coordinates(const Eigen::MatrixXd& J, const GraphOptions& options,
+                                 const Eigen::VectorXd& U, double scale) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+  const double zero =
+      kZeroColumn * std::max(1.0, svd.singularValues().size() > 0 ? svd.singularValues()[0] : 0.0);
+  std::vector<Eigen::Index> held;
+  for (Eigen::Index j = 0; j < J.cols(); ++j) {
+    const Eigen::VectorXd e = Eigen::VectorXd::Unit(J.cols(), j);
+    if (J.col(j).norm() <= zero && configuration_motion(options, U, e, scale).norm() >= kStill)
+      held.push_back(j);
+  }
+  Eigen::MatrixXd Z = Eigen::MatrixXd::Zero(J.cols(), static_cast<Eigen::Index>(held.size()));
+  for (std::size_t k = 0; k < held.size(); ++k) Z(held[k], static_cast<Eigen::Index>(k)) = 1.0;
+  return Z;
+}
+
+// Where the solutions through U are not a regular curve of R, the system that traces its curve through U
+// regularly: R with the directions that fix the position on the solution set pinned (Residual::pinned).
+// Two cases, which may come together:
+// - a curve of singular points: coordinates of the configuration held at a multiple root
+//   (held_coordinates); the solutions there are that curve alone, and J is rank deficient all along it;
+// - a manifold of solutions (J of rank n - 1 - p, p >= 1 once the held coordinates are set aside) on which
+//   exactly one null direction moves the configuration and the other p move only the auxiliary unknowns (ξ
+//   free along a whole curve of configurations: on a circle where two legs of a mechanism sit at their
+//   limits on one sphere, p = 1; on a sphere where three do, p = 2). Its curves through U are the curve of
+//   configurations with ξ held (`turn_xi` false: the p directions of ξ pinned), or on a surface (p = 1) the
+//   circle of ξ at the configuration held (`turn_xi` true).
+// R alone has no tangent there and its corrections are singular; these systems are regular there. nullopt
+// where U is no such point.
 std::optional<Residual> sheet_system(const Residual& residual, const GraphOptions& options,
                                      const Eigen::VectorXd& U, double scale, bool turn_xi) {
   const Eigen::MatrixXd J = residual.jacobian(U);
-  const Eigen::MatrixXd N = null_space(J);
+  const Eigen::MatrixXd N0 = null_space(J);
+  if (N0.cols() < 2) return std::nullopt;
+  const Eigen::MatrixXd Z = held_coordinates(J, options, U, scale);
+  // The null directions across the held coordinates.
+  Eigen::MatrixXd N = N0 - Z * (Z.transpose() * N0);
+  if (Z.cols() > 0) {
+    const Eigen::JacobiSVD<Eigen::MatrixXd> rest(N, Eigen::ComputeThinU);
+    Eigen::Index k = 0;
+    while (k < rest.singularValues().size() && rest.singularValues()[k] > 0.5) ++k;
+    N = rest.matrixU().leftCols(k);
+  }
   const Eigen::Index p = N.cols() - 1;
-  if (p < 1 || (turn_xi && p != 1)) return std::nullopt;
-  Eigen::MatrixXd M(options.configuration(U).size(), N.cols());
-  for (Eigen::Index k = 0; k < N.cols(); ++k) M.col(k) = configuration_motion(options, U, N.col(k), scale);
-  Eigen::JacobiSVD<Eigen::MatrixXd> moved(M, Eigen::ComputeFullV);
-  const Eigen::VectorXd& sigma = moved.singularValues();
-  if (sigma[0] < kStill || (sigma.size() > 1 && sigma[1] >= kStill)) return std::nullopt;
-  const Eigen::MatrixXd W = turn_xi ? Eigen::MatrixXd(N * moved.matrixV().col(0))
-                                    : Eigen::MatrixXd(N * moved.matrixV().rightCols(p));
+  if (p < 0 || (turn_xi && p != 1) || (p == 0 && Z.cols() == 0)) return std::nullopt;
+  Eigen::MatrixXd W = Z;
+  if (p >= 1) {
+    Eigen::MatrixXd M(options.configuration(U).size(), N.cols());
+    for (Eigen::Index k = 0; k < N.cols(); ++k) M.col(k) = configuration_motion(options, U, N.col(k), scale);
+    Eigen::JacobiSVD<Eigen::MatrixXd> moved(M, Eigen::ComputeFullV);
+    const Eigen::VectorXd& sigma = moved.singularValues();
+    if (sigma[0] < kStill || (sigma.size() > 1 && sigma[1] >= kStill)) return std::nullopt;
+    const Eigen::MatrixXd sheet = turn_xi ? Eigen::MatrixXd(N * moved.matrixV().col(0))
+                                          : Eigen::MatrixXd(N * moved.matrixV().rightCols(p));
+    W.conservativeResize(Eigen::NoChange, Z.cols() + sheet.cols());
+    W.rightCols(sheet.cols()) = sheet;
+  }
   Eigen::MatrixXd A(J.rows() + W.cols(), J.cols());
   A.topRows(J.rows()) = J;
   A.bottomRows(W.cols()) = W.transpose();
   Eigen::JacobiSVD<Eigen::MatrixXd> range(A, Eigen::ComputeFullU);
   return residual.pinned(W, U, range.matrixU().leftCols(J.rows()));
+}
+
+// Below this singular value (relative to the largest, or to 1) a start is taken to be near a singular set.
+constexpr double kNearlySingular = 1e-5;
+
+// A start found by sampling near a curve of singular points solves R to the tolerance some way off it (R is
+// flat across such a curve to high order: at 1e-10, v within 5e-4 of a limit), where J is merely ill
+// conditioned. Gauss-Newton on the extended system of each co-rank up to the one seen there moves it onto
+// the set, where the held coordinates are exact; the points reached, nearest configuration first. They may
+// lie some way along the set, which for a start is no loss: they are on the solution set all the same.
+// Empty where J is not nearly singular.
+std::vector<Eigen::VectorXd> onto_singular_set(const Residual& residual, const Eigen::VectorXd& U,
+                                               double scale, const GraphOptions& options) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(residual.jacobian(U));
+  const Eigen::VectorXd& sigma = svd.singularValues();
+  const double big = std::max(1.0, sigma.size() > 0 ? sigma[0] : 0.0);
+  int corank = 0;
+  for (Eigen::Index k = 0; k < sigma.size(); ++k) corank += sigma[k] <= kNearlySingular * big ? 1 : 0;
+  std::vector<std::pair<double, Eigen::VectorXd>> reached;
+  for (int c = corank; c >= 1; --c) {
+    if (std::optional<Eigen::VectorXd> P = refine_singular_point(residual, U, c, kRefinedResidual * scale)) {
+      reached.emplace_back((options.configuration(*P) - options.configuration(U)).norm(), std::move(*P));
+    }
+  }
+  std::stable_sort(reached.begin(), reached.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Eigen::VectorXd> points;
+  for (auto& r : reached) points.push_back(std::move(r.second));
+  return points;
 }
 
 // The unit tangents at Ub of the curves of R on which the auxiliary unknowns (those that do not move
@@ -559,17 +633,37 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     Eigen::VectorXd t = start.t.normalized();
     Patch lead_in;
     const bool from_node = start.node >= 0;
+    std::optional<Residual> sheet;  // the pinned system, where this start lies on a surface of solutions
+    // A seed on a curve of singular points, or on a surface of solutions, is moved onto it and followed on
+    // the pinned system; its tangent from R alone was any null direction.
+    if (!from_node && options.configuration) {
+      for (const Eigen::VectorXd& P : onto_singular_set(residual, start.U, scale, options)) {
+        sheet = sheet_system(residual, options, P, scale, false);
+        const std::optional<Eigen::VectorXd> tP =
+            sheet ? tangent_at(sheet->jacobian(P), t) : std::optional<Eigen::VectorXd>();
+        if (tP) {
+          U = P;
+          t = *tP;
+          break;
+        }
+        sheet.reset();
+      }
+      if (sheet && !start.reverse_of_seed) {
+        bool known = false;
+        for (const Branch& b : graph.branches) known = known || distance_to(b, U, 1e3 * eps) <= 1e3 * eps;
+        if (known) continue;
+      }
+    }
     bool xi_only = false;         // this start moves only ξ
     bool auxiliary_only = false;  // ... from a seed, or on a sheet (below): it ends at its first node
     std::size_t visit = 0;
     if (options.configuration) {
-      const Eigen::VectorXd m = configuration_motion(options, start.U, t, scale);
-      visit = visit_at(start.U);
+      const Eigen::VectorXd m = configuration_motion(options, U, t, scale);
+      visit = visit_at(U);
       xi_only = m.norm() < kStill;
       if (!xi_only && from_node && !claim(visit, m)) continue;
       auxiliary_only = xi_only && !from_node;
     }
-    std::optional<Residual> sheet;  // the pinned system, where this start lies on a surface of solutions
     if (from_node) {
       double offset = options.start_offset * scale;
       if (options.configuration) {
@@ -729,7 +823,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     }
     const bool open_seed = start.node < 0 && !start.reverse_of_seed && branch.end != BranchEnd::kClosed;
     graph.branches.push_back(std::move(branch));
-    if (open_seed) queue.push_back(Start{-1, -1, start.U, -start.t, true});
+    if (open_seed) queue.push_back(Start{-1, -1, U, -t, true});
   }
   return graph;
 }

@@ -248,9 +248,11 @@ if(csv)
   endif()
 endif()
 
-# Two phi slices (the half-planes at 0 and 45 degrees through the z axis) run and write their files. The
-# engine does not complete every phi slice today (at 0 a branch ends at a singular point of the solution
-# set), so completeness is not asked, only that the status tells the truth about it. At 45 degrees one start
+# Two phi slices (the planes through the z axis at 0 and 45 degrees) run and write their files. The plane
+# y = 0 cuts the workspace in the unit disk (the capsule around the y axis, which the other two contain
+# there), whose rim is a curve of singular points of the boundary system (leg 2 at its limit and orthogonal
+# to its axis at once): that slice completes, with the area pi to 1e-6. The engine does not
+# complete the plane at 45 degrees yet, so there only the status must tell the truth. One start at 45 degrees
 # goes nowhere (a branch without patches), which the writers once took for an unexpected failure.
 run(phi_slice slices orthoglide --phi 0,45 --quiet --out ${WORK}/phi)
 expect_files("slices --phi" ${WORK}/phi slices.json slices.csv slices_phi.svg NOT slices.svg)
@@ -265,12 +267,18 @@ if(json)
   if(NOT family STREQUAL "phi" OR NOT level EQUAL 0)
     fail("slices --phi 0: the slice is '${family}' at ${level}, expected phi at 0")
   endif()
-  expect_status_follows_document(phi_slice "${json}" slices 0 failure)
+  string(JSON failure ERROR_VARIABLE missing GET "${json}" slices 0 failure)
+  if(NOT missing)
+    fail("slices --phi 0: incomplete: ${failure}")
+  endif()
+  json_get(area "slices --phi" "${json}" slices 0 workspace area)
+  expect_near("slices --phi 0: area" "${area}" 3141592653590 1000000)
+  expect_status_follows_document(phi_slice "${json}" slices 1 failure)
   # A failure of several lines (one a branch that ended early) is one message: its first line has the
   # prefix and the slice, the others are indented under it (run() checks that no line goes without either).
-  string(JSON failure ERROR_VARIABLE missing GET "${json}" slices 0 failure)
+  string(JSON failure ERROR_VARIABLE missing GET "${json}" slices 1 failure)
   if(NOT missing AND failure MATCHES "\n" AND NOT phi_slice_output MATCHES
-                                                "\nfrontier: incomplete: phi = 0 deg: [^\n]*\n +[^ \n]")
+                                                "\nfrontier: incomplete: phi = 45 deg: [^\n]*\n +[^ \n]")
     fail("slices --phi: a failure of several lines is not shown as one:\n${phi_slice_output}")
   endif()
 else()

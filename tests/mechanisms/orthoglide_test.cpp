@@ -181,20 +181,22 @@ TEST_P(OrthoglideSlice, EveryAnalyticSingularCurveInsideTheWorkspaceIsTraced) {
     }
   }
   // Near the bottom the slice is the small disc |P| <= 1 and every such curve lies on its boundary or
-  // outside: there is nothing inside to check. Elsewhere the curves cross the slice's interior.
-  if (z > -0.99) {
+  // outside: there is nothing inside to check. So it is at z = 0, where the slice is the unit disc, which
+  // the lines and circles of the other legs only touch. Elsewhere the curves cross the slice's interior.
+  if (z > -0.99 && z != 0.0) {
     EXPECT_GT(checked, 100);
   }
 }
 
-// The levels whose graph the engine completes today: of the paper's 0, 0.4, 0.6, 0.8, 0.9, 0.99 all but
-// z = 0, with 0.2 and one level near the bottom of the workspace. Every slice meets curves where two legs
-// sit at their limits on the sphere |P| = 1 and ξ is free between them (a surface of solutions, traced on
-// pinned systems); at 0.4 (the paper's level) such a curve also meets a leg orthogonal to its axis at its
-// limit, a node where the bifurcation equations vanish on a whole plane. Near z = -1 all three legs sit at
-// ρ_i = 0 along a quarter of the boundary (ξ free on a sphere). At z = 0 every boundary point is such a
-// point and the graph is still incomplete (issue 5).
-INSTANTIATE_TEST_SUITE_P(Levels, OrthoglideSlice, ::testing::Values(-0.999, 0.2, 0.4, 0.6, 0.8, 0.9, 0.99));
+// The paper's levels 0, 0.4, 0.6, 0.8, 0.9, 0.99, with 0.2 and one level near the bottom of the workspace.
+// Every slice meets curves where two legs sit at their limits on the sphere |P| = 1 and ξ is free between
+// them (a surface of solutions, traced on pinned systems); at 0.4 (the paper's level) such a curve also
+// meets a leg orthogonal to its axis at its limit, a node where the bifurcation equations vanish on a whole
+// plane. Near z = -1 all three legs sit at ρ_i = 0 along a quarter of the boundary (ξ free on a sphere). At
+// z = 0 leg z is at its limit and orthogonal to its axis at once all along the boundary: a curve of singular
+// points, traced with v_z held at the limit.
+INSTANTIATE_TEST_SUITE_P(Levels, OrthoglideSlice,
+                         ::testing::Values(-0.999, 0.0, 0.2, 0.4, 0.6, 0.8, 0.9, 0.99));
 
 // At z = -0.99 several branches trace the same circle |P| = 1 (a regular curve, curves on surfaces of
 // solutions, curves on the sphere where all three legs sit at rho = 0) and their pieces overlap; the region

@@ -96,4 +96,34 @@ TEST(BranchGraph, DisconnectedComponentsFromProjectedSeeds) {
   EXPECT_NEAR(total_length(g), 4 * M_PI, kLength);
 }
 
+TEST(BranchGraph, ACurveOfSingularPointsIsTracedWithItsStuckCoordinateHeld) {
+  // U = (x, y, v), ρ = 1 + sin v in [0, 2]: R = (x² + y² + ρ² - 1, ρ cos v). Its solutions are the unit
+  // circle at v = -π/2, where ρ and cos v vanish together: R_2 is flat in v to third order there and J has
+  // rank 1 all along the circle (the rim of a slice where a leg is at its limit and orthogonal to its axis
+  // at once). Samples land up to (1e-10)^(1/3) off it in v, where J is merely ill conditioned.
+  const Residual r = Residual::from(3, [](const auto* U, auto* R) {
+    const auto rho = 1.0 + sin(U[2]);
+    R[0] = U[0] * U[0] + U[1] * U[1] + rho * rho - 1.0;
+    R[1] = rho * cos(U[2]);
+  });
+  frontier::Box box{Eigen::Vector3d(-1.5, -1.5, -M_PI / 2 - 0.05),
+                    Eigen::Vector3d(1.5, 1.5, M_PI / 2 + 0.05)};
+  const std::vector<Seed> seeds = frontier::seeds_from_samples(r, box, 40, 7, kTolerance, 0.01);
+  ASSERT_FALSE(seeds.empty());
+  GraphOptions options;
+  options.branch.box = box;
+  options.configuration = [](const Eigen::VectorXd& U) { return U; };  // no auxiliary unknowns
+  const BranchGraph g = explore(r, seeds, options);
+  for (const std::string& n : g.notes) ADD_FAILURE() << n;
+  ASSERT_EQ(g.branches.size(), 1u);  // every other seed lies on it
+  EXPECT_EQ(g.branches[0].end, frontier::BranchEnd::kClosed);
+  EXPECT_NEAR(total_length(g), 2 * M_PI, kLength);
+  EXPECT_LE(worst_residual(r, g), kTolerance);
+  for (const Eigen::VectorXd& U : g.branches[0].samples(0.01)) {
+    EXPECT_NEAR(std::hypot(U[0], U[1]), 1.0, kTolerance);
+    // Held where the refinement put it, on the singular set: it stops once R_2' = 1.5 s² is below 1e-12.
+    EXPECT_NEAR(U[2], -M_PI / 2, 1e-5);
+  }
+}
+
 }  // namespace
