@@ -88,6 +88,46 @@ Eigen::MatrixXd loop_jacobian(const std::function<void(const double*, const doub
   return J;
 }
 
+// The inputs v with R(u, v) = 0 nearest `hint`, by Newton's method from it (minimum-norm steps): the same
+// assembly of the mechanism as at the hint, for a u near the hint's. nullopt when Newton does not converge
+// or moves v by more than `reach` (it went to another assembly).
+std::optional<Eigen::VectorXd> continued_inputs(
+    const std::function<void(const double*, const double*, double*)>& loop,
+    const std::function<void(const double*, const double*, double*, double*)>& loop_rv,
+    const Eigen::VectorXd& u, const Eigen::VectorXd& hint, int equations, double tolerance, double reach) {
+  Eigen::VectorXd v = hint, R(equations);
+  Eigen::MatrixXd Rv(equations, v.size());
+  for (int it = 0; it < 12; ++it) {
+    if (loop_rv) {
+      loop_rv(u.data(), v.data(), R.data(), Rv.data());
+    } else {
+      loop(u.data(), v.data(), R.data());
+      Rv = loop_jacobian(loop, u, v, equations, Singularity::kSerial);
+    }
+    if (!R.allFinite() || !Rv.allFinite()) return std::nullopt;
+    if (R.lpNorm<Eigen::Infinity>() <= tolerance) {
+      return (v - hint).norm() <= reach ? std::optional<Eigen::VectorXd>(v) : std::nullopt;
+    }
+    v -= Rv.completeOrthogonalDecomposition().solve(R);
+  }
+  return std::nullopt;
+}
+
+// v with every limited joint's value brought into [-π/2, π/2] (the same θ = c + r sin v) and every free one
+// into [-π, π): the period that the bounding box of the graph holds. Newton from step to step may leave it.
+Eigen::VectorXd principal_inputs(const MechanismModel& mechanism, Eigen::VectorXd v) {
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    v[i] = mechanism.spec().joints[static_cast<std::size_t>(i)].limited ? std::asin(std::sin(v[i]))
+                                                                        : std::remainder(v[i], 2 * M_PI);
+  }
+  return v;
+}
+
+// The step of the parallel-singularity rays (times the scale), and how far Newton may move v from one step to
+// the next and still be taken for the same assembly.
+constexpr double kParallelRayStep = 0.02;
+constexpr double kSameAssembly = 0.5;
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -324,6 +364,58 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
         }
       }
       shot += project_configuration(to_u(centre->first + lo * d), v_lo) ? 1 : 0;
+    }
+  }
+  // Parallel singularities, where R_u is square: joint-space samples project onto whichever curve is nearest
+  // and miss whole components (the Orthoglide's legs all turned outwards, at z = 0.5 and 0.8). Along rays
+  // of the plane from every sampled configuration brought onto it, Newton from step to step keeps to one
+  // assembly of the mechanism; wherever det R_u changes sign between two steps, bisection finds a
+  // configuration of the singularity set, which is projected. A ray ends where its assembly ends.
+  if (!serial && nu == ne && (nu == 2 || request.slice) && request.ray_seeds > 0) {
+    const double step = kParallelRayStep * out.scale, tolerance = 1e-12 * out.scale;
+    const int steps = static_cast<int>(std::ceil(4 / kParallelRayStep));
+    auto inputs_at = [&](const Eigen::Vector2d& p, const Eigen::VectorXd& hint) {
+      return continued_inputs(loop, loop_rv, out.output_point(p), hint, ne, tolerance, kSameAssembly);
+    };
+    auto det_ru = [&](const Eigen::Vector2d& p, const Eigen::VectorXd& v) {
+      return loop_jacobian(loop, out.output_point(p), v, ne, Singularity::kParallel).determinant();
+    };
+    for (std::size_t k = 0; k < configurations.size() && static_cast<int>(k) < request.sample_seeds; ++k) {
+      const Eigen::Vector2d p0 = out.plane_point(configurations[k].first);
+      std::optional<Eigen::VectorXd> v0 = ik.solve(out.output_point(p0), &configurations[k].second);
+      if (!v0) continue;
+      for (int r = 0; r < request.ray_seeds; ++r) {
+        const double angle = 2 * M_PI * (r + 0.5) / request.ray_seeds;
+        const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
+        Eigen::Vector2d p = p0;
+        Eigen::VectorXd v = *v0;
+        double f = det_ru(p, v);
+        for (int i = 0; i < steps; ++i) {
+          const Eigen::Vector2d q = p + step * d;
+          const std::optional<Eigen::VectorXd> w = inputs_at(q, v);
+          if (!w) break;
+          const double g = det_ru(q, *w);
+          if ((f > 0) != (g > 0)) {
+            Eigen::Vector2d lo = p, hi = q;
+            Eigen::VectorXd v_lo = v;
+            for (int b = 0; b < 40 && (hi - lo).norm() > tolerance; ++b) {
+              const Eigen::Vector2d mid = 0.5 * (lo + hi);
+              const std::optional<Eigen::VectorXd> v_mid = inputs_at(mid, v_lo);
+              if (!v_mid) break;
+              if ((det_ru(mid, *v_mid) > 0) == (f > 0)) {
+                lo = mid;
+                v_lo = *v_mid;
+              } else {
+                hi = mid;
+              }
+            }
+            shot += project_configuration(out.output_point(lo), principal_inputs(mechanism, v_lo)) ? 1 : 0;
+          }
+          p = q;
+          v = *w;
+          f = g;
+        }
+      }
     }
   }
   if (seeds.empty()) {

@@ -5,11 +5,13 @@
 // integral of the capsules' chords gives independently.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -79,6 +81,35 @@ double analytic_slice_area(double z) {
   return area;
 }
 
+// The traced curves of a slice as polylines in its (x, y) plane, from samples 0.01 apart.
+class TracedCurves {
+ public:
+  explicit TracedCurves(const WorkspaceBoundary& b) {
+    for (const frontier::Branch& branch : b.graph.branches) {
+      for (const Eigen::VectorXd& U : branch.samples(0.01 * b.scale)) points_.emplace_back(U[0], U[1]);
+      ends_.push_back(points_.size());
+    }
+  }
+  // Distance from q to the nearest polyline.
+  double distance(const Eigen::Vector2d& q) const {
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t start = 0;
+    for (std::size_t end : ends_) {
+      for (std::size_t k = start; k + 1 < end; ++k) {
+        const Eigen::Vector2d a = points_[k], d = points_[k + 1] - a;
+        const double t = d.squaredNorm() > 0 ? std::clamp((q - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+        best = std::min(best, (a + t * d - q).norm());
+      }
+      start = end;
+    }
+    return best;
+  }
+
+ private:
+  std::vector<Eigen::Vector2d> points_;
+  std::vector<std::size_t> ends_;
+};
+
 class OrthoglideSlice : public ::testing::TestWithParam<double> {};
 
 TEST_P(OrthoglideSlice, IsComplete) {
@@ -133,25 +164,8 @@ TEST_P(OrthoglideSlice, OuterBoundaryIsTheBoundaryOfTheCapsuleIntersection) {
 TEST_P(OrthoglideSlice, EveryAnalyticSingularCurveInsideTheWorkspaceIsTraced) {
   const double z = GetParam();
   const WorkspaceBoundary& b = slice(z);
-  std::vector<Eigen::Vector2d> traced;
-  std::vector<std::size_t> breaks;  // polyline ends
-  for (const frontier::Branch& branch : b.graph.branches) {
-    for (const Eigen::VectorXd& U : branch.samples(0.01 * b.scale)) traced.emplace_back(U[0], U[1]);
-    breaks.push_back(traced.size());
-  }
-  auto distance = [&](const Eigen::Vector2d& q) {
-    double best = std::numeric_limits<double>::infinity();
-    std::size_t start = 0;
-    for (std::size_t end : breaks) {
-      for (std::size_t k = start; k + 1 < end; ++k) {
-        const Eigen::Vector2d a = traced[k], d = traced[k + 1] - a;
-        const double t = d.squaredNorm() > 0 ? std::clamp((q - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-        best = std::min(best, (a + t * d - q).norm());
-      }
-      start = end;
-    }
-    return best;
-  };
+  const TracedCurves traced(b);
+  auto distance = [&](const Eigen::Vector2d& q) { return traced.distance(q); };
   // The curves as points (x, y) of the slice, by a parameter in [0, 1].
   std::vector<std::function<Eigen::Vector2d(double)>> curves;
   const double c = std::sqrt(1 - z * z);  // the cylinders of the x and y legs meet the slice on lines
@@ -214,6 +228,105 @@ TEST(OrthoglideSliceNearTheBottom, HasTheAnalyticAreaOrSaysItIsIncomplete) {
     }
   }
 }
+
+// The parallel singularities: R_u^T ξ = 0, where the rows of R_u are 2 (P - ρ_i e_i), the unit vectors of
+// the legs. They are singular where the three legs are coplanar: det[L_1; L_2; L_3] = 0, L_i = P - ρ_i e_i.
+const WorkspaceBoundary& parallel_slice(double z) {
+  static std::map<double, WorkspaceBoundary> cache;
+  auto it = cache.find(z);
+  if (it == cache.end()) {
+    frontier::BoundaryRequest request;
+    request.slice = frontier::z_slice(z);
+    request.kind = frontier::Singularity::kParallel;
+    it = cache.emplace(z, frontier::compute_boundary(orthoglide(), request)).first;
+  }
+  return it->second;
+}
+
+double legs_determinant(const Eigen::Vector3d& P, const Eigen::Vector3d& rho) {
+  Eigen::Matrix3d L;
+  for (int i = 0; i < 3; ++i) L.row(i) = (P - rho[i] * Eigen::Vector3d::Unit(i)).transpose();
+  return L.determinant();
+}
+
+class OrthoglideParallelSlice : public ::testing::TestWithParam<double> {};
+
+TEST_P(OrthoglideParallelSlice, IsCompleteAndEverySampleHasItsLegsCoplanar) {
+  const WorkspaceBoundary& b = parallel_slice(GetParam());
+  EXPECT_TRUE(b.failure.empty()) << b.failure;
+  // Where two or three legs sit at ρ_i = 0 on |P| = 1, ξ is free on a circle or a sphere, and those curves
+  // are traced on pinned systems, whose branches hold R to 10 times the tolerance (branch_graph.cpp): at
+  // z = 0.5 one reaches 1.3 times it.
+  EXPECT_LE(b.max_residual, 10 * b.anm.tolerance * b.scale);
+  int checked = 0;
+  for (const frontier::Branch& branch : b.graph.branches) {
+    for (const Eigen::VectorXd& U : branch.samples(0.01 * b.scale)) {
+      const Eigen::Vector3d P = U.head<3>();
+      Eigen::Vector3d rho;
+      for (int i = 0; i < 3; ++i) rho[i] = 1 + std::sin(U[3 + i]);
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR((P - rho[i] * Eigen::Vector3d::Unit(i)).norm(), 1.0, 1e-9);
+      // |L_i| = 1: the determinant is at most 1, and its gradient too; the residual bound carries over.
+      EXPECT_NEAR(legs_determinant(P, rho), 0.0, 1e-9) << "U = " << U.transpose();
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+// Independent of the continuation: on a grid of the slice, each of the eight choices of the legs' signs
+// (ρ_i = P_i ∓ sqrt(1 - |P|² + P_i²), kept where every ρ_i lies in [0, 2]) gives the determinant as a
+// function of (x, y); wherever it changes sign between neighbours on a grid line, bisection finds a point of
+// the singularity surface, which must lie on the traced curves (within a chord's error of the samples).
+TEST_P(OrthoglideParallelSlice, EveryCoplanarConfigurationOfAGridIsTraced) {
+  const double z = GetParam();
+  const TracedCurves traced(parallel_slice(z));
+  auto determinant = [z](double x, double y, int signs) -> std::optional<double> {
+    const Eigen::Vector3d P(x, y, z);
+    Eigen::Vector3d rho;
+    for (int i = 0; i < 3; ++i) {
+      const double q = 1 - P.squaredNorm() + P[i] * P[i];
+      if (q < 0) return std::nullopt;
+      rho[i] = P[i] + ((signs >> i & 1) ? 1.0 : -1.0) * std::sqrt(q);
+      // A margin off the joint limits, where the surface ends on the boundary of the joint space.
+      if (rho[i] < 1e-3 || rho[i] > 2 - 1e-3) return std::nullopt;
+    }
+    return legs_determinant(P, rho);
+  };
+  constexpr int kGrid = 200;
+  int checked = 0;
+  for (int signs = 0; signs < 8; ++signs) {
+    for (int axis = 0; axis < 2; ++axis) {
+      for (int i = 0; i <= kGrid; ++i) {
+        for (int j = 0; j < kGrid; ++j) {
+          // Grid line `i` across, step `j` along: along x when axis is 0, along y when it is 1.
+          auto at = [&](double t) {
+            const double across = -1 + 2.0 * i / kGrid;
+            return axis == 0 ? Eigen::Vector2d(t, across) : Eigen::Vector2d(across, t);
+          };
+          double lo = -1 + 2.0 * j / kGrid, hi = -1 + 2.0 * (j + 1) / kGrid;
+          const auto f_lo = determinant(at(lo).x(), at(lo).y(), signs);
+          const auto f_hi = determinant(at(hi).x(), at(hi).y(), signs);
+          if (!f_lo || !f_hi || (*f_lo > 0) == (*f_hi > 0)) continue;
+          bool valid = true;
+          for (int k = 0; k < 60 && valid; ++k) {
+            const double mid = 0.5 * (lo + hi);
+            const auto f = determinant(at(mid).x(), at(mid).y(), signs);
+            valid = f.has_value();
+            if (valid) ((*f > 0) == (*f_lo > 0) ? lo : hi) = mid;
+          }
+          if (!valid) continue;
+          const Eigen::Vector2d q = at(0.5 * (lo + hi));
+          EXPECT_LE(traced.distance(q), 1e-4)
+              << "signs " << signs << " at (" << q.transpose() << "), z = " << z;
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+INSTANTIATE_TEST_SUITE_P(Levels, OrthoglideParallelSlice, ::testing::Values(0.2, 0.5, 0.8));
 
 // The boundary surface from 12 levels. The extent is bisected to 1e-4 of its length (the CLI's 1e-6 costs
 // some twenty slices more and changes nothing below).
