@@ -275,6 +275,12 @@ Eigen::MatrixXd null_space(const Eigen::MatrixXd& J) {
   return svd.matrixV().rightCols(nullity);
 }
 
+// On a surface of solutions the null directions of J other than the one of the curve of configurations
+// move only ξ; near a degenerate node the null space computed is tilted towards the configuration by up to
+// the distance to it (0.5 % one offset away from a node where a leg is also at its limit and orthogonal).
+// Any direction across the curve pins the system as well, so the tilt is allowed up to this.
+constexpr double kSheetMotion = 1e-2;
+
 // A column of J below this (relative to the largest singular value, or to 1) is zero: the coordinate is
 // stuck at a multiple root (held_coordinates below).
 constexpr double kZeroColumn = 1e-8;
@@ -335,7 +341,7 @@ std::optional<Residual> sheet_system(const Residual& residual, const GraphOption
     for (Eigen::Index k = 0; k < N.cols(); ++k) M.col(k) = configuration_motion(options, U, N.col(k), scale);
     Eigen::JacobiSVD<Eigen::MatrixXd> moved(M, Eigen::ComputeFullV);
     const Eigen::VectorXd& sigma = moved.singularValues();
-    if (sigma[0] < kStill || (sigma.size() > 1 && sigma[1] >= kStill)) return std::nullopt;
+    if (sigma[0] < kStill || (sigma.size() > 1 && sigma[1] >= kSheetMotion)) return std::nullopt;
     const Eigen::MatrixXd sheet = turn_xi ? Eigen::MatrixXd(N * moved.matrixV().col(0))
                                           : Eigen::MatrixXd(N * moved.matrixV().rightCols(p));
     W.conservativeResize(Eigen::NoChange, Z.cols() + sheet.cols());

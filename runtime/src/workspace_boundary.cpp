@@ -114,11 +114,16 @@ std::optional<Eigen::VectorXd> continued_inputs(
 }
 
 // v with every limited joint's value brought into [-π/2, π/2] (the same θ = c + r sin v) and every free one
-// into [-π, π): the period that the bounding box of the graph holds. Newton from step to step may leave it.
+// into [-π, π]: the period that the bounding box of the graph holds. Inverse kinematics, and Newton from
+// step to step along a ray, may leave it, and a seed outside the box ends its branch at once.
 Eigen::VectorXd principal_inputs(const MechanismModel& mechanism, Eigen::VectorXd v) {
+  // Values inside their period are kept as they are, to the bit.
   for (Eigen::Index i = 0; i < v.size(); ++i) {
-    v[i] = mechanism.spec().joints[static_cast<std::size_t>(i)].limited ? std::asin(std::sin(v[i]))
-                                                                        : std::remainder(v[i], 2 * M_PI);
+    if (mechanism.spec().joints[static_cast<std::size_t>(i)].limited) {
+      if (std::fabs(v[i]) > M_PI / 2) v[i] = std::asin(std::sin(v[i]));
+    } else if (std::fabs(v[i]) > M_PI) {
+      v[i] = std::remainder(v[i], 2 * M_PI);
+    }
   }
   return v;
 }
@@ -304,7 +309,7 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
   auto project_configuration = [&](const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
     Eigen::VectorXd U(mechanism.unknowns());
     U.head(nu) = u;
-    U.segment(nu, nv) = v;
+    U.segment(nu, nv) = principal_inputs(mechanism, v);
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(loop_jacobian(loop, u, v, ne, request.kind), Eigen::ComputeFullU);
     U.tail(ne) = svd.matrixU().col(ne - 1);
     const auto on = project(residual, U, eps);
@@ -409,7 +414,7 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
                 hi = mid;
               }
             }
-            shot += project_configuration(out.output_point(lo), principal_inputs(mechanism, v_lo)) ? 1 : 0;
+            shot += project_configuration(out.output_point(lo), v_lo) ? 1 : 0;
           }
           p = q;
           v = *w;
