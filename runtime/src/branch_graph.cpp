@@ -716,6 +716,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     }
 
     std::vector<std::pair<int, double>> met;  // node ids and arclengths of the crossings
+    double s_offset = 0.0;                    // arclength of the branch before the part being traced (below)
     // The pinned system has solutions past the end of the surface, where R no longer vanishes: its
     // crossings there are no nodes, and its branch is cut before the first patch that leaves R = 0.
     auto solves_R = [&](const Eigen::VectorXd& P) {
@@ -726,7 +727,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       if (sheet && !solves_R(c.U)) return false;
       int k = find_node(c.U);
       if (k < 0) k = add_node(c.U);
-      met.emplace_back(k, c.s);
+      met.emplace_back(k, s_offset + c.s);
       GraphNode& node = graph.nodes[static_cast<std::size_t>(k)];
       if (options.configuration) {
         if (auxiliary_only) return false;
@@ -761,6 +762,43 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     };
     Branch branch =
         trace_branch(sheet ? *sheet : residual, U, t, branch_options, from_node ? &lead_in : nullptr);
+    // A branch traced on R that runs onto a surface of solutions, or onto a curve of singular points, fails
+    // there once the ANM series no longer hold: its corrections are singular, and R is flat across such a
+    // set, so the branch drifts off it by up to the square root of the tolerance. Its last point, as it is
+    // or refined onto the set (a short bridge joins them), is then such a point, and the branch goes on
+    // from there on the pinned system.
+    std::string failed_on_R;  // why the branch failed on R, where it went on on the pinned system
+    if (!sheet && options.configuration && branch.end == BranchEnd::kFailed && !branch.patches.empty()) {
+      const Eigen::VectorXd E = branch.patches.back().end();
+      const Eigen::VectorXd tE = branch.tangent(branch.length());
+      std::vector<Eigen::VectorXd> candidates{E};
+      for (Eigen::VectorXd& P : onto_singular_set(residual, E, scale, options)) {
+        if ((P - E).norm() <= kRefinedDistance * scale) candidates.push_back(std::move(P));
+      }
+      for (const Eigen::VectorXd& P : candidates) {
+        std::optional<Residual> pinned = sheet_system(residual, options, P, scale, false);
+        const std::optional<Eigen::VectorXd> tP =
+            pinned ? tangent_at(pinned->jacobian(P), tE) : std::optional<Eigen::VectorXd>();
+        if (!tP) continue;
+        sheet = std::move(pinned);
+        failed_on_R = branch.message;
+        if ((P - E).norm() > 0) {
+          Patch bridge = hermite_bridge(residual, E, tE, P, *tP);
+          bridge.kind = Patch::Kind::kBridge;
+          branch.append(std::move(bridge));
+        }
+        s_offset = branch.length();
+        Branch rest = trace_branch(*sheet, P, *tP, branch_options);
+        for (Patch& p : rest.patches) branch.append(std::move(p));
+        for (Crossing& c : rest.crossings) {
+          c.s += s_offset;
+          branch.crossings.push_back(std::move(c));
+        }
+        branch.end = rest.end;
+        branch.message = rest.message;
+        break;
+      }
+    }
     if (sheet) {
       std::size_t keep = 0;
       for (; keep < branch.patches.size(); ++keep) {
@@ -779,6 +817,12 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
             std::remove_if(met.begin(), met.end(), [&](const auto& m) { return m.second > cut.length(); }),
             met.end());
         branch = std::move(cut);
+      }
+      // A pinned system taken up where R failed that leaves R = 0 at once pinned a direction the curve
+      // moves in (a coordinate at a double root, not held along the curve): the failure stands.
+      if (!failed_on_R.empty() && branch.length() <= s_offset) {
+        branch.end = BranchEnd::kFailed;
+        branch.message = failed_on_R + " (and on the pinned system it went no further)";
       }
       if (branch.patches.empty()) continue;
     }
