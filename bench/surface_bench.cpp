@@ -1,6 +1,7 @@
 // Spatial workspaces measured: the Orthoglide's slices at the paper's six levels (its Fig. 3a), one
-// benchmark each, and its boundary surface from 50 levels (Fig. 3b), slices and mesh included. Counters
-// say whether each slice completed and how far its area is from the capsule intersection's.
+// benchmark each, and its boundary surface from 50 levels (Fig. 3b), slices and mesh included; then its
+// parallel singularities, three slices and the sheets from 16 levels. Counters say whether each slice
+// completed, its area, and the size of what was built.
 #include <benchmark/benchmark.h>
 
 #include "frontier/workspace_surface.hpp"
@@ -9,10 +10,11 @@ namespace {
 
 const frontier::MechanismModel& orthoglide() { return frontier::find_mechanism("orthoglide"); }
 
-void BM_OrthoglideSlice(benchmark::State& state) {
+void BM_OrthoglideSlice(benchmark::State& state, frontier::Singularity kind) {
   const double z = static_cast<double>(state.range(0)) / 100;
   frontier::BoundaryRequest request;
   request.slice = frontier::z_slice(z);
+  request.kind = kind;
   frontier::WorkspaceBoundary b;
   for (auto _ : state) {
     b = frontier::compute_boundary(orthoglide(), request);
@@ -25,13 +27,16 @@ void BM_OrthoglideSlice(benchmark::State& state) {
   state.counters["max_residual"] = b.max_residual;
 }
 
-void BM_OrthoglideSurface(benchmark::State& state) {
+void BM_OrthoglideSurface(benchmark::State& state, frontier::Singularity kind) {
   const int levels = static_cast<int>(state.range(0));
+  frontier::BoundaryRequest request;
+  request.kind = kind;
   frontier::WorkspaceSurface s;
   for (auto _ : state) {
-    s = frontier::compute_surface(orthoglide(), frontier::BoundaryRequest{}, levels);
-    benchmark::DoNotOptimize(s.outer.vertices.data());
+    s = frontier::compute_surface(orthoglide(), request, levels);
+    benchmark::DoNotOptimize(s.interior.vertices.data());
   }
+  state.counters["triangles"] = static_cast<double>(s.check.triangles);
   state.counters["levels"] = static_cast<double>(s.placement.levels.size());
   state.counters["slices"] = static_cast<double>(s.slices.size());
   state.counters["incomplete"] = static_cast<double>(s.failures.size());
@@ -41,7 +46,7 @@ void BM_OrthoglideSurface(benchmark::State& state) {
 }
 
 // The levels in hundredths: 0, 0.4, 0.6, 0.8, 0.9, 0.99.
-BENCHMARK(BM_OrthoglideSlice)
+BENCHMARK_CAPTURE(BM_OrthoglideSlice, serial, frontier::Singularity::kSerial)
     ->Arg(0)
     ->Arg(40)
     ->Arg(60)
@@ -50,7 +55,20 @@ BENCHMARK(BM_OrthoglideSlice)
     ->Arg(99)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
-BENCHMARK(BM_OrthoglideSurface)->Arg(50)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_OrthoglideSurface, serial, frontier::Singularity::kSerial)
+    ->Arg(50)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_OrthoglideSlice, parallel, frontier::Singularity::kParallel)
+    ->Arg(20)
+    ->Arg(50)
+    ->Arg(80)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_OrthoglideSurface, parallel, frontier::Singularity::kParallel)
+    ->Arg(16)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 
 }  // namespace
 

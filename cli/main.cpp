@@ -10,7 +10,9 @@
 //                                      slices.json, slices.csv, slices.svg (z), slices_phi.svg (phi)
 //   frontier surface NAME            the boundary surface of a spatial workspace, from --levels z slices:
 //                                      surface.json, surface.ply, surface.obj, surface.svg,
-//                                      interior.ply, interior.obj
+//                                      interior.ply, interior.obj; with --kind parallel its parallel
+//                                      singularities as open sheets: surface.json, parallel.ply,
+//                                      parallel.obj, surface.svg
 //   frontier singularities NAME      serial and parallel singularities (--kind; surfaces in slices):
 //                                      singularities.json, singularities.csv, singularities.svg (curves only)
 //
@@ -414,7 +416,7 @@ int run_singularities(const CommonArgs& args, const SliceArgs& slice_args, const
 }
 
 // The slice at one level as the mesher needs it: outer loops and interior pieces lifted back to 3-D.
-int run_surface(const CommonArgs& args, int count) {
+int run_surface(const CommonArgs& args, int count, bool parallel) {
   int code = kOk;
   const std::optional<Prepared> p = prepare(args, code);
   if (!p) return code;
@@ -426,14 +428,26 @@ int run_surface(const CommonArgs& args, int count) {
   }
   frontier::BoundaryRequest request = request_for(args, *p);
   request.progress = nullptr;
+  if (parallel) {
+    if (const int problem = singularity_problem(mechanism, args.name, frontier::Singularity::kParallel, true))
+      return problem;
+    request.kind = frontier::Singularity::kParallel;
+  }
   frontier::WorkspaceSurface surface;
   try {
-    if (!args.quiet) fmt::print(stderr, "frontier: surface of '{}' from {} z levels\n", args.name, count);
+    if (!args.quiet)
+      fmt::print(stderr, "frontier: {} of '{}' from {} z levels\n",
+                 parallel ? "parallel-singularity surface" : "surface", args.name, count);
     surface = frontier::compute_surface(mechanism, request, count, [&](const frontier::WorkspaceBoundary& b) {
       if (args.quiet) return;
-      fmt::print(stderr, "  {:<12} {} loops  area {:.6f}{}\n", b.slice->label(),
-                 b.planar ? b.planar->loops.size() : 0, b.planar ? b.planar->area : 0.0,
-                 b.failure.empty() ? "" : "  (incomplete)");
+      if (parallel) {
+        fmt::print(stderr, "  {:<12} {} curves{}\n", b.slice->label(), b.graph.branches.size(),
+                   b.failure.empty() ? "" : "  (incomplete)");
+      } else {
+        fmt::print(stderr, "  {:<12} {} loops  area {:.6f}{}\n", b.slice->label(),
+                   b.planar ? b.planar->loops.size() : 0, b.planar ? b.planar->area : 0.0,
+                   b.failure.empty() ? "" : "  (incomplete)");
+      }
     });
   } catch (const frontier::MechanismError& e) {
     print_error(e.what());
@@ -452,42 +466,58 @@ int run_surface(const CommonArgs& args, int count) {
                       {"area", placement.summaries[i].area}});
   }
   const std::vector<std::string>& notes = surface.notes;
-  nlohmann::json doc = {
-      {"frontier", "0.1.0"},
-      {"mechanism", mechanism.name()},
-      {"levels", levels},
-      {"extent", {placement.lo, placement.hi}},
-      {"volume", volume},
-      {"slice_volume", slice_integral},
-      {"outer",
-       {{"vertices", check.vertices},
-        {"triangles", check.triangles},
-        {"closed_manifold", check.closed_manifold()},
-        {"boundary_edges", check.boundary_edges},
-        {"nonmanifold_edges", check.nonmanifold_edges},
-        {"inconsistent_edges", check.inconsistent_edges}}},
-      {"interior", {{"vertices", interior.vertices.size()}, {"triangles", interior.triangles.size()}}},
-      {"seconds", seconds},
-      {"notes", notes}};
+  nlohmann::json doc = {{"frontier", "0.1.0"},
+                        {"mechanism", mechanism.name()},
+                        {"system", parallel ? "parallel" : "serial"},
+                        {"levels", levels},
+                        {"extent", {placement.lo, placement.hi}},
+                        {"seconds", seconds},
+                        {"notes", notes}};
+  const nlohmann::json mesh = {{"vertices", check.vertices},
+                               {"triangles", check.triangles},
+                               {"closed_manifold", check.closed_manifold()},
+                               {"boundary_edges", check.boundary_edges},
+                               {"nonmanifold_edges", check.nonmanifold_edges},
+                               {"inconsistent_edges", check.inconsistent_edges}};
+  if (parallel) {
+    doc["sheets"] = mesh;  // open sheets: boundary edges are expected
+  } else {
+    doc["volume"] = volume;
+    doc["slice_volume"] = slice_integral;
+    doc["outer"] = mesh;
+    doc["interior"] = {{"vertices", interior.vertices.size()}, {"triangles", interior.triangles.size()}};
+  }
   if (!failures.empty()) doc["failures"] = failures;
   frontier::SvgView view;
-  view.title = "Workspace boundary surface: " + mechanism.name();
+  view.title =
+      (parallel ? "Parallel singularity surface: " : "Workspace boundary surface: ") + mechanism.name();
   const std::string comment = "frontier surface " + mechanism.name();
-  if (!write_all(p->dir,
-                 {{p->dir / "surface.json", doc.dump(1) + "\n"},
-                  {p->dir / "surface.ply", frontier::to_ply(outer, comment + ": outer boundary")},
-                  {p->dir / "surface.obj", frontier::to_obj(outer, comment + ": outer boundary")},
-                  {p->dir / "interior.ply", frontier::to_ply(interior, comment + ": interior sheets")},
-                  {p->dir / "interior.obj", frontier::to_obj(interior, comment + ": interior sheets")},
-                  {p->dir / "surface.svg", frontier::surface_svg(outer, interior, view)}}))
-    return kOutput;
+  // A singularity surface is open sheets only: they are the mesh files, parallel.ply and parallel.obj.
+  std::vector<std::pair<fs::path, std::string>> files = {{p->dir / "surface.json", doc.dump(1) + "\n"}};
+  if (parallel) {
+    files.emplace_back(p->dir / "parallel.ply",
+                       frontier::to_ply(interior, comment + ": parallel singularities"));
+    files.emplace_back(p->dir / "parallel.obj",
+                       frontier::to_obj(interior, comment + ": parallel singularities"));
+  } else {
+    files.emplace_back(p->dir / "surface.ply", frontier::to_ply(outer, comment + ": outer boundary"));
+    files.emplace_back(p->dir / "surface.obj", frontier::to_obj(outer, comment + ": outer boundary"));
+    files.emplace_back(p->dir / "interior.ply", frontier::to_ply(interior, comment + ": interior sheets"));
+    files.emplace_back(p->dir / "interior.obj", frontier::to_obj(interior, comment + ": interior sheets"));
+  }
+  files.emplace_back(p->dir / "surface.svg", frontier::surface_svg(outer, interior, view));
+  if (!write_all(p->dir, files)) return kOutput;
   fmt::print("{:<22} {}\n", "mechanism", args.name);
   fmt::print("{:<22} {} in z [{:.6f}, {:.6f}]\n", "levels", placement.levels.size(), placement.lo,
              placement.hi);
-  fmt::print("{:<22} {} vertices, {} triangles, {}\n", "outer surface", check.vertices, check.triangles,
-             check.closed_manifold() ? "closed manifold" : "NOT a closed manifold");
-  fmt::print("{:<22} {} triangles\n", "interior sheets", interior.triangles.size());
-  fmt::print("{:<22} {:.6f} (slice integral {:.6f})\n", "volume", volume, slice_integral);
+  if (parallel) {
+    fmt::print("{:<22} {} vertices, {} triangles\n", "singularity sheets", check.vertices, check.triangles);
+  } else {
+    fmt::print("{:<22} {} vertices, {} triangles, {}\n", "outer surface", check.vertices, check.triangles,
+               check.closed_manifold() ? "closed manifold" : "NOT a closed manifold");
+    fmt::print("{:<22} {} triangles\n", "interior sheets", interior.triangles.size());
+    fmt::print("{:<22} {:.6f} (slice integral {:.6f})\n", "volume", volume, slice_integral);
+  }
   fmt::print("{:<22} {:.1f} ms\n", "wall time", 1e3 * seconds);
   fmt::print("{:<22} {}\n", "written to", p->dir.string());
   return finish(notes, failures, p->dir / "surface.json");
@@ -540,11 +570,16 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"serial", "parallel", "both"}));
 
   int surface_levels = 50;
-  CLI::App* surface =
-      app.add_subcommand("surface", "The boundary surface of a spatial workspace, from z slices");
+  std::string surface_kind = "serial";
+  CLI::App* surface = app.add_subcommand(
+      "surface",
+      "The boundary surface of a spatial workspace (or its parallel singularities), from z slices");
   add_common_options(surface, args);
   surface->add_option("--levels", surface_levels, "Number of z slices, placed where the surface needs them")
       ->check(CLI::Range(3, 2000));
+  surface
+      ->add_option("--kind", surface_kind, "serial (the workspace boundary) or parallel (its singularities)")
+      ->check(CLI::IsMember({"serial", "parallel"}));
 
   try {
     app.parse(argc, argv);
@@ -569,7 +604,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("list")) return list_mechanisms();
     if (app.got_subcommand("slices")) return run_slices(args, slice_args);
     if (app.got_subcommand("singularities")) return run_singularities(args, slice_args, kind);
-    if (app.got_subcommand("surface")) return run_surface(args, surface_levels);
+    if (app.got_subcommand("surface")) return run_surface(args, surface_levels, surface_kind == "parallel");
     return run_boundary(args);
   } catch (const frontier::MechanismError& e) {
     print_error(e.what());

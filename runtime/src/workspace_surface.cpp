@@ -1,9 +1,11 @@
 // The boundary surface of a spatial workspace from its z-slices (workspace_surface.hpp).
 #include "frontier/workspace_surface.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace frontier {
@@ -19,7 +21,56 @@ bool is_sliver(const WorkspaceBoundary& slice, const RegionLoop& loop) {
   return std::abs(loop.signed_area) < kSliverArea * slice.scale * slice.scale;
 }
 
+// Samples of a singularity slice's curves this far apart (times the scale); a sample this close to a curve
+// already taken (times the scale) retraces it.
+constexpr double kSheetSpacing = 0.01;
+constexpr double kRetrace = 1e-4;
+
+// Distance from q to the polyline `line`.
+double to_polyline(const Eigen::Vector3d& q, const std::vector<Eigen::Vector3d>& line) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < line.size(); ++k) {
+    const Eigen::Vector3d a = line[k], d = line[k + 1] - a;
+    const double t = d.squaredNorm() > 0 ? std::clamp((q - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * d - q).norm());
+  }
+  return best;
+}
+
 }  // namespace
+
+SliceContours singularity_contours(const WorkspaceBoundary& slice) {
+  SliceContours c;
+  if (!slice.slice) throw std::invalid_argument("singularity_contours: the result is not a slice");
+  c.level = slice.slice->level;
+  const double near = kRetrace * slice.scale;
+  auto retraces = [&](const Eigen::Vector3d& q) {
+    for (const auto& piece : c.open_pieces) {
+      if (to_polyline(q, piece) <= near) return true;
+    }
+    return false;
+  };
+  for (const Branch& branch : slice.graph.branches) {
+    if (branch.patches.empty()) continue;
+    std::vector<Eigen::Vector3d> run;
+    auto close_run = [&] {
+      if (run.size() >= 2) c.open_pieces.push_back(run);
+      run.clear();
+    };
+    for (const Eigen::VectorXd& U : branch.samples(kSheetSpacing * slice.scale)) {
+      const Eigen::Vector3d q = U.head<3>();
+      if (retraces(q)) {
+        close_run();
+      } else if (run.empty() || (q - run.back()).norm() > 0) {
+        run.push_back(q);
+      }
+    }
+    close_run();
+  }
+  return c;
+}
+
+namespace {}  // namespace
 
 SliceContours slice_contours(const WorkspaceBoundary& slice) {
   SliceContours c;
@@ -48,6 +99,7 @@ WorkspaceSurface compute_surface(const MechanismModel& mechanism, const Boundary
                          std::to_string(mechanism.sizes().outputs));
   }
   const auto t0 = std::chrono::steady_clock::now();
+  const bool boundary = request.kind == Singularity::kSerial;
   WorkspaceSurface surface;
   auto slice_at = [&](double level) {
     BoundaryRequest r = request;
@@ -56,7 +108,15 @@ WorkspaceSurface compute_surface(const MechanismModel& mechanism, const Boundary
     SliceSummary summary;
     summary.ok = b.failure.empty();
     if (!summary.ok) surface.failures.push_back(r.slice->label() + ": " + b.failure);
-    if (b.planar) {
+    if (!boundary) {
+      // A singularity surface has no loops: a slice that has curves counts as one, their length as its
+      // perimeter (for the placement's extent and curvature).
+      for (const auto& piece : singularity_contours(b).open_pieces) {
+        summary.loops = 1;
+        for (std::size_t i = 0; i + 1 < piece.size(); ++i)
+          summary.perimeter += (piece[i + 1] - piece[i]).norm();
+      }
+    } else if (b.planar) {
       for (const RegionLoop& loop : b.planar->loops) {
         if (is_sliver(b, loop)) {
           char area[32];
@@ -82,12 +142,18 @@ WorkspaceSurface compute_surface(const MechanismModel& mechanism, const Boundary
   surface.placement =
       place_levels_report(slice_at, range.lower[2] - margin, range.upper[2] + margin, count, options);
   std::vector<SliceContours> stack;
-  for (double level : surface.placement.levels) stack.push_back(slice_contours(surface.slices.at(level)));
-  surface.outer = loft_outer(stack);
+  for (double level : surface.placement.levels) {
+    const WorkspaceBoundary& b = surface.slices.at(level);
+    stack.push_back(boundary ? slice_contours(b) : singularity_contours(b));
+  }
+  if (boundary) {
+    surface.outer = loft_outer(stack);
+    surface.check = check_mesh(surface.outer);
+    surface.volume = enclosed_volume(surface.outer);
+    surface.slice_volume = slice_volume(stack);
+  }
   surface.interior = loft_open(stack);
-  surface.check = check_mesh(surface.outer);
-  surface.volume = enclosed_volume(surface.outer);
-  surface.slice_volume = slice_volume(stack);
+  if (!boundary) surface.check = check_mesh(surface.interior);
   surface.notes.insert(surface.notes.end(), surface.placement.notes.begin(), surface.placement.notes.end());
   surface.notes.insert(surface.notes.end(), surface.outer.notes.begin(), surface.outer.notes.end());
   surface.notes.insert(surface.notes.end(), surface.interior.notes.begin(), surface.interior.notes.end());

@@ -384,6 +384,27 @@ else()
   fail("surface orthoglide: exit ${surface_status}\n${surface_output}")
 endif()
 
+# The parallel-singularity surface: open sheets in parallel.ply and parallel.obj, no outer boundary files,
+# and a surface.json that says which system it is and counts the sheets' vertices as the PLY has them.
+run(parallel_surface surface orthoglide --kind parallel --levels 3 --quiet --out ${WORK}/parallel_surface)
+expect_files("surface --kind parallel" ${WORK}/parallel_surface surface.json parallel.ply parallel.obj
+             surface.svg NOT surface.ply surface.obj interior.ply interior.obj)
+read_output(json ${WORK}/parallel_surface/surface.json)
+if(json)
+  expect_status_follows_document(parallel_surface "${json}" failures)
+  json_get(system "surface --kind parallel" "${json}" system)
+  json_get(vertices "surface --kind parallel" "${json}" sheets vertices)
+  if(NOT system STREQUAL "parallel")
+    fail("surface --kind parallel: surface.json says system '${system}'")
+  endif()
+  file(STRINGS ${WORK}/parallel_surface/parallel.ply announced REGEX "^element vertex ")
+  if(NOT announced STREQUAL "element vertex ${vertices}" OR vertices LESS 100)
+    fail("parallel.ply announces '${announced}', surface.json counts ${vertices} vertices")
+  endif()
+else()
+  fail("surface orthoglide --kind parallel: exit ${parallel_surface_status}\n${parallel_surface_output}")
+endif()
+
 if(NOT failures STREQUAL "")
   message(FATAL_ERROR "${failures}")
 endif()

@@ -328,6 +328,31 @@ TEST_P(OrthoglideParallelSlice, EveryCoplanarConfigurationOfAGridIsTraced) {
 
 INSTANTIATE_TEST_SUITE_P(Levels, OrthoglideParallelSlice, ::testing::Values(0.2, 0.5, 0.8));
 
+// The parallel-singularity surface lofted from 8 levels: open sheets between the slices' traced curves.
+// Every vertex lies on its level and, within the chord of the samples the loft resampled (0.01 apart:
+// sagitta below 2e-5), on that slice's curves, whose samples the slice tests above check against the
+// coplanarity of the legs; and the sheets span the set's extent, the unit sphere where two legs at ρ_i = 0
+// coincide, from z = -1 to 1.
+TEST(OrthoglideParallelSurface, EveryVertexOfItsSheetsLiesOnItsSlicesCurves) {
+  frontier::BoundaryRequest request;
+  request.kind = frontier::Singularity::kParallel;
+  const frontier::WorkspaceSurface s = frontier::compute_surface(orthoglide(), request, 8, nullptr, 1e-3);
+  EXPECT_TRUE(s.outer.vertices.empty());
+  EXPECT_GT(s.check.triangles, 500);
+  EXPECT_EQ(s.check.bad_indices, 0);
+  EXPECT_EQ(s.check.duplicate_vertices, 0);
+  EXPECT_EQ(s.check.inconsistent_edges, 0);
+  EXPECT_NEAR(s.placement.lo, -1.0, 1e-2);
+  EXPECT_NEAR(s.placement.hi, 1.0, 1e-2);
+  std::map<double, TracedCurves> curves;
+  for (double level : s.placement.levels) curves.emplace(level, TracedCurves(s.slices.at(level)));
+  for (const Eigen::Vector3d& P : s.interior.vertices) {
+    const auto it = curves.find(P.z());
+    ASSERT_NE(it, curves.end()) << "vertex " << P.transpose() << " is on no level";
+    ASSERT_LE(it->second.distance(P.head<2>()), 1e-4) << "vertex " << P.transpose();
+  }
+}
+
 // The boundary surface from 12 levels. The extent is bisected to 1e-4 of its length (the CLI's 1e-6 costs
 // some twenty slices more and changes nothing below).
 const frontier::WorkspaceSurface& surface() {

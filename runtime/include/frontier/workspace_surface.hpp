@@ -17,13 +17,17 @@ namespace frontier {
 
 /// A slice's region as 3-D contours on its plane z = level: the outer loops and the interior pieces.
 SliceContours slice_contours(const WorkspaceBoundary& slice);
+/// A slice of a singularity surface (request.kind parallel) as 3-D open pieces: every traced curve, with the
+/// stretches that retrace one already taken (the same points in another assembly, or in the mirror of a
+/// joint's values beyond its limit) left out.
+SliceContours singularity_contours(const WorkspaceBoundary& slice);
 
 struct WorkspaceSurface {
   LevelPlacement placement;                    // the levels used, their summaries and the extent
   std::map<double, WorkspaceBoundary> slices;  // every slice computed, the placement's probes included
-  SurfaceMesh outer;                           // the lofted outer boundary
-  SurfaceMesh interior;                        // the lofted interior barriers (open sheets)
-  MeshCheck check;                             // of `outer`
+  SurfaceMesh outer;                           // the lofted outer boundary (none for a singularity surface)
+  SurfaceMesh interior;                        // the lofted interior barriers, or singularity sheets
+  MeshCheck check;                             // of `outer`, or of the singularity sheets
   double volume = 0;                           // enclosed by `outer`
   double slice_volume = 0;                     // the integral of the slices' areas over z
   std::vector<std::string> failures;           // slices that did not complete, with their reason
@@ -36,7 +40,9 @@ struct WorkspaceSurface {
 /// configurations is the first guess of the extent; the placement widens it and bisects its ends to
 /// `extent_tolerance` times its length. `progress`, when given, hears of every slice as it is done. A loop
 /// of a slice with an area below 1e-6 times the scale squared is a sliver of the region's assembly and is
-/// left out (noted).
+/// left out (noted). With request.kind parallel, the parallel-singularity surface instead: each slice's
+/// curves (singularity_contours) lofted into open sheets (`interior`), no outer boundary and no volume; a
+/// slice that has curves counts as non-empty for the placement.
 WorkspaceSurface compute_surface(const MechanismModel& mechanism, const BoundaryRequest& request, int count,
                                  const std::function<void(const WorkspaceBoundary&)>& progress = nullptr,
                                  double extent_tolerance = 1e-6);
