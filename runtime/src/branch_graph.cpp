@@ -611,6 +611,14 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     return id;
   };
 
+  // Whether a seed lies on a branch traced already.
+  auto on_a_branch = [&](const Eigen::VectorXd& P) {
+    for (const Branch& b : graph.branches) {
+      if (distance_to(b, P, 1e3 * eps) <= 1e3 * eps) return true;
+    }
+    return false;
+  };
+
   while (!queue.empty()) {
     if (static_cast<int>(graph.branches.size()) >= options.max_branches ||
         static_cast<int>(graph.nodes.size()) >= options.max_nodes) {
@@ -628,10 +636,8 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       GraphNode& node = graph.nodes[static_cast<std::size_t>(start.node)];
       if (node.traced[static_cast<std::size_t>(start.tangent)]) continue;
       node.traced[static_cast<std::size_t>(start.tangent)] = true;
-    } else if (!start.reverse_of_seed) {
-      bool known = false;
-      for (const Branch& b : graph.branches) known = known || distance_to(b, start.U, 1e3 * eps) <= 1e3 * eps;
-      if (known) continue;
+    } else if (!start.reverse_of_seed && on_a_branch(start.U)) {
+      continue;
     }
 
     // From a node, step off it along the tangent and bridge the step.
@@ -654,11 +660,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
         }
         sheet.reset();
       }
-      if (sheet && !start.reverse_of_seed) {
-        bool known = false;
-        for (const Branch& b : graph.branches) known = known || distance_to(b, U, 1e3 * eps) <= 1e3 * eps;
-        if (known) continue;
-      }
+      if (sheet && !start.reverse_of_seed && on_a_branch(U)) continue;
     }
     bool xi_only = false;         // this start moves only ξ
     bool auxiliary_only = false;  // ... from a seed, or on a sheet (below): it ends at its first node
