@@ -310,7 +310,8 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
     Eigen::VectorXd U(mechanism.unknowns());
     U.head(nu) = u;
     U.segment(nu, nv) = principal_inputs(mechanism, v);
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(loop_jacobian(loop, u, v, ne, request.kind), Eigen::ComputeFullU);
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(loop_jacobian(loop, u, U.segment(nu, nv), ne, request.kind),
+                                          Eigen::ComputeFullU);
     U.tail(ne) = svd.matrixU().col(ne - 1);
     const auto on = project(residual, U, eps);
     if (on) {

@@ -70,8 +70,6 @@ SliceContours singularity_contours(const WorkspaceBoundary& slice) {
   return c;
 }
 
-namespace {}  // namespace
-
 SliceContours slice_contours(const WorkspaceBoundary& slice) {
   SliceContours c;
   if (!slice.slice) throw std::invalid_argument("slice_contours: the boundary is not a slice");
