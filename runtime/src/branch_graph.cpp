@@ -829,6 +829,26 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       if (branch.patches.empty()) continue;
     }
 
+    // A branch that ends on a singular point of its system, which it could not step over, ends at a node
+    // there when the node has branches of its own: they are followed from it like those of any node.
+    if (branch.end == BranchEnd::kFailed && !branch.patches.empty()) {
+      const Eigen::VectorXd E = branch.patches.back().end();
+      const Eigen::VectorXd tE = branch.tangent(branch.length());
+      if (!tangent_at((sheet ? *sheet : residual).jacobian(E), tE) &&
+          residual(E).lpNorm<Eigen::Infinity>() <= eps) {
+        int k = find_node(E);
+        if (k < 0) k = add_node(E);
+        GraphNode& node = graph.nodes[static_cast<std::size_t>(k)];
+        if (!node.tangents.empty()) {
+          node.traced[static_cast<std::size_t>(best_match(node, -tE))] = true;
+          met.emplace_back(k, branch.length());
+          branch.end = BranchEnd::kReachedTraced;
+          branch.message =
+              "ended on a singular point (" + branch.message + "), followed on from it as a node";
+        }
+      }
+    }
+
     if (options.identity) {
       std::vector<Eigen::VectorXd> candidate;
       for (const Eigen::VectorXd& sample : branch.samples(kIdentityProbeSpacing * scale)) {

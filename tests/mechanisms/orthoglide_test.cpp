@@ -323,10 +323,14 @@ TEST_P(OrthoglideParallelSlice, EveryCoplanarConfigurationOfAGridIsTraced) {
       }
     }
   }
-  EXPECT_GT(checked, 100);
+  // The grid meets the curves some 60 times at z = 0.95, where the component with the legs turned outwards
+  // is small, and hundreds of times below.
+  EXPECT_GT(checked, 40);
 }
 
-INSTANTIATE_TEST_SUITE_P(Levels, OrthoglideParallelSlice, ::testing::Values(0.2, 0.5, 0.8));
+// At 0.95 a branch on the unit sphere (all three legs at ρ_i = 0, ξ on a circle) ends on a point where leg
+// y is also orthogonal to its axis, which its pinned system cannot step over: that point is a node.
+INSTANTIATE_TEST_SUITE_P(Levels, OrthoglideParallelSlice, ::testing::Values(0.2, 0.5, 0.8, 0.95));
 
 // The parallel-singularity surface lofted from 8 levels: open sheets between the slices' traced curves.
 // Every vertex lies on its level and, within the chord of the samples the loft resampled (0.01 apart:
