@@ -383,6 +383,26 @@ std::vector<Eigen::VectorXd> onto_singular_set(const Residual& residual, const E
   return points;
 }
 
+// A start on a pinned system: the system, the point and its tangent.
+struct PinnedStart {
+  Residual system;
+  Eigen::VectorXd U, t;
+};
+
+// The first of `points` where R has a pinned system (sheet_system, ξ held) with a tangent, the tangent
+// oriented along `direction`; nullopt where none has.
+std::optional<PinnedStart> pinned_start(const Residual& residual, const GraphOptions& options,
+                                        const std::vector<Eigen::VectorXd>& points,
+                                        const Eigen::VectorXd& direction, double scale) {
+  for (const Eigen::VectorXd& P : points) {
+    std::optional<Residual> system = sheet_system(residual, options, P, scale, false);
+    if (!system) continue;
+    if (const std::optional<Eigen::VectorXd> t = tangent_at(system->jacobian(P), direction))
+      return PinnedStart{std::move(*system), P, *t};
+  }
+  return std::nullopt;
+}
+
 // The unit tangents at Ub of the curves of R on which the auxiliary unknowns (those that do not move
 // options.configuration) keep their values at Ub. Gauss-Newton with minimum-norm steps on R(U) = 0, the
 // auxiliary unknowns pinned, and |U - Ub| = r, from points spread over the circle or sphere of the null
@@ -649,16 +669,11 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     // A seed on a curve of singular points, or on a surface of solutions, is moved onto it and followed on
     // the pinned system; its tangent from R alone was any null direction.
     if (!from_node && options.configuration) {
-      for (const Eigen::VectorXd& P : onto_singular_set(residual, start.U, scale, options)) {
-        sheet = sheet_system(residual, options, P, scale, false);
-        const std::optional<Eigen::VectorXd> tP =
-            sheet ? tangent_at(sheet->jacobian(P), t) : std::optional<Eigen::VectorXd>();
-        if (tP) {
-          U = P;
-          t = *tP;
-          break;
-        }
-        sheet.reset();
+      if (std::optional<PinnedStart> on = pinned_start(
+              residual, options, onto_singular_set(residual, start.U, scale, options), t, scale)) {
+        sheet = std::move(on->system);
+        U = on->U;
+        t = on->t;
       }
       if (sheet && !start.reverse_of_seed && on_a_branch(U)) continue;
     }
@@ -777,20 +792,16 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       for (Eigen::VectorXd& P : onto_singular_set(residual, E, scale, options)) {
         if ((P - E).norm() <= kRefinedDistance * scale) candidates.push_back(std::move(P));
       }
-      for (const Eigen::VectorXd& P : candidates) {
-        std::optional<Residual> pinned = sheet_system(residual, options, P, scale, false);
-        const std::optional<Eigen::VectorXd> tP =
-            pinned ? tangent_at(pinned->jacobian(P), tE) : std::optional<Eigen::VectorXd>();
-        if (!tP) continue;
-        sheet = std::move(pinned);
+      if (std::optional<PinnedStart> on = pinned_start(residual, options, candidates, tE, scale)) {
+        sheet = std::move(on->system);
         failed_on_R = branch.message;
-        if ((P - E).norm() > 0) {
-          Patch bridge = hermite_bridge(residual, E, tE, P, *tP);
+        if ((on->U - E).norm() > 0) {
+          Patch bridge = hermite_bridge(residual, E, tE, on->U, on->t);
           bridge.kind = Patch::Kind::kBridge;
           branch.append(std::move(bridge));
         }
         s_offset = branch.length();
-        Branch rest = trace_branch(*sheet, P, *tP, branch_options);
+        Branch rest = trace_branch(*sheet, on->U, on->t, branch_options);
         for (Patch& p : rest.patches) branch.append(std::move(p));
         for (Crossing& c : rest.crossings) {
           c.s += s_offset;
@@ -798,7 +809,6 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
         }
         branch.end = rest.end;
         branch.message = rest.message;
-        break;
       }
     }
     if (sheet) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 namespace frontier {
@@ -99,6 +100,7 @@ WorkspaceSurface compute_surface(const MechanismModel& mechanism, const Boundary
   const auto t0 = std::chrono::steady_clock::now();
   const bool boundary = request.kind == Singularity::kSerial;
   WorkspaceSurface surface;
+  std::map<double, SliceContours> sheets;  // of each singularity slice, taken once for summary and loft
   auto slice_at = [&](double level) {
     BoundaryRequest r = request;
     r.slice = z_slice(level, mechanism.spec().outputs);
@@ -109,7 +111,7 @@ WorkspaceSurface compute_surface(const MechanismModel& mechanism, const Boundary
     if (!boundary) {
       // A singularity surface has no loops: a slice that has curves counts as one, their length as its
       // perimeter (for the placement's extent and curvature).
-      for (const auto& piece : singularity_contours(b).open_pieces) {
+      for (const auto& piece : (sheets[level] = singularity_contours(b)).open_pieces) {
         summary.loops = 1;
         for (std::size_t i = 0; i + 1 < piece.size(); ++i)
           summary.perimeter += (piece[i + 1] - piece[i]).norm();
@@ -142,7 +144,7 @@ WorkspaceSurface compute_surface(const MechanismModel& mechanism, const Boundary
   std::vector<SliceContours> stack;
   for (double level : surface.placement.levels) {
     const WorkspaceBoundary& b = surface.slices.at(level);
-    stack.push_back(boundary ? slice_contours(b) : singularity_contours(b));
+    stack.push_back(boundary ? slice_contours(b) : sheets.at(level));
   }
   if (boundary) {
     surface.outer = loft_outer(stack);

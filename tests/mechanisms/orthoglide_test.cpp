@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "frontier/workspace_boundary.hpp"
@@ -24,13 +25,15 @@ using frontier::WorkspaceBoundary;
 
 const frontier::MechanismModel& orthoglide() { return frontier::find_mechanism("orthoglide"); }
 
-const WorkspaceBoundary& slice(double z) {
-  static std::map<double, WorkspaceBoundary> cache;
-  auto it = cache.find(z);
+// The slice z of the boundary system (or of the parallel-singularity system), computed once per process.
+const WorkspaceBoundary& slice(double z, frontier::Singularity kind = frontier::Singularity::kSerial) {
+  static std::map<std::pair<double, frontier::Singularity>, WorkspaceBoundary> cache;
+  auto it = cache.find({z, kind});
   if (it == cache.end()) {
     frontier::BoundaryRequest request;
     request.slice = frontier::z_slice(z);
-    it = cache.emplace(z, frontier::compute_boundary(orthoglide(), request)).first;
+    request.kind = kind;
+    it = cache.emplace(std::make_pair(z, kind), frontier::compute_boundary(orthoglide(), request)).first;
   }
   return it->second;
 }
@@ -231,17 +234,7 @@ TEST(OrthoglideSliceNearTheBottom, HasTheAnalyticAreaOrSaysItIsIncomplete) {
 
 // The parallel singularities: R_u^T ξ = 0, where the rows of R_u are 2 (P - ρ_i e_i), the unit vectors of
 // the legs. They are singular where the three legs are coplanar: det[L_1; L_2; L_3] = 0, L_i = P - ρ_i e_i.
-const WorkspaceBoundary& parallel_slice(double z) {
-  static std::map<double, WorkspaceBoundary> cache;
-  auto it = cache.find(z);
-  if (it == cache.end()) {
-    frontier::BoundaryRequest request;
-    request.slice = frontier::z_slice(z);
-    request.kind = frontier::Singularity::kParallel;
-    it = cache.emplace(z, frontier::compute_boundary(orthoglide(), request)).first;
-  }
-  return it->second;
-}
+const WorkspaceBoundary& parallel_slice(double z) { return slice(z, frontier::Singularity::kParallel); }
 
 double legs_determinant(const Eigen::Vector3d& P, const Eigen::Vector3d& rho) {
   Eigen::Matrix3d L;
