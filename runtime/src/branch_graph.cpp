@@ -162,23 +162,47 @@ void insert_direction(std::vector<Eigen::VectorXd>& directions, const Eigen::Vec
 // The direction d(r) = (Y - Ub)/|Y - Ub| of a branch's point Y at distance r is t + r c + O(r²):
 // `point(d, r)` finds that point near Ub + r d at radii shrinking by 4, up to `steps` times, and Richardson
 // extrapolation of the last two, (4 d(r/4) - d(r)) / 3, is t + O(r²).
+// A point whose direction turns by more than kSameBranch (cos 8°) from the last may be on another branch:
+// on one branch of curvature κ the chord turns by 3 r κ / 8 from r to r/4, and by a quarter of that at the
+// next radius. Such a turn, up to kOtherBranch (cos 18°, radii of curvature down to 1.2 r), is taken when
+// the next radius confirms it with a turn at most half as large. A slice near the Orthoglide's poles needs
+// that: circles of radius 0.024 around nodes probed at 0.0095, whose chord turns by 0.15 rad, then 0.04.
+constexpr double kSameBranch = 0.99;
+constexpr double kOtherBranch = 0.95;
 std::vector<Eigen::VectorXd> extrapolated_tangents(
     const Eigen::VectorXd& Ub, const std::vector<Eigen::VectorXd>& exits, double r, int steps,
     const std::function<std::optional<Eigen::VectorXd>(const Eigen::VectorXd&, double)>& point) {
   std::vector<Eigen::VectorXd> tangents;
   for (const Eigen::VectorXd& exit : exits) {
     Eigen::VectorXd d = exit, previous = exit;
-    double radius = r;
+    double radius = r, last_turn = 0;
     int refined = 0;
+    // The state before a large turn that the next radius has not confirmed yet.
+    struct Saved {
+      Eigen::VectorXd d, previous;
+      int refined;
+    };
+    std::optional<Saved> unconfirmed;
     for (int j = 0; j < steps; ++j) {
       radius *= 0.25;
       const std::optional<Eigen::VectorXd> Y = point(d, radius);
       if (!Y) break;
       const Eigen::VectorXd next = (*Y - Ub).normalized();
-      if (next.dot(d) < 0.99) break;  // the point is on another branch: keep what was found
+      const double dot = next.dot(d);
+      if (dot < kOtherBranch) break;  // keep what was found
+      const double turn = std::acos(std::min(1.0, dot));
+      if (unconfirmed && turn > 0.5 * last_turn) break;
+      unconfirmed.reset();
+      if (dot < kSameBranch) unconfirmed = Saved{d, previous, refined};
       previous = d;
       d = next;
       ++refined;
+      last_turn = turn;
+    }
+    if (unconfirmed) {
+      d = unconfirmed->d;
+      previous = unconfirmed->previous;
+      refined = unconfirmed->refined;
     }
     tangents.push_back(refined >= 2 ? Eigen::VectorXd(((4 * d - previous) / 3).normalized()) : d);
   }
@@ -264,15 +288,15 @@ Eigen::VectorXd configuration_motion(const GraphOptions& options, const Eigen::V
   return (options.configuration(U + h * t) - options.configuration(U)) / h;
 }
 
-// The null space of an (n - 1) x n Jacobian, as orthonormal columns: singular values below 1e-7 of the
-// largest (or of 1) count as zero.
+// The null space of a Jacobian (n - 1 rows, or more with equations added), as orthonormal columns: singular
+// values below 1e-7 of the largest (or of 1) count as zero.
 Eigen::MatrixXd null_space(const Eigen::MatrixXd& J) {
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
   const Eigen::VectorXd& sigma = svd.singularValues();
   const double small = 1e-7 * std::max(1.0, sigma.size() > 0 ? sigma[0] : 0.0);
-  Eigen::Index nullity = J.cols() - J.rows();
-  for (Eigen::Index i = 0; i < sigma.size(); ++i) nullity += sigma[i] <= small ? 1 : 0;
-  return svd.matrixV().rightCols(nullity);
+  Eigen::Index rank = 0;
+  for (Eigen::Index i = 0; i < sigma.size(); ++i) rank += sigma[i] > small ? 1 : 0;
+  return svd.matrixV().rightCols(J.cols() - rank);
 }
 
 // On a surface of solutions the null directions of J other than the one of the curve of configurations
@@ -281,36 +305,89 @@ Eigen::MatrixXd null_space(const Eigen::MatrixXd& J) {
 // Any direction across the curve pins the system as well, so the tilt is allowed up to this.
 constexpr double kSheetMotion = 1e-2;
 
-// A column of J below this (relative to the largest singular value, or to 1) is zero: the coordinate is
-// stuck at a multiple root (held_coordinates below).
+// A column of J below this (relative to the largest singular value, or to 1) is zero: the coordinate sits
+// at a multiple root (held_coordinates below).
 constexpr double kZeroColumn = 1e-8;
+// The gradient of a derivative ∂R_i/∂U_j beyond J's rows below this (relative as above) is zero.
+constexpr double kFoldGradient = 1e-3;
+// The step of the central difference that gives a fold's equation (Residual::Fold), times the scale.
+constexpr double kFoldStep = 1e-4;
 
 // The coordinates of the configuration that every equation ignores at U to first order (their columns of J
-// vanish), as unit directions. Where a joint sits at its limit (θ stationary in v) while its leg is also
-// singular there (a leg orthogonal to its axis at the limit: ρ - z and cos v vanish together), R is flat in
-// that v to third order along a whole curve of configurations, and J is rank deficient all along it. The
-// curve itself holds v at the limit; ξ's coordinates are left to the manifold's own logic (sheet_system).
-Eigen::MatrixXd held_coordinates(const Eigen::MatrixXd& J, const GraphOptions& options,
-                                 const Eigen::VectorXd& U, double scale) {
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
-  const double zero =
-      kZeroColumn * std::max(1.0, svd.singularValues().size() > 0 ? svd.singularValues()[0] : 0.0);
-  std::vector<Eigen::Index> held;
+// vanish), and what holds each on the curve through U. Two cases:
+// - a double root that the curve moves along: some ∂R_i/∂U_j has a non-zero second derivative in U_j and a
+//   gradient beyond the rows of J and e_j, so that its equation gives U_j from the other unknowns. On the
+//   Orthoglide's plane x = y legs x and y are orthogonal to their axes on one curve (their two cylinders
+//   meet the plane in it), and the two roots of each leg's joint meet all along it: ∂R_i/∂U_j = 0 joins
+//   the system (a fold, Residual::Fold);
+// - a root that stays put: a joint at its limit, where the derivative's gradient lies along e_j alone (a
+//   double root at the limit: θ stationary in v), or vanishes (a triple root, where the leg is also
+//   orthogonal to its axis at the limit: ρ - z and cos v vanish together, and R is flat in v to third
+//   order along a whole curve of configurations). The coordinate is pinned.
+// Either way J is rank deficient all along the curve and the system with them is regular. ξ's coordinates
+// are left to the manifold's own logic (sheet_system).
+struct HeldCoordinates {
+  Eigen::MatrixXd pins;               // n x k, unit columns: the coordinates that stay put
+  std::vector<Residual::Fold> folds;  // the derivatives that join the system
+  Eigen::MatrixXd fold_rows;          // their gradients at U, one row each (0 x n without folds)
+};
+HeldCoordinates held_coordinates(const Residual& residual, const Eigen::MatrixXd& J,
+                                 const GraphOptions& options, const Eigen::VectorXd& U, double scale) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
+  const Eigen::VectorXd& sigma = svd.singularValues();
+  const double big = std::max(1.0, sigma.size() > 0 ? sigma[0] : 0.0);
+  // An orthonormal basis of J's rows, to which each fold's gradient adds one.
+  Eigen::Index rank = 0;
+  while (rank < sigma.size() && sigma[rank] > kZeroColumn * big) ++rank;
+  Eigen::MatrixXd rows = svd.matrixV().leftCols(rank);
+  HeldCoordinates held;
+  held.fold_rows.resize(0, J.cols());
+  std::vector<Eigen::Index> pinned;
+  const double h = kFoldStep * scale;
   for (Eigen::Index j = 0; j < J.cols(); ++j) {
     const Eigen::VectorXd e = Eigen::VectorXd::Unit(J.cols(), j);
-    if (J.col(j).norm() <= zero && configuration_motion(options, U, e, scale).norm() >= kStill)
-      held.push_back(j);
+    if (J.col(j).norm() > kZeroColumn * big || configuration_motion(options, U, e, scale).norm() < kStill)
+      continue;
+    // Row i of D is the gradient of ∂R_i/∂U_j.
+    const Eigen::MatrixXd D = (residual.jacobian(U + h * e) - residual.jacobian(U - h * e)) / (2 * h);
+    // e_j across the basis: a gradient along it and the rows alone only holds U_j where it is.
+    Eigen::VectorXd q = e - rows * (rows.transpose() * e);
+    q = q.norm() > 1e-12 ? Eigen::VectorXd(q.normalized()) : Eigen::VectorXd(Eigen::VectorXd::Zero(e.size()));
+    Eigen::Index best = -1;
+    double largest = kFoldGradient * big;
+    Eigen::VectorXd best_across;  // the best gradient's part across J's rows (and the folds' so far)
+    for (Eigen::Index i = 0; i < D.rows(); ++i) {
+      if (std::fabs(D(i, j)) <= kFoldGradient * big) continue;  // no double root in U_j
+      const Eigen::VectorXd g = D.row(i).transpose();
+      Eigen::VectorXd across = g - rows * (rows.transpose() * g);
+      const double beyond = (across - q * q.dot(across)).norm();
+      if (beyond > largest) {
+        largest = beyond;
+        best = i;
+        best_across = std::move(across);
+      }
+    }
+    if (best < 0) {
+      pinned.push_back(j);
+      continue;
+    }
+    held.folds.push_back(Residual::Fold{static_cast<int>(best), static_cast<int>(j), h});
+    held.fold_rows.conservativeResize(held.fold_rows.rows() + 1, Eigen::NoChange);
+    held.fold_rows.bottomRows(1) = D.row(best);
+    rows.conservativeResize(Eigen::NoChange, rows.cols() + 1);
+    rows.rightCols(1) = best_across.normalized();
   }
-  Eigen::MatrixXd Z = Eigen::MatrixXd::Zero(J.cols(), static_cast<Eigen::Index>(held.size()));
-  for (std::size_t k = 0; k < held.size(); ++k) Z(held[k], static_cast<Eigen::Index>(k)) = 1.0;
-  return Z;
+  held.pins = Eigen::MatrixXd::Zero(J.cols(), static_cast<Eigen::Index>(pinned.size()));
+  for (std::size_t k = 0; k < pinned.size(); ++k) held.pins(pinned[k], static_cast<Eigen::Index>(k)) = 1.0;
+  return held;
 }
 
 // Where the solutions through U are not a regular curve of R, the system that traces its curve through U
-// regularly: R with the directions that fix the position on the solution set pinned (Residual::pinned).
-// Two cases, which may come together:
-// - a curve of singular points: coordinates of the configuration held at a multiple root
-//   (held_coordinates); the solutions there are that curve alone, and J is rank deficient all along it;
+// regularly: R with the directions that fix the position on the solution set pinned, and derivatives of R
+// added as equations (Residual::pinned). Two cases, which may come together:
+// - a curve of singular points: coordinates of the configuration held at a multiple root, pinned where the
+//   root stays put and by the derivative of their equation where it moves (held_coordinates); the
+//   solutions there are that curve alone, and J is rank deficient all along it;
 // - a manifold of solutions (J of rank n - 1 - p, p >= 1 once the held coordinates are set aside) on which
 //   exactly one null direction moves the configuration and the other p move only the auxiliary unknowns (ξ
 //   free along a whole curve of configurations: on a circle where two legs of a mechanism sit at their
@@ -322,10 +399,15 @@ Eigen::MatrixXd held_coordinates(const Eigen::MatrixXd& J, const GraphOptions& o
 std::optional<Residual> sheet_system(const Residual& residual, const GraphOptions& options,
                                      const Eigen::VectorXd& U, double scale, bool turn_xi) {
   const Eigen::MatrixXd J = residual.jacobian(U);
-  const Eigen::MatrixXd N0 = null_space(J);
-  if (N0.cols() < 2) return std::nullopt;
-  const Eigen::MatrixXd Z = held_coordinates(J, options, U, scale);
-  // The null directions across the held coordinates.
+  if (null_space(J).cols() < 2) return std::nullopt;
+  const HeldCoordinates held = held_coordinates(residual, J, options, U, scale);
+  const Eigen::MatrixXd& Z = held.pins;
+  const Eigen::Index f = static_cast<Eigen::Index>(held.folds.size());
+  // The null directions of J with the folds' gradients, across the held coordinates.
+  Eigen::MatrixXd JF(J.rows() + f, J.cols());
+  JF.topRows(J.rows()) = J;
+  JF.bottomRows(f) = held.fold_rows;
+  const Eigen::MatrixXd N0 = null_space(JF);
   Eigen::MatrixXd N = N0 - Z * (Z.transpose() * N0);
   if (Z.cols() > 0) {
     const Eigen::JacobiSVD<Eigen::MatrixXd> rest(N, Eigen::ComputeThinU);
@@ -334,7 +416,7 @@ std::optional<Residual> sheet_system(const Residual& residual, const GraphOption
     N = rest.matrixU().leftCols(k);
   }
   const Eigen::Index p = N.cols() - 1;
-  if (p < 0 || (turn_xi && p != 1) || (p == 0 && Z.cols() == 0)) return std::nullopt;
+  if (p < 0 || (turn_xi && p != 1) || (p == 0 && Z.cols() == 0 && f == 0)) return std::nullopt;
   Eigen::MatrixXd W = Z;
   if (p >= 1) {
     Eigen::MatrixXd M(options.configuration(U).size(), N.cols());
@@ -347,11 +429,11 @@ std::optional<Residual> sheet_system(const Residual& residual, const GraphOption
     W.conservativeResize(Eigen::NoChange, Z.cols() + sheet.cols());
     W.rightCols(sheet.cols()) = sheet;
   }
-  Eigen::MatrixXd A(J.rows() + W.cols(), J.cols());
-  A.topRows(J.rows()) = J;
+  Eigen::MatrixXd A(JF.rows() + W.cols(), J.cols());
+  A.topRows(JF.rows()) = JF;
   A.bottomRows(W.cols()) = W.transpose();
   Eigen::JacobiSVD<Eigen::MatrixXd> range(A, Eigen::ComputeFullU);
-  return residual.pinned(W, U, range.matrixU().leftCols(J.rows()));
+  return residual.pinned(W, U, range.matrixU().leftCols(J.rows()), held.folds);
 }
 
 // Below this singular value (relative to the largest, or to 1) a start is taken to be near a singular set.

@@ -251,9 +251,10 @@ endif()
 # Two phi slices (the planes through the z axis at 0 and 45 degrees) run and write their files. The plane
 # y = 0 cuts the workspace in the unit disk (the capsule around the y axis, which the other two contain
 # there), whose rim is a curve of singular points of the boundary system (leg 2 at its limit and orthogonal
-# to its axis at once): that slice completes, with the area pi to 1e-6. The engine does not
-# complete the plane at 45 degrees yet, so there only the status must tell the truth. One start at 45 degrees
-# goes nowhere (a branch without patches), which the writers once took for an unexpected failure.
+# to its axis at once): that slice completes, with the area pi to 1e-6. On the plane x = y legs 1 and 2 are
+# orthogonal to their axes together on one curve, where each joint sits at a double root that moves along
+# it: that slice completes too, with the area 3 pi / 4 + sqrt(2) (pi / 8 + 1 / 4) of its chords (the disk
+# |P| <= 1 where x < 0 or z < 0, the band x^2 + y^2 <= 1 cut by the capsules' cylinder r^2 / 2 + z^2 <= 1).
 run(phi_slice slices orthoglide --phi 0,45 --quiet --out ${WORK}/phi)
 expect_files("slices --phi" ${WORK}/phi slices.json slices.csv slices_phi.svg NOT slices.svg)
 read_output(json ${WORK}/phi/slices.json)
@@ -267,20 +268,16 @@ if(json)
   if(NOT family STREQUAL "phi" OR NOT level EQUAL 0)
     fail("slices --phi 0: the slice is '${family}' at ${level}, expected phi at 0")
   endif()
-  string(JSON failure ERROR_VARIABLE missing GET "${json}" slices 0 failure)
-  if(NOT missing)
-    fail("slices --phi 0: incomplete: ${failure}")
-  endif()
-  json_get(area "slices --phi" "${json}" slices 0 workspace area)
-  expect_near("slices --phi 0: area" "${area}" 3141592653590 1000000)
-  expect_status_follows_document(phi_slice "${json}" slices 1 failure)
-  # A failure of several lines (one a branch that ended early) is one message: its first line has the
-  # prefix and the slice, the others are indented under it (run() checks that no line goes without either).
-  string(JSON failure ERROR_VARIABLE missing GET "${json}" slices 1 failure)
-  if(NOT missing AND failure MATCHES "\n" AND NOT phi_slice_output MATCHES
-                                                "\nfrontier: incomplete: phi = 45 deg: [^\n]*\n +[^ \n]")
-    fail("slices --phi: a failure of several lines is not shown as one:\n${phi_slice_output}")
-  endif()
+  set(phi_area_0 3141592653590)
+  set(phi_area_1 3265108248055)
+  foreach(k 0 1)
+    string(JSON failure ERROR_VARIABLE missing GET "${json}" slices ${k} failure)
+    if(NOT missing)
+      fail("slices --phi, slice ${k}: incomplete: ${failure}")
+    endif()
+    json_get(area "slices --phi" "${json}" slices ${k} workspace area)
+    expect_near("slices --phi, slice ${k}: area" "${area}" ${phi_area_${k}} 1000000)
+  endforeach()
 else()
   fail("slices --phi: exit ${phi_slice_status}\n${phi_slice_output}")
 endif()

@@ -84,6 +84,19 @@ double analytic_slice_area(double z) {
   return area;
 }
 
+// How far a traced area may be from the exact one: the curves solve their systems to ε (to 10 ε on pinned
+// systems, where a singular set is traced: the engine's kPinnedSlack), which moves them across by about as
+// much where those systems' gradients across the curves are of order 1, as on these slices; the area then
+// moves by at most the loops' perimeter times 10 ε. The errors seen are 1e-11 to 5e-9.
+double area_tolerance(const WorkspaceBoundary& b) {
+  double perimeter = 0;
+  for (const frontier::RegionLoop& loop : b.planar->loops) {
+    for (std::size_t k = 0; k < loop.outline.size(); ++k)
+      perimeter += (loop.outline[(k + 1) % loop.outline.size()] - loop.outline[k]).norm();
+  }
+  return 10 * b.anm.tolerance * b.scale * perimeter;
+}
+
 // The traced curves of a slice as polylines in its (x, y) plane, from samples 0.01 apart.
 class TracedCurves {
  public:
@@ -121,8 +134,11 @@ TEST_P(OrthoglideSlice, IsComplete) {
   EXPECT_LE(b.max_residual, b.anm.tolerance * b.scale);
 }
 
-TEST_P(OrthoglideSlice, EverySampleLiesOnTheSurfaceItsActiveConditionNames) {
-  const WorkspaceBoundary& b = slice(GetParam());
+// Checks that every sample of b's branches lies, to 1e-9, on the surface that its active condition names
+// (each leg i with ξ_i away from 0): the cylinder of radius 1 around axis i where the leg is orthogonal to
+// it, the sphere of radius 1 around its joint at ρ_i = 0 or 2 where it is at a limit. Returns how many
+// (sample, leg) pairs were checked.
+int check_active_conditions(const WorkspaceBoundary& b) {
   int checked = 0;
   for (const frontier::Branch& branch : b.graph.branches) {
     for (const Eigen::VectorXd& U : branch.samples(0.01 * b.scale)) {
@@ -132,11 +148,11 @@ TEST_P(OrthoglideSlice, EverySampleLiesOnTheSurfaceItsActiveConditionNames) {
         const double rho = 1 + std::sin(U[3 + i]);
         const bool at_limit = std::fabs(std::cos(U[3 + i])) < 1e-6;
         const bool orthogonal = std::fabs(P[i] - rho) < 1e-6;
-        ASSERT_TRUE(at_limit || orthogonal) << "leg " << i << " at U = " << U.transpose();
+        EXPECT_TRUE(at_limit || orthogonal) << "leg " << i << " at U = " << U.transpose();
         if (orthogonal) {
           // The cylinder of radius 1 around axis i.
           EXPECT_NEAR(P.squaredNorm() - P[i] * P[i], 1.0, 1e-9);
-        } else {
+        } else if (at_limit) {
           // The sphere of radius 1 around the joint at 0 or 2.
           Eigen::Vector3d joint = Eigen::Vector3d::Zero();
           joint[i] = std::round(rho);
@@ -146,7 +162,11 @@ TEST_P(OrthoglideSlice, EverySampleLiesOnTheSurfaceItsActiveConditionNames) {
       }
     }
   }
-  EXPECT_GT(checked, 100);
+  return checked;
+}
+
+TEST_P(OrthoglideSlice, EverySampleLiesOnTheSurfaceItsActiveConditionNames) {
+  EXPECT_GT(check_active_conditions(slice(GetParam())), 100);
 }
 
 TEST_P(OrthoglideSlice, OuterBoundaryIsTheBoundaryOfTheCapsuleIntersection) {
@@ -163,7 +183,8 @@ TEST_P(OrthoglideSlice, OuterBoundaryIsTheBoundaryOfTheCapsuleIntersection) {
 // Every singular curve of the slice inside the workspace is traced, interior barriers included: the
 // cylinders (leg i orthogonal to its axis, ρ_i = P_i in [0, 2]) and the spheres around the joints at a
 // limit, in closed form, sampled strictly inside the workspace, each point within a chord's error of the
-// traced curves (samples 0.01 apart: sagitta below 2e-5).
+// traced curves (samples 0.01 apart in (u, v, ξ): sagitta below 2e-5 on the unit circle; near the poles,
+// where the rim's radius is 0.025, v moves fast along it and the samples are far denser in the plane).
 TEST_P(OrthoglideSlice, EveryAnalyticSingularCurveInsideTheWorkspaceIsTraced) {
   const double z = GetParam();
   const WorkspaceBoundary& b = slice(z);
@@ -188,11 +209,13 @@ TEST_P(OrthoglideSlice, EveryAnalyticSingularCurveInsideTheWorkspaceIsTraced) {
   circle({2, 0}, 1 - z * z);              // |P - 2 e_x| = 1
   circle({0, 2}, 1 - z * z);              // |P - 2 e_y| = 1
   circle({0, 0}, 1 - (z - 2) * (z - 2));  // |P - 2 e_z| = 1
+  // Near the poles the workspace is thin over the slice: the depth below its boundary scales as 1 - z^2.
+  const double inside = 1e-3 * std::min(1.0, 100 * (1 - z * z));
   int checked = 0;
   for (std::size_t i = 0; i < curves.size(); ++i) {
     for (int k = 1; k < 2000; ++k) {
       const Eigen::Vector2d q = curves[i](k / 2000.0);
-      if (outside(Eigen::Vector3d(q.x(), q.y(), z)) > -1e-3) continue;  // strictly inside
+      if (outside(Eigen::Vector3d(q.x(), q.y(), z)) > -inside) continue;  // strictly inside
       EXPECT_LE(distance(q), 1e-4) << "curve " << i << " at (" << q.transpose() << "), z = " << z;
       ++checked;
     }
@@ -211,9 +234,26 @@ TEST_P(OrthoglideSlice, EveryAnalyticSingularCurveInsideTheWorkspaceIsTraced) {
 // meets a leg orthogonal to its axis at its limit, a node where the bifurcation equations vanish on a whole
 // plane. Near z = -1 all three legs sit at ρ_i = 0 along a quarter of the boundary (ξ free on a sphere). At
 // z = 0 leg z is at its limit and orthogonal to its axis at once all along the boundary: a curve of singular
-// points, traced with v_z held at the limit.
+// points, traced with v_z held at the limit. Within 3e-4 of the poles the slice's rim is a circle of radius
+// 0.02 to 0.025, forty times smaller than the workspace, whose chord seen from its corner nodes turns by
+// 0.15 rad between the first two probe radii.
 INSTANTIATE_TEST_SUITE_P(Levels, OrthoglideSlice,
-                         ::testing::Values(-0.999, 0.0, 0.2, 0.4, 0.6, 0.8, 0.9, 0.99));
+                         ::testing::Values(-0.9998, -0.999, 0.0, 0.2, 0.4, 0.6, 0.8, 0.9, 0.99, 0.9997));
+
+// Near the poles the slice's region is known in closed form. For z > 0 the legs x and y bound it by the
+// square |x|, |y| <= r (their cylinders), r^2 = 1 - z^2, and where x < 0 or y < 0 by the disc of radius r
+// (the sphere around their joints at ρ = 0): a quarter of the square and three quarters of the disc. For
+// z < 0 leg z's sphere around its joint at ρ_z = 0 leaves the disc alone.
+TEST(OrthoglideSliceNearThePoles, HasTheClosedFormArea) {
+  for (double z : {0.9997, -0.9998}) {
+    const WorkspaceBoundary& b = slice(z);
+    ASSERT_TRUE(b.failure.empty()) << "z = " << z << ": " << b.failure;
+    ASSERT_TRUE(b.planar.has_value());
+    const double r2 = 1 - z * z;
+    const double area = z > 0 ? r2 * (1 + 3 * M_PI / 4) : M_PI * r2;
+    EXPECT_NEAR(b.planar->area, area, area_tolerance(b)) << "z = " << z;
+  }
+}
 
 // At z = -0.99 several branches trace the same circle |P| = 1 (a regular curve, curves on surfaces of
 // solutions, curves on the sphere where all three legs sit at rho = 0) and their pieces overlap; the region
@@ -229,6 +269,76 @@ TEST(OrthoglideSliceNearTheBottom, HasTheAnalyticAreaOrSaysItIsIncomplete) {
       EXPECT_TRUE(b.planar->loops.empty() || std::fabs(b.planar->area - analytic_slice_area(z)) <= 1e-5)
           << "z = " << z << ": " << b.failure;
     }
+  }
+}
+
+// The area of the workspace on the plane through the z axis at φ, from its chords: for each z the points
+// (r cos φ, r sin φ, z) inside every capsule are an interval of r (the capsules are convex), found by
+// golden-section search for the deepest point and bisection for the ends; midpoint rule over z in [-1, 1],
+// whose error for chords with square-root ends is O(h^1.5), below 1e-7 with h = 2e-5.
+double phi_slice_area(double phi) {
+  const Eigen::Vector3d e(std::cos(phi), std::sin(phi), 0);
+  constexpr int kSteps = 100000;
+  const double h = 2.0 / kSteps;
+  double area = 0;
+  for (int k = 0; k < kSteps; ++k) {
+    const double z = -1 + (k + 0.5) * h;
+    auto f = [&](double r) { return outside(r * e + Eigen::Vector3d(0, 0, z)); };
+    double a = -3, b = 3;
+    for (int it = 0; it < 80; ++it) {
+      const double m1 = a + 0.382 * (b - a), m2 = a + 0.618 * (b - a);
+      if (f(m1) < f(m2)) {
+        b = m2;
+      } else {
+        a = m1;
+      }
+    }
+    const double deepest = 0.5 * (a + b);
+    if (f(deepest) > 0) continue;
+    auto end = [&](double outer) {
+      double in = deepest, out = outer;
+      for (int it = 0; it < 60; ++it) {
+        const double mid = 0.5 * (in + out);
+        if (f(mid) <= 0) {
+          in = mid;
+        } else {
+          out = mid;
+        }
+      }
+      return 0.5 * (in + out);
+    };
+    area += (end(3) - end(-3)) * h;
+  }
+  return area;
+}
+
+// Slices through the z axis (cylindrical coordinates, the plane spanned by (cos φ, sin φ, 0) and e_z, with
+// r of either sign). On φ = 0 the plane y = 0 cuts the unit disk, whose rim is a curve of singular points
+// (leg y at its limit and orthogonal to its axis at once). On φ = 45° legs x and y are orthogonal to their
+// axes together on one curve, r^2 / 2 + z^2 = 1, and each of their joints sits at a double root that moves
+// along it (traced with the derivative of its equation added). The chords in r at each z give the area in
+// closed form there: the disk |P| <= 1 where r < 0 or z < 0, and where r, z >= 0 the band r <= 1 cut by
+// that curve: 3π/4 + √2 (π/8 + 1/4). At 30° the chords are integrated numerically (phi_slice_area).
+TEST(OrthoglidePhiSlice, IsCompleteOnItsActiveSurfacesAndHasTheAreaOfItsChords) {
+  struct Expected {
+    double area;
+    double error;  // of the area itself: 0 for a closed form, ten times the integration's bound otherwise
+  };
+  const std::map<double, Expected> areas = {{0.0, {M_PI, 0.0}},
+                                            {30.0, {phi_slice_area(M_PI / 6), 1e-6}},
+                                            {45.0, {3 * M_PI / 4 + std::sqrt(2.0) * (M_PI / 8 + 0.25), 0.0}}};
+  for (const auto& [phi, expected] : areas) {
+    if (expected.error == 0.0) {  // the integration itself, where the closed form is known
+      EXPECT_NEAR(phi_slice_area(phi * M_PI / 180), expected.area, 1e-6) << "phi = " << phi;
+    }
+    frontier::BoundaryRequest request;
+    request.slice = frontier::phi_slice(phi * M_PI / 180);
+    const WorkspaceBoundary b = frontier::compute_boundary(orthoglide(), request);
+    EXPECT_TRUE(b.failure.empty()) << "phi = " << phi << ": " << b.failure;
+    EXPECT_LE(b.max_residual, b.anm.tolerance * b.scale) << "phi = " << phi;
+    EXPECT_GT(check_active_conditions(b), 100) << "phi = " << phi;
+    ASSERT_TRUE(b.planar.has_value());
+    EXPECT_NEAR(b.planar->area, expected.area, area_tolerance(b) + expected.error) << "phi = " << phi;
   }
 }
 

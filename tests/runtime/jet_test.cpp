@@ -207,4 +207,48 @@ TEST(Jet, ShiftedAndPinnedResidualsKeepTheRoute) {
   EXPECT_LE((sphere.pinned(W, U0, B2)(U) - B2.transpose() * full).lpNorm<Eigen::Infinity>(), 1e-15);
 }
 
+// A fold adds ∂R_row/∂U_column as an equation, by a central difference: for R_0 cubic in U_1 it is
+// 3 U_1² + h², O(h²) off the derivative. With a pin as well the stack is [R; fold; pin], combined by B.
+// The three routes (values, Jets, tape) agree, and the series along a line is that of the stack.
+TEST(Jet, AFoldAddsTheDerivativeOfItsRowAsAnEquation) {
+  const Residual cubic = Residual::from(3, [](const auto* U, auto* R) {
+    R[0] = U[0] * U[0] + U[1] * U[1] * U[1] + U[2] * U[2] - 1.0;
+    R[1] = U[2] - 0.2 * U[0];
+  });
+  const double h = 1e-3;
+  const Eigen::Vector3d U0(0.6, 0.0, 0.12);
+  const Eigen::Vector3d w(1.0, 0.0, 0.5);  // one pin: w^T (U - U0)
+  Eigen::MatrixXd B(4, 2);
+  B << 1, 0, 0.5, 1, 0, -2, 0.3, 0.7;
+  const Residual folded = cubic.pinned(w, U0, B, {Residual::Fold{0, 1, h}});
+  ASSERT_TRUE(folded.has_jet_jacobian());
+  const Eigen::Vector3d U(0.3, -0.5, 0.7);
+  Eigen::Vector4d full;
+  full << U[0] * U[0] + U[1] * U[1] * U[1] + U[2] * U[2] - 1.0, U[2] - 0.2 * U[0], 3 * U[1] * U[1] + h * h,
+      w.dot(U - U0);
+  EXPECT_LE((folded(U) - B.transpose() * full).lpNorm<Eigen::Infinity>(), 1e-12);
+  Eigen::MatrixXd Jfull(4, 3);
+  Jfull << 2 * U[0], 3 * U[1] * U[1], 2 * U[2], -0.2, 0, 1, 0, 6 * U[1], 0, w[0], w[1], w[2];
+  EXPECT_LE((folded.jacobian(U) - B.transpose() * Jfull).lpNorm<Eigen::Infinity>(), 1e-9);
+  EXPECT_LE((folded.jacobian(U) - folded.tape_jacobian(U)).lpNorm<Eigen::Infinity>(), 1e-9);
+  // Along U + a d: R_0's coefficients from the cubic, the fold's 3 (U_1 + a d_1)² + h², the pin's w^T d.
+  const Eigen::Vector3d d(0.2, 0.4, -0.1);
+  frontier::Tape tape;
+  folded.record(U, tape);
+  tape.prepare(3);
+  for (int i = 0; i < 3; ++i) tape.input_coefficient(i, 1) = d[i];
+  for (int k = 1; k <= 3; ++k) tape.sweep(k);
+  const Eigen::Vector4d lines[] = {
+      full,
+      Eigen::Vector4d(2 * U[0] * d[0] + 3 * U[1] * U[1] * d[1] + 2 * U[2] * d[2], d[2] - 0.2 * d[0],
+                      6 * U[1] * d[1], w.dot(d)),
+      Eigen::Vector4d(d[0] * d[0] + 3 * U[1] * d[1] * d[1] + d[2] * d[2], 0, 3 * d[1] * d[1], 0),
+      Eigen::Vector4d(d[1] * d[1] * d[1], 0, 0, 0)};
+  for (int k = 0; k <= 3; ++k) {
+    const Eigen::Vector2d expected = B.transpose() * lines[k];
+    for (int i = 0; i < 2; ++i)
+      EXPECT_NEAR(tape.output_coefficient(i, k), expected[i], 1e-9) << "order " << k << ", row " << i;
+  }
+}
+
 }  // namespace

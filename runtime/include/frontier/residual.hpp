@@ -93,50 +93,106 @@ class Residual {
                   : JacobianFn());
   }
 
-  /// B^T [R(U); W^T (U - U0)], W an n x p matrix and B an (n - 1 + p) x (n - 1) one: R with p linear
-  /// equations added and the n - 1 + p equations combined into n - 1. Where the solutions of R form a
-  /// manifold of dimension p + 1 (J of rank n - 1 - p) and the columns of W fix the position on it but for
-  /// one direction, the stack has rank n - 1; B spans its range at U0, so that this system is regular there
-  /// and its curve through U0 is the curve of R on which W^T U stays put (branch_graph.cpp).
-  Residual pinned(const Eigen::MatrixXd& W, const Eigen::VectorXd& U0, const Eigen::MatrixXd& B) const {
+  /// A derivative of R that joins the system as an equation of its own: ∂R_row/∂U_column, by the central
+  /// difference (R_row(U + h e_column) - R_row(U - h e_column)) / 2h. Where a coordinate sits at a double
+  /// root of R_row all along a curve (two roots that stay together), R alone is singular along the curve
+  /// and this equation, which holds all along it, makes it regular (deflation). The difference is exact for
+  /// R quadratic in U_column and otherwise O(h²) off the derivative: the traced curve has U_column O(h²)
+  /// off the double root, where R_row differs from its value there by O(h⁴), and it solves R = 0 all the
+  /// same.
+  struct Fold {
+    int row = 0, column = 0;
+    double step = 0;  // h: the caller's choice (branch_graph.cpp takes 1e-4 x the scale)
+  };
+
+  /// B^T [R(U); F(U); W^T (U - U0)], F the `folds` (Fold above, f of them), W an n x p matrix and B an
+  /// (n - 1 + f + p) x (n - 1) one: R with f derivatives and p linear equations added and the stack combined
+  /// into n - 1 equations. Where the solutions of R form a manifold of dimension p + 1 (J of rank
+  /// n - 1 - p) and the columns of W fix the position on it but for one direction, or where folds give the
+  /// rank that J lacks along a curve on which R has a double root in a coordinate, the stack has rank n - 1;
+  /// B spans its range at U0, so that this system is regular there and its curve through U0 is the curve of
+  /// R on which W^T U stays put and the folds' derivatives vanish (branch_graph.cpp).
+  Residual pinned(const Eigen::MatrixXd& W, const Eigen::VectorXd& U0, const Eigen::MatrixXd& B,
+                  const std::vector<Fold>& folds = {}) const {
     const int m = equations();
     const int p = static_cast<int>(W.cols());
-    if (W.rows() != unknowns_ || p < 1 || U0.size() != unknowns_ || B.rows() != m + p || B.cols() != m) {
+    const int f = static_cast<int>(folds.size());
+    if (W.rows() != unknowns_ || p + f < 1 || U0.size() != unknowns_ || B.rows() != m + f + p ||
+        B.cols() != m) {
       throw std::invalid_argument("Residual::pinned: wrong sizes");
     }
+    for (const Fold& fold : folds) {
+      if (fold.row < 0 || fold.row >= m || fold.column < 0 || fold.column >= unknowns_ || !(fold.step > 0))
+        throw std::invalid_argument("Residual::pinned: a fold outside R");
+    }
+    const int n = unknowns_;
     DoubleFn value = value_;
     TaylorFn series = series_;
     return Residual(
-        unknowns_,
-        [value, W, U0, B, m, p](const double* U, double* R) {
-          Eigen::VectorXd full(m + p);
+        n,
+        [value, W, U0, B, folds, m, f, p, n](const double* U, double* R) {
+          Eigen::VectorXd full(m + f + p), plus(m), minus(m);
           value(U, full.data());
-          full.tail(p) = W.transpose() * (Eigen::Map<const Eigen::VectorXd>(U, U0.size()) - U0);
+          Eigen::VectorXd V = Eigen::Map<const Eigen::VectorXd>(U, n);
+          for (int k = 0; k < f; ++k) {
+            const Fold& fold = folds[static_cast<std::size_t>(k)];
+            const double u = V[fold.column];
+            V[fold.column] = u + fold.step;
+            value(V.data(), plus.data());
+            V[fold.column] = u - fold.step;
+            value(V.data(), minus.data());
+            V[fold.column] = u;
+            full[m + k] = (plus[fold.row] - minus[fold.row]) / (2 * fold.step);
+          }
+          full.tail(p) = W.transpose() * (V - U0);
           Eigen::Map<Eigen::VectorXd>(R, m) = B.transpose() * full;
         },
-        [series, W, U0, B, m, p](const Taylor* U, Taylor* R) {
-          std::vector<Taylor> full(static_cast<std::size_t>(m + p));
+        [series, W, U0, B, folds, m, f, p, n](const Taylor* U, Taylor* R) {
+          std::vector<Taylor> full(static_cast<std::size_t>(m + f + p));
           series(U, full.data());
+          std::vector<Taylor> V(U, U + n), plus(static_cast<std::size_t>(m)), minus(plus);
+          for (int k = 0; k < f; ++k) {
+            const Fold& fold = folds[static_cast<std::size_t>(k)];
+            const auto c = static_cast<std::size_t>(fold.column);
+            V[c] = U[c] + Taylor(fold.step);
+            series(V.data(), plus.data());
+            V[c] = U[c] - Taylor(fold.step);
+            series(V.data(), minus.data());
+            V[c] = U[c];
+            const auto r = static_cast<std::size_t>(fold.row);
+            full[static_cast<std::size_t>(m + k)] = (plus[r] - minus[r]) * Taylor(0.5 / fold.step);
+          }
           for (int k = 0; k < p; ++k) {
             Taylor pin(-W.col(k).dot(U0));
             for (Eigen::Index j = 0; j < W.rows(); ++j) pin = pin + Taylor(W(j, k)) * U[j];
-            full[static_cast<std::size_t>(m + k)] = pin;
+            full[static_cast<std::size_t>(m + f + k)] = pin;
           }
           for (int i = 0; i < m; ++i) {
             Taylor r(0.0);
-            for (int j = 0; j < m + p; ++j) r = r + Taylor(B(j, i)) * full[static_cast<std::size_t>(j)];
+            for (int j = 0; j < m + f + p; ++j) r = r + Taylor(B(j, i)) * full[static_cast<std::size_t>(j)];
             R[i] = r;
           }
         },
-        jacobian_ ? JacobianFn([jacobian = jacobian_, W, U0, B, m, p](const double* U, double* R, double* J) {
-          const Eigen::Index n = U0.size();
-          Eigen::VectorXd full(m + p);
-          Eigen::MatrixXd Jfull(m + p, n);
-          Eigen::MatrixXd Jm(m, n);
+        jacobian_ ? JacobianFn([jacobian = jacobian_, W, U0, B, folds, m, f, p, n](const double* U, double* R,
+                                                                                   double* J) {
+          Eigen::VectorXd full(m + f + p), Rplus(m), Rminus(m);
+          Eigen::MatrixXd Jfull(m + f + p, n), Jm(m, n), Jplus(m, n), Jminus(m, n);
           jacobian(U, full.data(), Jm.data());
           Jfull.topRows(m) = Jm;
+          Eigen::VectorXd V = Eigen::Map<const Eigen::VectorXd>(U, n);
+          for (int k = 0; k < f; ++k) {
+            const Fold& fold = folds[static_cast<std::size_t>(k)];
+            const double u = V[fold.column];
+            V[fold.column] = u + fold.step;
+            jacobian(V.data(), Rplus.data(), Jplus.data());
+            V[fold.column] = u - fold.step;
+            jacobian(V.data(), Rminus.data(), Jminus.data());
+            V[fold.column] = u;
+            full[m + k] = (Rplus[fold.row] - Rminus[fold.row]) / (2 * fold.step);
+            Jfull.row(m + k) = (Jplus.row(fold.row) - Jminus.row(fold.row)) / (2 * fold.step);
+          }
           Jfull.bottomRows(p) = W.transpose();
-          full.tail(p) = W.transpose() * (Eigen::Map<const Eigen::VectorXd>(U, n) - U0);
+          full.tail(p) = W.transpose() * (V - U0);
           Eigen::Map<Eigen::VectorXd>(R, m) = B.transpose() * full;
           Eigen::Map<Eigen::MatrixXd>(J, m, n) = B.transpose() * Jfull;
         })
