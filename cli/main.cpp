@@ -438,17 +438,19 @@ int run_surface(const CommonArgs& args, int count, bool parallel) {
     if (!args.quiet)
       fmt::print(stderr, "frontier: {} of '{}' from {} z levels\n",
                  parallel ? "parallel-singularity surface" : "surface", args.name, count);
-    surface = frontier::compute_surface(mechanism, request, count, [&](const frontier::WorkspaceBoundary& b) {
+    auto progress = [&](const frontier::WorkspaceBoundary& b, const frontier::SliceSummary& summary) {
       if (args.quiet) return;
+      const char* state = summary.too_small ? "  (below the surface's resolution: taken as beyond its ends)"
+                          : !b.failure.empty() ? "  (incomplete)"
+                                               : "";
       if (parallel) {
-        fmt::print(stderr, "  {:<12} {} curves{}\n", b.slice->label(), b.graph.branches.size(),
-                   b.failure.empty() ? "" : "  (incomplete)");
+        fmt::print(stderr, "  {:<12} {} curves{}\n", b.slice->label(), b.graph.branches.size(), state);
       } else {
         fmt::print(stderr, "  {:<12} {} loops  area {:.6f}{}\n", b.slice->label(),
-                   b.planar ? b.planar->loops.size() : 0, b.planar ? b.planar->area : 0.0,
-                   b.failure.empty() ? "" : "  (incomplete)");
+                   b.planar ? b.planar->loops.size() : 0, b.planar ? b.planar->area : 0.0, state);
       }
-    });
+    };
+    surface = frontier::compute_surface(mechanism, request, count, progress);
   } catch (const frontier::MechanismError& e) {
     print_error(e.what());
     return kMechanism;

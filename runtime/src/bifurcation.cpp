@@ -316,7 +316,14 @@ Eigen::VectorXd locate_bifurcation(const Residual& residual, const CurvePiece& c
       side = 1;
     }
   }
-  return refine_bifurcation(residual, point(0.5 * (lo + hi)));
+  const Eigen::VectorXd bracketed = point(0.5 * (lo + hi));
+  Eigen::VectorXd refined = refine_bifurcation(residual, bracketed);
+  // Next to a point where more null directions meet, the extended system is nearly singular as well, and
+  // its Gauss-Newton may settle on a least-squares point off R = 0 (|R| 8e-7 beside an Orthoglide node of
+  // co-rank 5): such a point is no point of the curve, and the bracketed one is kept.
+  const double on_curve = std::max(tolerance, residual(bracketed).lpNorm<Eigen::Infinity>());
+  if (!(residual(refined).lpNorm<Eigen::Infinity>() <= on_curve)) return bracketed;
+  return refined;
 }
 
 BifurcationAnalysis analyse_bifurcation(const Residual& residual, const Eigen::VectorXd& Ub) {

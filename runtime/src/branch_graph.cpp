@@ -395,9 +395,13 @@ HeldCoordinates held_coordinates(const Residual& residual, const Eigen::MatrixXd
 //   configurations with ξ held (`turn_xi` false: the p directions of ξ pinned), or on a surface (p = 1) the
 //   circle of ξ at the configuration held (`turn_xi` true).
 // R alone has no tangent there and its corrections are singular; these systems are regular there. nullopt
-// where U is no such point.
+// where U is no such point. The pinned coordinates keep their values at `held_at`: U itself, or for a
+// branch stepping off a node, the node. R is flat in them (a multiple root), so the point U projected one
+// step away has them off the node's by up to the square root of the tolerance; held at U's values, a
+// closed curve through the node would miss it by that much and never close.
 std::optional<Residual> sheet_system(const Residual& residual, const GraphOptions& options,
-                                     const Eigen::VectorXd& U, double scale, bool turn_xi) {
+                                     const Eigen::VectorXd& U, double scale, bool turn_xi,
+                                     const Eigen::VectorXd& held_at) {
   const Eigen::MatrixXd J = residual.jacobian(U);
   if (null_space(J).cols() < 2) return std::nullopt;
   const HeldCoordinates held = held_coordinates(residual, J, options, U, scale);
@@ -433,7 +437,8 @@ std::optional<Residual> sheet_system(const Residual& residual, const GraphOption
   A.topRows(JF.rows()) = JF;
   A.bottomRows(W.cols()) = W.transpose();
   Eigen::JacobiSVD<Eigen::MatrixXd> range(A, Eigen::ComputeFullU);
-  return residual.pinned(W, U, range.matrixU().leftCols(J.rows()), held.folds);
+  const Eigen::VectorXd U0 = U + Z * (Z.transpose() * (held_at - U));
+  return residual.pinned(W, U0, range.matrixU().leftCols(J.rows()), held.folds);
 }
 
 // Below this singular value (relative to the largest, or to 1) a start is taken to be near a singular set.
@@ -477,7 +482,7 @@ std::optional<PinnedStart> pinned_start(const Residual& residual, const GraphOpt
                                         const std::vector<Eigen::VectorXd>& points,
                                         const Eigen::VectorXd& direction, double scale) {
   for (const Eigen::VectorXd& P : points) {
-    std::optional<Residual> system = sheet_system(residual, options, P, scale, false);
+    std::optional<Residual> system = sheet_system(residual, options, P, scale, false, P);
     if (!system) continue;
     if (const std::optional<Eigen::VectorXd> t = tangent_at(system->jacobian(P), direction))
       return PinnedStart{std::move(*system), P, *t};
@@ -740,6 +745,9 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       node.traced[static_cast<std::size_t>(start.tangent)] = true;
     } else if (!start.reverse_of_seed && on_a_branch(start.U)) {
       continue;
+    } else if (options.branch.box && !options.branch.box->contains(start.U)) {
+      // A branch from it would leave the box at once; at a singular point it would fail first instead.
+      continue;
     }
 
     // From a node, step off it along the tangent and bridge the step.
@@ -773,7 +781,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       double offset = options.start_offset * scale;
       if (options.configuration) {
         if (const std::optional<Eigen::VectorXd> P = project(residual, start.U + offset * t, eps)) {
-          sheet = sheet_system(residual, options, *P, scale, xi_only);
+          sheet = sheet_system(residual, options, *P, scale, xi_only, start.U);
         }
       }
       // A circle of ξ at a configuration that is a point of its own (the joints of an arm all at their

@@ -1,12 +1,15 @@
 // The boundary surface of a spatial workspace from its z-slices (workspace_surface.hpp).
 #include "frontier/workspace_surface.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 namespace frontier {
@@ -26,6 +29,30 @@ bool is_sliver(const WorkspaceBoundary& slice, const RegionLoop& loop) {
 // already taken (times the scale) retraces it.
 constexpr double kSheetSpacing = 0.01;
 constexpr double kRetrace = 1e-4;
+
+// The smallest slice the surface is built from, times the scale. The branch graph resolves its curves down
+// to the perturbation fallback's probe (GraphOptions::perturbation_radius, 1e-2 times the scale) and to the
+// joint box's margin beyond a limit (0.05 rad, about 1e-3 in position where a leg sits at it): in a slice
+// only a few probes across, a probe around a degenerate point reaches the slice's other curves and its
+// tangents are wrong, and the traces that run past a limit and back overlap a large part of the slice.
+// Near a pole of a shape, where the slices shrink to a point, those smaller than ten probes are taken as
+// beyond the traced extent: the surface is capped at the last level above that size, and what the cap
+// leaves out is at most about that slice's area times the distance to the first empty level (noted).
+constexpr double kSmallestSlice = 1e-1;
+
+// The extent of a slice's traced curves in its plane: the larger side of their bounding box, whether or
+// not the slice completed.
+double slice_size(const WorkspaceBoundary& slice) {
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const Branch& branch : slice.graph.branches) {
+    for (const Eigen::VectorXd& U : branch.samples(kSheetSpacing * slice.scale)) {
+      const Eigen::Vector2d q = slice.plane_point(U);
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+  }
+  return (hi.array() >= lo.array()).all() ? (hi - lo).maxCoeff() : 0.0;
+}
 
 // Distance from q to the polyline `line`.
 double to_polyline(const Eigen::Vector3d& q, const std::vector<Eigen::Vector3d>& line) {
@@ -90,9 +117,10 @@ SliceContours slice_contours(const WorkspaceBoundary& slice) {
   return c;
 }
 
-WorkspaceSurface compute_surface(const MechanismModel& mechanism, const BoundaryRequest& request, int count,
-                                 const std::function<void(const WorkspaceBoundary&)>& progress,
-                                 double extent_tolerance) {
+WorkspaceSurface compute_surface(
+    const MechanismModel& mechanism, const BoundaryRequest& request, int count,
+    const std::function<void(const WorkspaceBoundary&, const SliceSummary&)>& progress,
+    double extent_tolerance) {
   if (mechanism.sizes().outputs != 3) {
     throw MechanismError("a boundary surface needs three outputs; '" + mechanism.name() + "' has " +
                          std::to_string(mechanism.sizes().outputs));
@@ -100,12 +128,21 @@ WorkspaceSurface compute_surface(const MechanismModel& mechanism, const Boundary
   const auto t0 = std::chrono::steady_clock::now();
   const bool boundary = request.kind == Singularity::kSerial;
   WorkspaceSurface surface;
-  std::map<double, SliceContours> sheets;  // of each singularity slice, taken once for summary and loft
+  std::map<double, SliceContours> sheets;     // of each singularity slice, taken once for summary and loft
+  std::map<double, double> below_resolution;  // levels whose slice is smaller than kSmallestSlice: its size
   auto slice_at = [&](double level) {
     BoundaryRequest r = request;
     r.slice = z_slice(level, mechanism.spec().outputs);
     WorkspaceBoundary& b = surface.slices[level] = compute_boundary(mechanism, r);
     SliceSummary summary;
+    const double size = slice_size(b);
+    if (size > 0 && size < kSmallestSlice * b.scale) {
+      below_resolution.emplace(level, size);  // empty for the placement: beyond the traced extent
+      summary.ok = true;
+      summary.too_small = true;
+      if (progress) progress(b, summary);
+      return summary;
+    }
     summary.ok = b.failure.empty();
     if (!summary.ok) surface.failures.push_back(r.slice->label() + ": " + b.failure);
     if (!boundary) {
@@ -131,7 +168,7 @@ WorkspaceSurface compute_surface(const MechanismModel& mechanism, const Boundary
       }
       summary.area = b.planar->area;
     }
-    if (progress) progress(b);
+    if (progress) progress(b, summary);
     return summary;
   };
   const OutputRange range = sampled_output_range(mechanism, mechanism.parameters(request.parameters));
@@ -141,6 +178,42 @@ WorkspaceSurface compute_surface(const MechanismModel& mechanism, const Boundary
   options.extent_tolerance = extent_tolerance;
   surface.placement =
       place_levels_report(slice_at, range.lower[2] - margin, range.upper[2] + margin, count, options);
+  // Each end capped below the smallest slice size: what the cap leaves out.
+  const LevelPlacement& placement = surface.placement;
+  auto note_cap = [&](std::size_t i, bool up) {
+    const double end = placement.levels[i];
+    auto beyond = [up](double level, double than) { return up ? level > than : level < than; };
+    // Beyond the end: the farthest level whose slice is below the size, and the nearest empty one.
+    double small = end;
+    std::optional<double> empty;
+    for (const auto& [level, slice] : surface.slices) {
+      if (!beyond(level, end)) continue;
+      if (below_resolution.count(level)) {
+        if (beyond(level, small)) small = level;
+      } else if (!empty || beyond(*empty, level)) {
+        empty = level;
+      }
+    }
+    if (small == end) return;
+    std::string note = fmt::format(
+        "the surface is capped at z = {:.9g}, where its slice is {:.4g} across: slices beyond it (to z = "
+        "{:.9g} at least) are smaller than {:.4g}, ten probes of the branch switching, and are not traced",
+        end, slice_size(surface.slices.at(end)), small, kSmallestSlice * surface.slices.at(end).scale);
+    if (empty) {
+      note += fmt::format("; z = {:.9g} is empty", *empty);
+      if (boundary) {
+        note += fmt::format(
+            " (the cap leaves out at most about the end slice's area times that distance, {:.2g}, if the "
+            "slices shrink towards the end)",
+            std::abs(placement.summaries[i].area * (*empty - end)));
+      }
+    }
+    surface.notes.push_back(note);
+  };
+  if (!placement.levels.empty()) {
+    note_cap(0, false);
+    note_cap(placement.levels.size() - 1, true);
+  }
   std::vector<SliceContours> stack;
   for (double level : surface.placement.levels) {
     const WorkspaceBoundary& b = surface.slices.at(level);

@@ -221,9 +221,10 @@ TEST_P(OrthoglideSlice, EveryAnalyticSingularCurveInsideTheWorkspaceIsTraced) {
     }
   }
   // Near the bottom the slice is the small disc |P| <= 1 and every such curve lies on its boundary or
-  // outside: there is nothing inside to check. So it is at z = 0, where the slice is the unit disc, which
-  // the lines and circles of the other legs only touch. Elsewhere the curves cross the slice's interior.
-  if (z > -0.99 && z != 0.0) {
+  // outside: there is nothing inside to check. So it is at (and next to) z = 0, where the slice is the unit
+  // disc, which the lines and circles of the other legs only touch. Elsewhere the curves cross the slice's
+  // interior.
+  if (z > -0.99 && std::fabs(z) > 1e-3) {
     EXPECT_GT(checked, 100);
   }
 }
@@ -236,16 +237,22 @@ TEST_P(OrthoglideSlice, EveryAnalyticSingularCurveInsideTheWorkspaceIsTraced) {
 // z = 0 leg z is at its limit and orthogonal to its axis at once all along the boundary: a curve of singular
 // points, traced with v_z held at the limit. Within 3e-4 of the poles the slice's rim is a circle of radius
 // 0.02 to 0.025, forty times smaller than the workspace, whose chord seen from its corner nodes turns by
-// 0.15 rad between the first two probe radii.
+// 0.15 rad between the first two probe radii. At -2.3e-7 (a level of the surface's placement) the sphere's
+// curve through (1, 0, 0) passes within 2e-7 of that curve of singular points, and Gauss-Newton carried a
+// seed there out of the box (v = ±3π/2), onto a point of co-rank 4 where its branch failed at once.
 INSTANTIATE_TEST_SUITE_P(Levels, OrthoglideSlice,
-                         ::testing::Values(-0.9998, -0.999, 0.0, 0.2, 0.4, 0.6, 0.8, 0.9, 0.99, 0.9997));
+                         ::testing::Values(-0.9998, -0.999, -2.3309610941435466e-07, 0.0, 0.2, 0.4, 0.6, 0.8,
+                                           0.9, 0.99, 0.9997));
 
 // Near the poles the slice's region is known in closed form. For z > 0 the legs x and y bound it by the
 // square |x|, |y| <= r (their cylinders), r^2 = 1 - z^2, and where x < 0 or y < 0 by the disc of radius r
 // (the sphere around their joints at ρ = 0): a quarter of the square and three quarters of the disc. For
-// z < 0 leg z's sphere around its joint at ρ_z = 0 leaves the disc alone.
+// z < 0 leg z's sphere around its joint at ρ_z = 0 leaves the disc alone. At -0.999713 the rim, where all
+// three legs sit at ρ_i = 0, is traced from a node on a pinned system; held at the values of a point one
+// step off the node, 1.8e-7 from the node's in v_y (R is flat there), it went round a thousand patches
+// without ever closing on the node.
 TEST(OrthoglideSliceNearThePoles, HasTheClosedFormArea) {
-  for (double z : {0.9997, -0.9998}) {
+  for (double z : {0.9997, -0.9998, -0.99971292829205716}) {
     const WorkspaceBoundary& b = slice(z);
     ASSERT_TRUE(b.failure.empty()) << "z = " << z << ": " << b.failure;
     ASSERT_TRUE(b.planar.has_value());
@@ -253,6 +260,20 @@ TEST(OrthoglideSliceNearThePoles, HasTheClosedFormArea) {
     const double area = z > 0 ? r2 * (1 + 3 * M_PI / 4) : M_PI * r2;
     EXPECT_NEAR(b.planar->area, area, area_tolerance(b)) << "z = " << z;
   }
+}
+
+// At z = 0.241378 (a level of the surface's placement) a crossing found beside a node of co-rank 5, where
+// the extended system of the crossing is nearly singular too, was refined onto a least-squares point with
+// |R| = 8e-7, and the branch that left it started that far off the curve. The outline is not checked to
+// 1e-9 here: near (r, 0) the sphere |P| = 1, interior for y > 0, touches the cylinder x = r that bounds the
+// slice, and an arc of it 5e-4 long, within y^2 / 2r <= 1.2e-7 of the boundary, is taken into the loop.
+TEST(OrthoglideSliceBesideANodeOfCoRankFive, IsCompleteOnTheCurveAndHasTheAnalyticArea) {
+  const double z = 0.24137830748961209;
+  const WorkspaceBoundary& b = slice(z);
+  EXPECT_EQ(b.failure, "");
+  EXPECT_LE(b.max_residual, 10 * b.anm.tolerance * b.scale);
+  ASSERT_TRUE(b.planar);
+  EXPECT_NEAR(b.planar->area, analytic_slice_area(z), 1e-6);
 }
 
 // At z = -0.99 several branches trace the same circle |P| = 1 (a regular curve, curves on surfaces of
@@ -476,24 +497,41 @@ TEST(OrthoglideSurface, SpansTheWorkspaceHasTheExactSlicesIsAClosedManifoldAndHa
     // The capsule intersection reaches z = -1 at (0, 0, -1), on the sphere around the origin, and z = 1
     // along the cylinders' common top. Random joint samples reach only about z = -0.4: the extent must
     // come from widening that guess.
+    // Both ends come within the smallest slice traced (a tenth of the scale across, below): 1 - |z| is
+    // about 1.1e-3 there.
     const frontier::LevelPlacement& p = surface().placement;
-    EXPECT_NEAR(p.lo, -1.0, 1e-3);
-    EXPECT_NEAR(p.hi, 1.0, 1e-3);
+    EXPECT_NEAR(p.lo, -1.0, 2e-3);
+    EXPECT_NEAR(p.hi, 1.0, 2e-3);
   }
   {
-    SCOPED_TRACE("complete slices have the area of the capsule intersection");
-    int complete = 0;
+    SCOPED_TRACE("every slice completes, and has the area of the capsule intersection");
+    // The placement's probes included: near the poles, where the slices shrink to a point, those too small
+    // to trace are taken as beyond the extent, not as failures.
+    for (const std::string& f : surface().failures) ADD_FAILURE() << f;
     for (double z : surface().placement.levels) {
       const WorkspaceBoundary& b = surface().slices.at(z);
-      if (!b.failure.empty()) continue;
-      ++complete;
+      EXPECT_EQ(b.failure, "") << "z = " << z;
       ASSERT_TRUE(b.planar);
       // 1e-5, not the 1e-6 of the slices above: at z = 0.5996 the traced area is off by 1.3e-6 (a piece
       // traced twice and partly overlapping, which the region counts once only approximately; issue 5).
       EXPECT_NEAR(b.planar->area, analytic_slice_area(z), 1e-5) << "z = " << z;
     }
-    // Most of them complete today; the others are reported (WorkspaceSurface::failures).
-    EXPECT_GE(complete, 6);
+  }
+  {
+    SCOPED_TRACE("each end is capped where the slices become too small to trace, and says so");
+    // Both poles are points (z = -1 on the sphere around the origin, z = 1 where the cylinders meet), so
+    // the slices there shrink below any size: the bisection of each end meets some.
+    int caps = 0;
+    for (const std::string& note : surface().notes) caps += note.rfind("the surface is capped at", 0) == 0;
+    EXPECT_EQ(caps, 2);
+    // Each end slice is the smallest one traced: wider than ten probes of the branch switching (0.1 x the
+    // scale), as the cap's rule has it, but not many times wider.
+    for (const double z : {surface().placement.lo, surface().placement.hi}) {
+      const WorkspaceBoundary& b = surface().slices.at(z);
+      const double diameter = 2 * std::sqrt(1 - z * z);  // of the disc below, of the square and arcs above
+      EXPECT_GE(diameter, 0.1 * b.scale) << "z = " << z;
+      EXPECT_LE(diameter, 0.5 * b.scale) << "z = " << z;
+    }
   }
   {
     SCOPED_TRACE("the mesh is a closed manifold without duplicate vertices");

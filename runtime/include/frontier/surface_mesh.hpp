@@ -132,7 +132,8 @@ struct SliceSummary {
   int loops = 0;
   double area = 0;
   double perimeter = 0;
-  bool ok = false;  // the slice was computed; a slice that failed is left out of the levels
+  bool ok = false;         // the slice was computed; a slice that failed is left out of the levels
+  bool too_small = false;  // smaller than the surface's resolution: taken as empty (compute_surface)
 };
 
 struct LevelOptions {

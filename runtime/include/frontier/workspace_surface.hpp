@@ -38,13 +38,16 @@ struct WorkspaceSurface {
 /// The boundary surface of `mechanism` (three outputs, else MechanismError) from `count` z levels, each
 /// slice computed with `request` (its `slice` is set per level). The sampled range of z from random joint
 /// configurations is the first guess of the extent; the placement widens it and bisects its ends to
-/// `extent_tolerance` times its length. `progress`, when given, hears of every slice as it is done. A loop
-/// of a slice with an area below 1e-6 times the scale squared is a sliver of the region's assembly and is
-/// left out (noted). With request.kind parallel, the parallel-singularity surface instead: each slice's
+/// `extent_tolerance` times its length; near a pole, where the slices shrink to a point, those less than a
+/// tenth of the scale across are taken as empty (SliceSummary::too_small), and each end so capped is noted
+/// with a bound on what the cap leaves out. `progress`, when given, hears of every slice as it is done. A
+/// loop of a slice with an area below 1e-6 times the scale squared is a sliver of the region's assembly and
+/// is left out (noted). With request.kind parallel, the parallel-singularity surface instead: each slice's
 /// curves (singularity_contours) lofted into open sheets (`interior`), no outer boundary and no volume; a
 /// slice that has curves counts as non-empty for the placement.
-WorkspaceSurface compute_surface(const MechanismModel& mechanism, const BoundaryRequest& request, int count,
-                                 const std::function<void(const WorkspaceBoundary&)>& progress = nullptr,
-                                 double extent_tolerance = 1e-6);
+WorkspaceSurface compute_surface(
+    const MechanismModel& mechanism, const BoundaryRequest& request, int count,
+    const std::function<void(const WorkspaceBoundary&, const SliceSummary&)>& progress = nullptr,
+    double extent_tolerance = 1e-6);
 
 }  // namespace frontier
