@@ -873,9 +873,11 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     // there once the ANM series no longer hold: its corrections are singular, and R is flat across such a
     // set, so the branch drifts off it by up to the square root of the tolerance. Its last point, as it is
     // or refined onto the set (a short bridge joins them), is then such a point, and the branch goes on
-    // from there on the pinned system.
-    std::string failed_on_R;  // why the branch failed on R, where it went on on the pinned system
-    if (!sheet && options.configuration && branch.end == BranchEnd::kFailed && !branch.patches.empty()) {
+    // from there on the pinned system. A branch on a pinned system fails the same way where the set's
+    // kind changes under it (a joint that reaches its limit and stays there: the coordinate held at the
+    // start no longer is the one at a multiple root), and goes on on the system pinned where it failed.
+    std::string failed_before;  // why the branch failed, where it went on on a pinned system
+    if (options.configuration && branch.end == BranchEnd::kFailed && !branch.patches.empty()) {
       const Eigen::VectorXd E = branch.patches.back().end();
       const Eigen::VectorXd tE = branch.tangent(branch.length());
       std::vector<Eigen::VectorXd> candidates{E};
@@ -884,7 +886,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       }
       if (std::optional<PinnedStart> on = pinned_start(residual, options, candidates, tE, scale)) {
         sheet = std::move(on->system);
-        failed_on_R = branch.message;
+        failed_before = branch.message;
         if ((on->U - E).norm() > 0) {
           Patch bridge = hermite_bridge(residual, E, tE, on->U, on->t);
           bridge.kind = Patch::Kind::kBridge;
@@ -922,9 +924,9 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       }
       // A pinned system taken up where R failed that leaves R = 0 at once pinned a direction the curve
       // moves in (a coordinate at a double root, not held along the curve): the failure stands.
-      if (!failed_on_R.empty() && branch.length() <= s_offset) {
+      if (!failed_before.empty() && branch.length() <= s_offset) {
         branch.end = BranchEnd::kFailed;
-        branch.message = failed_on_R + " (and on the pinned system it went no further)";
+        branch.message = failed_before + " (and on the pinned system it went no further)";
       }
       if (branch.patches.empty()) continue;
     }

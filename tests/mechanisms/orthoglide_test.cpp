@@ -375,8 +375,8 @@ double legs_determinant(const Eigen::Vector3d& P, const Eigen::Vector3d& rho) {
 
 class OrthoglideParallelSlice : public ::testing::TestWithParam<double> {};
 
-TEST_P(OrthoglideParallelSlice, IsCompleteAndEverySampleHasItsLegsCoplanar) {
-  const WorkspaceBoundary& b = parallel_slice(GetParam());
+void expect_complete_with_coplanar_legs(double z) {
+  const WorkspaceBoundary& b = parallel_slice(z);
   EXPECT_TRUE(b.failure.empty()) << b.failure;
   // Where two or three legs sit at ρ_i = 0 on |P| = 1, ξ is free on a circle or a sphere, and those curves
   // are traced on pinned systems, whose branches hold R to 10 times the tolerance (branch_graph.cpp): at
@@ -395,6 +395,18 @@ TEST_P(OrthoglideParallelSlice, IsCompleteAndEverySampleHasItsLegsCoplanar) {
     }
   }
   EXPECT_GT(checked, 100);
+}
+
+TEST_P(OrthoglideParallelSlice, IsCompleteAndEverySampleHasItsLegsCoplanar) {
+  expect_complete_with_coplanar_legs(GetParam());
+}
+
+// At z = -0.998061 (a level of the parallel surface's placement) a branch from a seed with leg x off its
+// limit (ρ_x = 2x) runs on round the sphere |P| = 1, where leg x sits at ρ_x = 0 for x < 0; its pinned
+// system held other coordinates and failed beyond, and the branch goes on on the system pinned there. Only
+// the sphere is there, where the legs coincide at their limits, which the grid below leaves out.
+TEST(OrthoglideParallelSliceNearTheBottom, IsCompleteAndEverySampleHasItsLegsCoplanar) {
+  expect_complete_with_coplanar_legs(-0.99806133590153545);
 }
 
 // Independent of the continuation: on a grid of the slice, each of the eight choices of the legs' signs
