@@ -284,10 +284,12 @@ std::optional<Eigen::VectorXd> refine_singular_point(const Residual& residual,
 
 Eigen::VectorXd locate_bifurcation(const Residual& residual, const CurvePiece& curve,
                                    const CurvePiece& derivative, double lo, double hi, double tolerance) {
+  // The piece's point corrected onto the curve; where Newton does not converge (next to a point of higher
+  // co-rank) the piece's own point, which is on the curve to the piece's tolerance.
   auto point = [&](double theta) {
-    Eigen::VectorXd P = curve(theta);
-    correct(residual, P, derivative(theta).normalized(), tolerance, 30);
-    return P;
+    const Eigen::VectorXd P = curve(theta);
+    Eigen::VectorXd Q = P;
+    return correct(residual, Q, derivative(theta).normalized(), tolerance, 30) ? Q : P;
   };
   // det is smooth with a simple root here: the Illinois variant of regula falsi brackets it superlinearly;
   // a rough root is enough, since the extended system then converges quadratically to the point itself.

@@ -40,8 +40,9 @@ using CurvePiece = std::function<Eigen::VectorXd(double)>;
 /// The simple bifurcation point on `curve` between parameters lo and hi, where det [J; t^T] changes sign:
 /// bisection on the curve's points (each corrected onto the branch), then Gauss-Newton on the extended
 /// system R(U) = 0, J(U)^T ψ = 0, |ψ| = 1, which converges quadratically to the point itself. Where that
-/// ends off the curve (|R| above `tolerance` and above the bisection's point, as beside a point of higher
-/// co-rank), the bisection's point.
+/// ends off the curve (|R| above `tolerance` and above the bisection's point, as it may beside a point of
+/// higher co-rank), the bisection's point (each bisection point corrected onto the curve, or the piece's own
+/// where Newton fails).
 Eigen::VectorXd locate_bifurcation(const Residual& residual, const CurvePiece& curve,
                                    const CurvePiece& derivative, double lo, double hi, double tolerance);
 
