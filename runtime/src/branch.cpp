@@ -481,6 +481,7 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
   }
   // A branch that leaves a node closes when it comes back to the node itself.
   const Eigen::VectorXd start_point = lead_in ? Eigen::VectorXd(lead_in->start()) : U;
+  const Eigen::VectorXd start_identity = options.identity ? options.identity(start_point) : Eigen::VectorXd();
   const double closure = options.closure_distance * options.anm.scale;
   double step = options.anm.first_order_step * options.anm.scale;  // first-order method only
   CorankMonitor corank(residual, options);
@@ -616,7 +617,9 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
     if (n > 0 && branch.length() > 10 * closure &&
         (p.start() - start).norm() <= p.reach() + std::max(closure, 1e-2 * p.a_max * p.a_max)) {
       const double best_a = p.closest_parameter(start, 0.0, p.a_max, 64);
-      const double best_d = (p.at(best_a) - start).norm();
+      double best_d = (p.at(best_a) - start).norm();
+      if (options.identity)
+        best_d = std::min(best_d, (options.identity(p.at(best_a)) - start_identity).norm());
       // A first-order step is a cubic between two points of the curve, off it by O(h^4) in between: it
       // passes the start point within that distance, not within the series' tolerance.
       const double reach =

@@ -726,6 +726,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     return false;
   };
 
+  int seeds_outside = 0;  // seeds outside the box, not started
   while (!queue.empty()) {
     if (static_cast<int>(graph.branches.size()) >= options.max_branches ||
         static_cast<int>(graph.nodes.size()) >= options.max_nodes) {
@@ -747,6 +748,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       continue;
     } else if (options.branch.box && !options.branch.box->contains(start.U)) {
       // A branch from it would leave the box at once; at a singular point it would fail first instead.
+      ++seeds_outside;
       continue;
     }
 
@@ -830,6 +832,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       return residual(P).lpNorm<Eigen::Infinity>() <= kPinnedSlack * eps;
     };
     BranchOptions branch_options = options.branch;
+    branch_options.identity = options.identity;
     branch_options.on_crossing = [&](const Crossing& c) {
       if (sheet && !solves_R(c.U)) return false;
       int k = find_node(c.U);
@@ -877,7 +880,9 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     // kind changes under it (a joint that reaches its limit and stays there: the coordinate held at the
     // start no longer is the one at a multiple root), and goes on on the system pinned where it failed.
     std::string failed_before;  // why the branch failed, where it went on on a pinned system
-    if (options.configuration && branch.end == BranchEnd::kFailed && !branch.patches.empty()) {
+    // (A pinned branch that failed off R = 0 ran past the end of its set: it is cut below, not retried.)
+    if (options.configuration && branch.end == BranchEnd::kFailed && !branch.patches.empty() &&
+        (!sheet || solves_R(branch.patches.back().end()))) {
       const Eigen::VectorXd E = branch.patches.back().end();
       const Eigen::VectorXd tE = branch.tangent(branch.length());
       std::vector<Eigen::VectorXd> candidates{E};
@@ -922,8 +927,9 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
             met.end());
         branch = std::move(cut);
       }
-      // A pinned system taken up where R failed that leaves R = 0 at once pinned a direction the curve
-      // moves in (a coordinate at a double root, not held along the curve): the failure stands.
+      // A pinned system taken up where R (or an earlier pinned system) failed that leaves R = 0 at once
+      // pinned a direction the curve moves in (a coordinate at a double root, not held along the curve):
+      // the failure stands.
       if (!failed_before.empty() && branch.length() <= s_offset) {
         branch.end = BranchEnd::kFailed;
         branch.message = failed_before + " (and on the pinned system it went no further)";
@@ -998,6 +1004,10 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     const bool open_seed = start.node < 0 && !start.reverse_of_seed && branch.end != BranchEnd::kClosed;
     graph.branches.push_back(std::move(branch));
     if (open_seed) queue.push_back(Start{-1, -1, U, -t, true});
+  }
+  if (seeds_outside > 0) {
+    graph.notes.push_back(std::to_string(seeds_outside) + " seed" + (seeds_outside > 1 ? "s" : "") +
+                          " outside the box not started");
   }
   return graph;
 }

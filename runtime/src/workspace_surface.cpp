@@ -30,15 +30,15 @@ bool is_sliver(const WorkspaceBoundary& slice, const RegionLoop& loop) {
 constexpr double kSheetSpacing = 0.01;
 constexpr double kRetrace = 1e-4;
 
-// The smallest slice the surface is built from, times the scale. The branch graph resolves its curves down
-// to the perturbation fallback's probe (GraphOptions::perturbation_radius, 1e-2 times the scale) and to the
-// joint box's margin beyond a limit (0.05 rad, about 1e-3 in position where a leg sits at it): in a slice
-// only a few probes across, a probe around a degenerate point reaches the slice's other curves and its
-// tangents are wrong, and the traces that run past a limit and back overlap a large part of the slice.
-// Near a pole of a shape, where the slices shrink to a point, those smaller than ten probes are taken as
+// The smallest slice the surface is built from, in probes of the branch graph's perturbation fallback
+// (GraphOptions::perturbation_radius times the scale). The graph resolves its curves down to that probe
+// and to the joint box's margin beyond a limit (0.05 rad, about 1e-3 in position where a leg sits at it): in
+// a slice only a few probes across, a probe around a degenerate point reaches the slice's other curves and
+// its tangents are wrong, and the traces that run past a limit and back overlap a large part of the slice.
+// Where the slices shrink to a point (a pole of the shape), those smaller than ten probes are taken as
 // beyond the traced extent: the surface is capped at the last level above that size, and what the cap
 // leaves out is at most about that slice's area times the distance to the first empty level (noted).
-constexpr double kSmallestSlice = 1e-1;
+constexpr double kSmallestSliceInProbes = 10;
 
 // The extent of a slice's traced curves in its plane: the larger side of their bounding box, whether or
 // not the slice completed.
@@ -128,17 +128,18 @@ WorkspaceSurface compute_surface(
   const auto t0 = std::chrono::steady_clock::now();
   const bool boundary = request.kind == Singularity::kSerial;
   WorkspaceSurface surface;
-  std::map<double, SliceContours> sheets;     // of each singularity slice, taken once for summary and loft
-  std::map<double, double> below_resolution;  // levels whose slice is smaller than kSmallestSlice: its size
+  std::map<double, SliceContours> sheets;    // of each singularity slice, taken once for summary and loft
+  std::map<double, SliceSummary> summaries;  // of every slice computed
+  double smallest = 0;                       // kSmallestSliceInProbes, in the slices' length
   auto slice_at = [&](double level) {
     BoundaryRequest r = request;
     r.slice = z_slice(level, mechanism.spec().outputs);
     WorkspaceBoundary& b = surface.slices[level] = compute_boundary(mechanism, r);
-    SliceSummary summary;
-    const double size = slice_size(b);
-    if (size > 0 && size < kSmallestSlice * b.scale) {
-      below_resolution.emplace(level, size);  // empty for the placement: beyond the traced extent
-      summary.ok = true;
+    SliceSummary& summary = summaries[level];
+    summary.size = slice_size(b);
+    smallest = kSmallestSliceInProbes * GraphOptions{}.perturbation_radius * b.scale;
+    if (summary.size > 0 && summary.size < smallest) {
+      summary.ok = true;  // empty for the placement: beyond the traced extent
       summary.too_small = true;
       if (progress) progress(b, summary);
       return summary;
@@ -156,10 +157,8 @@ WorkspaceSurface compute_surface(
     } else if (b.planar) {
       for (const RegionLoop& loop : b.planar->loops) {
         if (is_sliver(b, loop)) {
-          char area[32];
-          std::snprintf(area, sizeof area, "%.2e", loop.signed_area);
-          surface.notes.push_back(r.slice->label() + ": a loop of area " + area +
-                                  " is taken for a sliver and left out");
+          surface.notes.push_back(fmt::format("{}: a loop of area {:.2e} is taken for a sliver and left out",
+                                              r.slice->label(), loop.signed_area));
           continue;
         }
         ++summary.loops;
@@ -178,27 +177,38 @@ WorkspaceSurface compute_surface(
   options.extent_tolerance = extent_tolerance;
   surface.placement =
       place_levels_report(slice_at, range.lower[2] - margin, range.upper[2] + margin, count, options);
-  // Each end capped below the smallest slice size: what the cap leaves out.
-  const LevelPlacement& placement = surface.placement;
+  // A slice too small to trace inside the extent (where the placement split an interval or bracketed a
+  // change of the loop count next to an end) is no level either.
+  LevelPlacement& placement = surface.placement;
+  for (std::size_t i = placement.levels.size(); i-- > 0;) {
+    if (!placement.summaries[i].too_small) continue;
+    placement.notes.push_back(
+        fmt::format("slice at z = {:.9g} is {:.4g} across, below the resolution {:.4g}: "
+                    "left out",
+                    placement.levels[i], placement.summaries[i].size, smallest));
+    placement.levels.erase(placement.levels.begin() + static_cast<std::ptrdiff_t>(i));
+    placement.summaries.erase(placement.summaries.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+  // Each end capped where the slices become too small: what the cap leaves out.
   auto note_cap = [&](std::size_t i, bool up) {
     const double end = placement.levels[i];
     auto beyond = [up](double level, double than) { return up ? level > than : level < than; };
-    // Beyond the end: the farthest level whose slice is below the size, and the nearest empty one.
+    // Beyond the end: the farthest slice too small to trace, and the nearest empty one (computed, no curves).
     double small = end;
     std::optional<double> empty;
-    for (const auto& [level, slice] : surface.slices) {
+    for (const auto& [level, summary] : summaries) {
       if (!beyond(level, end)) continue;
-      if (below_resolution.count(level)) {
+      if (summary.too_small) {
         if (beyond(level, small)) small = level;
-      } else if (!empty || beyond(*empty, level)) {
+      } else if (summary.size == 0 && (!empty || beyond(*empty, level))) {
         empty = level;
       }
     }
     if (small == end) return;
     std::string note = fmt::format(
         "the surface is capped at z = {:.9g}, where its slice is {:.4g} across: slices beyond it (to z = "
-        "{:.9g} at least) are smaller than {:.4g}, ten probes of the branch switching, and are not traced",
-        end, slice_size(surface.slices.at(end)), small, kSmallestSlice * surface.slices.at(end).scale);
+        "{:.9g} at least) are smaller than {:.4g}, ten probes of the branch switching, and are left out",
+        end, placement.summaries[i].size, small, smallest);
     if (empty) {
       note += fmt::format("; z = {:.9g} is empty", *empty);
       if (boundary) {
@@ -210,7 +220,7 @@ WorkspaceSurface compute_surface(
     }
     surface.notes.push_back(note);
   };
-  if (!placement.levels.empty()) {
+  if (placement.levels.size() >= 2) {
     note_cap(0, false);
     note_cap(placement.levels.size() - 1, true);
   }

@@ -220,11 +220,10 @@ TEST_P(OrthoglideSlice, EveryAnalyticSingularCurveInsideTheWorkspaceIsTraced) {
       ++checked;
     }
   }
-  // Near the bottom the slice is the small disc |P| <= 1 and every such curve lies on its boundary or
-  // outside: there is nothing inside to check. So it is at (and next to) z = 0, where the slice is the unit
-  // disc, which the lines and circles of the other legs only touch. Elsewhere the curves cross the slice's
-  // interior.
-  if (z > -0.99 && std::fabs(z) > 1e-3) {
+  // For z <= 0 the slice is the disc |P| <= 1 (leg z's sphere around its joint at ρ_z = 0 bounds it, and
+  // the other capsules hold it): every such curve lies on its boundary or outside, and there is nothing
+  // inside to check. Above, the curves cross the slice's interior.
+  if (z > 1e-3) {
     EXPECT_GT(checked, 100);
   }
 }
@@ -239,10 +238,13 @@ TEST_P(OrthoglideSlice, EveryAnalyticSingularCurveInsideTheWorkspaceIsTraced) {
 // 0.02 to 0.025, forty times smaller than the workspace, whose chord seen from its corner nodes turns by
 // 0.15 rad between the first two probe radii. At -2.3e-7 (a level of the surface's placement) the sphere's
 // curve through (1, 0, 0) passes within 2e-7 of that curve of singular points, and Gauss-Newton carried a
-// seed there out of the box (v = ±3π/2), onto a point of co-rank 4 where its branch failed at once.
+// seed there out of the box (v = ±3π/2), onto a point of co-rank 4 where its branch failed at once. At
+// -0.02 a branch from a seed ran round the sphere's circle where all three legs sit at ρ_i = 0, twice and
+// more, without closing: the seed had v within 1e-5 of the limits (R is flat there), the circle has them
+// at the limits exactly, and only its physical identity comes back to the seed's.
 INSTANTIATE_TEST_SUITE_P(Levels, OrthoglideSlice,
-                         ::testing::Values(-0.9998, -0.999, -2.3309610941435466e-07, 0.0, 0.2, 0.4, 0.6, 0.8,
-                                           0.9, 0.99, 0.9997));
+                         ::testing::Values(-0.9998, -0.999, -0.02, -2.3309610941435466e-07, 0.0, 0.2, 0.4,
+                                           0.6, 0.8, 0.9, 0.99, 0.9997));
 
 // Near the poles the slice's region is known in closed form. For z > 0 the legs x and y bound it by the
 // square |x|, |y| <= r (their cylinders), r^2 = 1 - z^2, and where x < 0 or y < 0 by the disc of radius r
@@ -403,8 +405,9 @@ TEST_P(OrthoglideParallelSlice, IsCompleteAndEverySampleHasItsLegsCoplanar) {
 
 // At z = -0.998061 (a level of the parallel surface's placement) a branch from a seed with leg x off its
 // limit (ρ_x = 2x) runs on round the sphere |P| = 1, where leg x sits at ρ_x = 0 for x < 0; its pinned
-// system held other coordinates and failed beyond, and the branch goes on on the system pinned there. Only
-// the sphere is there, where the legs coincide at their limits, which the grid below leaves out.
+// system held other coordinates and failed beyond, and the branch goes on on the system pinned there. The
+// level is not among those of the grid test below: its only singular curve is on that sphere, where the
+// legs coincide at their limits, and the grid keeps off the limits (ρ_i within 1e-3 of 0 or 2).
 TEST(OrthoglideParallelSliceNearTheBottom, IsCompleteAndEverySampleHasItsLegsCoplanar) {
   expect_complete_with_coplanar_legs(-0.99806133590153545);
 }
@@ -509,8 +512,8 @@ TEST(OrthoglideSurface, SpansTheWorkspaceHasTheExactSlicesIsAClosedManifoldAndHa
     // The capsule intersection reaches z = -1 at (0, 0, -1), on the sphere around the origin, and z = 1
     // along the cylinders' common top. Random joint samples reach only about z = -0.4: the extent must
     // come from widening that guess.
-    // Both ends come within the smallest slice traced (a tenth of the scale across, below): 1 - |z| is
-    // about 1.1e-3 there.
+    // The ends are where the slices become too small to trace (a tenth of the scale across, below): there
+    // 1 - |z| is about 1.1e-3.
     const frontier::LevelPlacement& p = surface().placement;
     EXPECT_NEAR(p.lo, -1.0, 2e-3);
     EXPECT_NEAR(p.hi, 1.0, 2e-3);
@@ -536,13 +539,16 @@ TEST(OrthoglideSurface, SpansTheWorkspaceHasTheExactSlicesIsAClosedManifoldAndHa
     int caps = 0;
     for (const std::string& note : surface().notes) caps += note.rfind("the surface is capped at", 0) == 0;
     EXPECT_EQ(caps, 2);
-    // Each end slice is the smallest one traced: wider than ten probes of the branch switching (0.1 x the
-    // scale), as the cap's rule has it, but not many times wider.
-    for (const double z : {surface().placement.lo, surface().placement.hi}) {
-      const WorkspaceBoundary& b = surface().slices.at(z);
-      const double diameter = 2 * std::sqrt(1 - z * z);  // of the disc below, of the square and arcs above
-      EXPECT_GE(diameter, 0.1 * b.scale) << "z = " << z;
-      EXPECT_LE(diameter, 0.5 * b.scale) << "z = " << z;
+    // Each end slice is the smallest one traced: its curves span ten probes of the branch switching (a
+    // tenth of the scale) or a little more, as the cap's rule has it, and they span its region, the disc
+    // below and the square with its arcs above, both 2 sqrt(1 - z^2) across.
+    const frontier::LevelPlacement& p = surface().placement;
+    for (const std::size_t i : {std::size_t{0}, p.levels.size() - 1}) {
+      const double z = p.levels[i], size = p.summaries[i].size;
+      const double smallest = 0.1 * surface().slices.at(z).scale;
+      EXPECT_GE(size, smallest) << "z = " << z;
+      EXPECT_LE(size, 2 * smallest) << "z = " << z;
+      EXPECT_NEAR(size, 2 * std::sqrt(1 - z * z), 1e-2 * size) << "z = " << z;
     }
   }
   {

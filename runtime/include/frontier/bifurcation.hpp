@@ -41,8 +41,8 @@ using CurvePiece = std::function<Eigen::VectorXd(double)>;
 /// bisection on the curve's points (each corrected onto the branch), then Gauss-Newton on the extended
 /// system R(U) = 0, J(U)^T ψ = 0, |ψ| = 1, which converges quadratically to the point itself. Where that
 /// ends off the curve (|R| above `tolerance` and above the bisection's point, as it may beside a point of
-/// higher co-rank), the bisection's point (each bisection point corrected onto the curve, or the piece's own
-/// where Newton fails).
+/// higher co-rank), the bisection's point is returned instead: each bisection point is the piece's point
+/// corrected onto the curve, or the piece's own where Newton from it fails.
 Eigen::VectorXd locate_bifurcation(const Residual& residual, const CurvePiece& curve,
                                    const CurvePiece& derivative, double lo, double hi, double tolerance);
 

@@ -39,6 +39,11 @@ struct BranchOptions {
   /// Per unknown, a period (> 0) or none (0, or an empty vector): a free joint's v, with period 2 pi, closes
   /// its branch when it comes back to the start modulo the period.
   Eigen::VectorXd periods;
+  /// The physical identity of a point (GraphOptions::identity), or empty: a branch also closes where it
+  /// comes back to its start in it. A joint at its limit has v known only to about the square root of the
+  /// tolerance (R is flat in v there), and a branch round a curve of such points misses its start in v by
+  /// that much however exactly it comes back to the same configuration.
+  std::function<Eigen::VectorXd(const Eigen::VectorXd&)> identity;
   // A bifurcation point seen ahead (the geometric series of its last coefficients) is stepped over from
   // this distance (times the scale) before it: patches shrink geometrically near it and would never reach
   // it. The step is bridged by a cubic Hermite piece, accurate to O(radius^4).

@@ -133,6 +133,7 @@ struct SliceSummary {
   double area = 0;
   double perimeter = 0;
   bool ok = false;         // the slice was computed; a slice that failed is left out of the levels
+  double size = 0;         // the larger side of the box of its traced curves (0: no curves)
   bool too_small = false;  // smaller than the surface's resolution: taken as empty (compute_surface)
 };
 

@@ -38,9 +38,11 @@ struct WorkspaceSurface {
 /// The boundary surface of `mechanism` (three outputs, else MechanismError) from `count` z levels, each
 /// slice computed with `request` (its `slice` is set per level). The sampled range of z from random joint
 /// configurations is the first guess of the extent; the placement widens it and bisects its ends to
-/// `extent_tolerance` times its length; near a pole, where the slices shrink to a point, those less than a
-/// tenth of the scale across are taken as empty (SliceSummary::too_small), and each end so capped is noted
-/// with a bound on what the cap leaves out. `progress`, when given, hears of every slice as it is done. A
+/// `extent_tolerance` times its length. A slice whose traced curves are less than a tenth of the scale
+/// across (ten probes of the branch switching) is taken as empty (SliceSummary::too_small): where the
+/// slices shrink to a point, at a pole of the shape, the surface is capped at the last level above that
+/// size, and each end so capped is noted with a bound on what the cap leaves out; such a slice inside the
+/// extent is left out of the levels (noted). `progress`, when given, hears of every slice as it is done. A
 /// loop of a slice with an area below 1e-6 times the scale squared is a sliver of the region's assembly and
 /// is left out (noted). With request.kind parallel, the parallel-singularity surface instead: each slice's
 /// curves (singularity_contours) lofted into open sheets (`interior`), no outer boundary and no volume; a
