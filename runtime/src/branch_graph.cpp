@@ -290,13 +290,16 @@ Eigen::VectorXd configuration_motion(const GraphOptions& options, const Eigen::V
 
 // The null space of a Jacobian (n - 1 rows, or more with equations added), as orthonormal columns: singular
 // values below 1e-7 of the largest (or of 1) count as zero.
-Eigen::MatrixXd null_space(const Eigen::MatrixXd& J) {
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
+// From J's SVD (with the full V), where the caller needs the SVD as well.
+Eigen::MatrixXd null_space(const Eigen::JacobiSVD<Eigen::MatrixXd>& svd) {
   const Eigen::VectorXd& sigma = svd.singularValues();
   const double small = 1e-7 * std::max(1.0, sigma.size() > 0 ? sigma[0] : 0.0);
   Eigen::Index rank = 0;
   for (Eigen::Index i = 0; i < sigma.size(); ++i) rank += sigma[i] > small ? 1 : 0;
-  return svd.matrixV().rightCols(J.cols() - rank);
+  return svd.matrixV().rightCols(svd.cols() - rank);
+}
+Eigen::MatrixXd null_space(const Eigen::MatrixXd& J) {
+  return null_space(Eigen::JacobiSVD<Eigen::MatrixXd>(J, Eigen::ComputeFullV));
 }
 
 // On a surface of solutions the null directions of J other than the one of the curve of configurations
@@ -331,9 +334,10 @@ struct HeldCoordinates {
   std::vector<Residual::Fold> folds;  // the derivatives that join the system
   Eigen::MatrixXd fold_rows;          // their gradients at U, one row each (0 x n without folds)
 };
+// `svd` is J's, with the full V.
 HeldCoordinates held_coordinates(const Residual& residual, const Eigen::MatrixXd& J,
-                                 const GraphOptions& options, const Eigen::VectorXd& U, double scale) {
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
+                                 const Eigen::JacobiSVD<Eigen::MatrixXd>& svd, const GraphOptions& options,
+                                 const Eigen::VectorXd& U, double scale) {
   const Eigen::VectorXd& sigma = svd.singularValues();
   const double big = std::max(1.0, sigma.size() > 0 ? sigma[0] : 0.0);
   // An orthonormal basis of J's rows, to which each fold's gradient adds one.
@@ -403,8 +407,9 @@ std::optional<Residual> sheet_system(const Residual& residual, const GraphOption
                                      const Eigen::VectorXd& U, double scale, bool turn_xi,
                                      const Eigen::VectorXd& held_at) {
   const Eigen::MatrixXd J = residual.jacobian(U);
-  if (null_space(J).cols() < 2) return std::nullopt;
-  const HeldCoordinates held = held_coordinates(residual, J, options, U, scale);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
+  if (null_space(svd).cols() < 2) return std::nullopt;
+  const HeldCoordinates held = held_coordinates(residual, J, svd, options, U, scale);
   const Eigen::MatrixXd& Z = held.pins;
   const Eigen::Index f = static_cast<Eigen::Index>(held.folds.size());
   // The null directions of J with the folds' gradients, across the held coordinates.

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <map>
 #include <optional>
@@ -207,8 +206,8 @@ WorkspaceSurface compute_surface(
     if (small == end) return;
     std::string note = fmt::format(
         "the surface is capped at z = {:.9g}, where its slice is {:.4g} across: slices beyond it (to z = "
-        "{:.9g} at least) are smaller than {:.4g}, ten probes of the branch switching, and are left out",
-        end, placement.summaries[i].size, small, smallest);
+        "{:.9g} at least) are smaller than {:.4g}, {:g} probes of the branch switching, and are left out",
+        end, placement.summaries[i].size, small, smallest, kSmallestSliceInProbes);
     if (empty) {
       note += fmt::format("; z = {:.9g} is empty", *empty);
       if (boundary) {
