@@ -1048,4 +1048,28 @@ std::vector<Seed> seeds_from_samples(const Residual& residual, const Box& box, i
   return seeds;
 }
 
+std::string early_ends(const BranchGraph& graph) {
+  std::vector<std::pair<std::string, int>> reasons;  // in the order first met
+  int count = 0;
+  for (const Branch& b : graph.branches) {
+    if (b.end != BranchEnd::kFailed && b.end != BranchEnd::kPatchLimit) continue;
+    ++count;
+    auto it =
+        std::find_if(reasons.begin(), reasons.end(), [&](const auto& r) { return r.first == b.message; });
+    if (it == reasons.end()) {
+      reasons.emplace_back(b.message, 1);
+    } else {
+      ++it->second;
+    }
+  }
+  if (count == 0) return {};
+  std::string line = count == 1 ? std::string("a branch") : std::to_string(count) + " branches";
+  line += " ended early (";
+  for (std::size_t k = 0; k < reasons.size(); ++k) {
+    line += (k > 0 ? "; " : "") + reasons[k].first;
+    if (reasons[k].second > 1) line += ", " + std::to_string(reasons[k].second) + " times";
+  }
+  return line + ")";
+}
+
 }  // namespace frontier

@@ -1042,13 +1042,33 @@ LevelPlacement place_levels_report(const std::function<SliceSummary(double level
   result.lo = a;
   result.hi = b;
   const double extent = b - a;
+  // A level inside an interval, `room` from its neighbours on either side: z itself, or where z's slice does
+  // not complete, the nearest of z -+ room / 4, z -+ room / 2 whose slice does (noted, and z is `moved`).
+  // Any point near z serves to split an interval, and a slice that does not complete is mostly one through
+  // a degenerate configuration, which a small step off avoids.
+  auto near = [&](double z, double room) {
+    if (at(z).ok) return z;
+    for (const double f : {-0.25, 0.25, -0.5, 0.5}) {
+      const double y = z + f * room;
+      if (at(y).ok && at(y).loops > 0) {
+        result.notes.push_back("slice at " + at_level(z) + " did not complete: the level at " + at_level(y) +
+                               " is taken instead");
+        result.moved.push_back(z);
+        return y;
+      }
+    }
+    return z;
+  };
   std::set<double> chosen;
   if (!(extent > 0) || count == 1) {
-    chosen.insert(count == 1 ? (a + b) / 2 : a);
+    chosen.insert(count == 1 ? near((a + b) / 2, extent / 2) : a);
   } else {
     // 2. The coarse set.
     const int n0 = std::min(count, std::max(3, (count + 1) / 2));
-    for (int k = 0; k < n0; ++k) chosen.insert(k == n0 - 1 ? b : a + extent * k / (n0 - 1));
+    const double spacing = extent / (n0 - 1);
+    for (int k = 0; k < n0; ++k) {
+      chosen.insert(k == 0 ? a : k == n0 - 1 ? b : near(a + spacing * k, spacing));
+    }
   }
   // A slice that did not complete but has loops is kept, and noted: its loops are what was found, and
   // leaving it out would leave its part of the surface out without a word (the caller reports the slice's
@@ -1136,7 +1156,7 @@ LevelPlacement place_levels_report(const std::function<SliceSummary(double level
                              " levels instead of " + std::to_string(count));
       break;
     }
-    const double m = (z[best] + z[best + 1]) / 2;
+    const double m = near((z[best] + z[best + 1]) / 2, (z[best + 1] - z[best]) / 2);
     if (!usable(at(m))) {
       unsplittable.insert(z[best]);
       result.notes.push_back("slice at " + at_level(m) + " failed: interval not refined");

@@ -454,34 +454,16 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
   const auto t0 = std::chrono::steady_clock::now();
   out.graph = explore(residual, seeds, options);
   out.seconds_graph = seconds_since(t0);
-  // Branches that ended early, counted by reason: one line of failure, with its advice once.
-  std::vector<std::pair<std::string, int>> early;
   for (const Branch& b : out.graph.branches) {
     out.patches += static_cast<int>(b.patches.size());
     for (const Eigen::VectorXd& U : b.samples(0.01 * out.scale)) {
       out.max_residual = std::max(out.max_residual, residual(U).lpNorm<Eigen::Infinity>());
     }
-    if (b.end == BranchEnd::kFailed || b.end == BranchEnd::kPatchLimit) {
-      auto it = std::find_if(early.begin(), early.end(), [&](const auto& e) { return e.first == b.message; });
-      if (it == early.end()) {
-        early.emplace_back(b.message, 1);
-      } else {
-        ++it->second;
-      }
-    }
   }
-  if (!early.empty()) {
-    int count = 0;
-    std::string reasons;
-    for (const auto& [message, n] : early) {
-      count += n;
-      reasons += (reasons.empty() ? "" : "; ") + message + (n > 1 ? fmt::format(", {} times", n) : "");
-    }
-    out.failure += (out.failure.empty() ? "" : "\n") +
-                   fmt::format(
-                       "{} ended early ({}); the graph may be incomplete. Try a lower order or a "
-                       "larger tolerance (--order, --tol).",
-                       count == 1 ? std::string("a branch") : fmt::format("{} branches", count), reasons);
+  // Branches that ended early, counted by reason: one line of failure, with its advice once.
+  if (const std::string early = early_ends(out.graph); !early.empty()) {
+    out.failure += (out.failure.empty() ? "" : "\n") + early +
+                   "; the graph may be incomplete. Try a lower order or a larger tolerance (--order, --tol).";
   }
   // The engine promises |R| <= bound along every patch; samples between its checks may exceed it a little,
   // and the first-order method only puts the ends of its steps on the curve.

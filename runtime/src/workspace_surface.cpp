@@ -129,6 +129,7 @@ WorkspaceSurface compute_surface(
   WorkspaceSurface surface;
   std::map<double, SliceContours> sheets;    // of each singularity slice, taken once for summary and loft
   std::map<double, SliceSummary> summaries;  // of every slice computed
+  std::map<double, std::string> failures;    // of every slice computed that did not complete
   double smallest = 0;                       // kSmallestSliceInProbes, in the slices' length
   auto slice_at = [&](double level) {
     BoundaryRequest r = request;
@@ -144,7 +145,7 @@ WorkspaceSurface compute_surface(
       return summary;
     }
     summary.ok = b.failure.empty();
-    if (!summary.ok) surface.failures.push_back(r.slice->label() + ": " + b.failure);
+    if (!summary.ok) failures[level] = r.slice->label() + ": " + b.failure;
     if (!boundary) {
       // A singularity surface has no loops: a slice that has curves counts as one, their length as its
       // perimeter (for the placement's extent and curvature).
@@ -176,6 +177,13 @@ WorkspaceSurface compute_surface(
   options.extent_tolerance = extent_tolerance;
   surface.placement =
       place_levels_report(slice_at, range.lower[2] - margin, range.upper[2] + margin, count, options);
+  // Every slice that did not complete is a failure of the surface (an end, a bisection or a level may be
+  // wrong by it), but for a level the placement moved off: that slice is in no level and decided nothing.
+  for (const double z : surface.placement.moved) {
+    const std::vector<double>& levels = surface.placement.levels;
+    if (!std::binary_search(levels.begin(), levels.end(), z)) failures.erase(z);
+  }
+  for (const auto& [level, failure] : failures) surface.failures.push_back(failure);
   // A slice too small to trace inside the extent (where the placement split an interval or bracketed a
   // change of the loop count next to an end) is no level either.
   LevelPlacement& placement = surface.placement;

@@ -127,3 +127,27 @@ TEST(BranchGraph, ACurveOfSingularPointsIsTracedWithItsStuckCoordinateHeld) {
 }
 
 }  // namespace
+
+// The failure line of a graph counts the branches that ended early and gives each reason once, with its
+// count, in the order first met; closed branches and ends at the box or at traced parts are no failures.
+TEST(BranchGraphEarlyEnds, CountsTheBranchesThatEndedEarlyAndGroupsTheirReasons) {
+  auto branch = [](frontier::BranchEnd end, const std::string& message) {
+    frontier::Branch b;
+    b.end = end;
+    b.message = message;
+    return b;
+  };
+  BranchGraph graph;
+  graph.branches.push_back(branch(frontier::BranchEnd::kClosed, "closed on itself"));
+  graph.branches.push_back(branch(frontier::BranchEnd::kLeftBox, "left the bounding box"));
+  EXPECT_EQ(frontier::early_ends(graph), "");
+
+  graph.branches.push_back(branch(frontier::BranchEnd::kFailed, "could not be corrected"));
+  EXPECT_EQ(frontier::early_ends(graph), "a branch ended early (could not be corrected)");
+
+  graph.branches.push_back(branch(frontier::BranchEnd::kPatchLimit, "stopped after 1000 patches"));
+  graph.branches.push_back(branch(frontier::BranchEnd::kReachedTraced, "reached a part already traced"));
+  graph.branches.push_back(branch(frontier::BranchEnd::kFailed, "could not be corrected"));
+  EXPECT_EQ(frontier::early_ends(graph),
+            "3 branches ended early (could not be corrected, 2 times; stopped after 1000 patches)");
+}

@@ -728,6 +728,34 @@ TEST(SurfaceMesh, LevelsGatherAtTheSpherePoles) {
   EXPECT_LT(exact - placed, exact - evenly);
 }
 
+// A level the placement picks inside an interval is any point near it: on a sphere whose slices within 1e-3
+// of the equator do not complete (as through a degenerate configuration), the coarse level at the equator
+// (count 5: three coarse levels) and every split that would land there are moved off it, noted, and the
+// count is still met; the slices there are computed but are in no level.
+TEST(SurfaceMesh, LevelsInsideTheRangeAreMovedOffSlicesThatDoNotComplete) {
+  constexpr double kDegenerate = 1e-3;
+  auto sphere = [](double z) {
+    SliceSummary s;
+    const double rho = std::abs(z) < 1 ? std::sqrt(1 - z * z) : 0;
+    s.ok = std::abs(z) >= kDegenerate;
+    s.loops = std::abs(z) < 1 ? 1 : 0;
+    s.area = M_PI * rho * rho;
+    s.perimeter = 2 * M_PI * rho;
+    return s;
+  };
+  for (const int count : {1, 5, 9}) {
+    const frontier::LevelPlacement p = frontier::place_levels_report(sphere, -1.3, 1.3, count);
+    ASSERT_EQ(p.levels.size(), static_cast<size_t>(count)) << "count " << count;
+    for (double z : p.levels) EXPECT_GE(std::abs(z), kDegenerate) << "count " << count;
+    for (const frontier::SliceSummary& s : p.summaries) EXPECT_TRUE(s.ok) << "count " << count;
+    ASSERT_FALSE(p.moved.empty()) << "count " << count;
+    int noted = 0;
+    for (const std::string& note : p.notes) noted += note.find("is taken instead") != std::string::npos;
+    EXPECT_EQ(noted, static_cast<int>(p.moved.size())) << "count " << count;
+    for (double z : p.moved) EXPECT_LT(std::abs(z), kDegenerate) << "count " << count;
+  }
+}
+
 TEST(SurfaceMesh, LevelsFindTheTorusChangesInLoopCount) {
   auto torus = [](double z) {
     const SliceContours s = torus_slice(z, 60);

@@ -86,6 +86,11 @@ struct BranchGraph {
 
 BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, const GraphOptions& options);
 
+/// The branches of `graph` that ended early (failed, or stopped at the patch limit) in one line: how many,
+/// and each reason once, in the order first met, with its count where it is more than one ("a branch ended
+/// early (R)", "3 branches ended early (R1, 2 times; R2)"). Empty where none did.
+std::string early_ends(const BranchGraph& graph);
+
 /// Seeds on components that no start may reach: `count` points drawn uniformly in `box` (a Mersenne
 /// twister seeded with `random_seed`, so the result is reproducible), each projected onto the solution set
 /// by minimum-norm Gauss-Newton (`project`); the ones that converge to `tolerance`, inside the box and with

@@ -149,6 +149,9 @@ struct LevelPlacement {
   double lo = 0, hi = 0;                // the extent used: the non-empty range within [lo, hi] of the call
   std::vector<std::array<double, 2>> topology_changes;  // brackets [a, b], both levels, with b - a within
                                                         // the topology tolerance (or as found, if wider)
+  /// Levels the placement picked inside an interval (coarse levels, splits for curvature) whose slices did
+  /// not complete, each replaced by a nearby level whose slice did (noted): computed, but no level.
+  std::vector<double> moved;
   std::vector<std::string> notes;
 };
 
@@ -171,8 +174,12 @@ struct LevelPlacement {
 ///     sagittas put levels evenly along the meridian: near a sphere's poles, where rho varies like the square
 ///     root of the depth, much closer in z than at its equator. A new level that changes the loop count is
 ///     bisected as in 3 when there is room for two more.
-/// Slices that are not ok are kept when they have loops (noted), else left out (then fewer than `count` may
-/// come back).
+/// A level picked inside an interval (2, and 4) is any point of it near the one named: where its slice does
+/// not complete (a level through a degenerate configuration, such as a plane of symmetry of the shape), the
+/// points a quarter and a half of the way to its neighbours are tried, nearest first, and the first whose
+/// slice completes is taken instead (`moved`, noted). Where none does, and at the ends and in the
+/// bisections, slices that are not ok are kept when they have loops (noted), else left out (then fewer than
+/// `count` may come back).
 LevelPlacement place_levels_report(const std::function<SliceSummary(double level)>& slice_at, double lo,
                                    double hi, int count, const LevelOptions& options = {});
 std::vector<double> place_levels(const std::function<SliceSummary(double level)>& slice_at, double lo,
