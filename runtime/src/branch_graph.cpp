@@ -449,6 +449,34 @@ std::optional<Residual> sheet_system(const Residual& residual, const GraphOption
 // Below this singular value (relative to the largest, or to 1) a start is taken to be near a singular set.
 constexpr double kNearlySingular = 1e-5;
 
+// How many singular values of J are below kNearlySingular (relative to the largest, or to 1).
+int nearly_singular(const Eigen::MatrixXd& J) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+  const Eigen::VectorXd& sigma = svd.singularValues();
+  const double big = std::max(1.0, sigma.size() > 0 ? sigma[0] : 0.0);
+  int count = 0;
+  for (Eigen::Index k = 0; k < sigma.size(); ++k) count += sigma[k] <= kNearlySingular * big ? 1 : 0;
+  return count;
+}
+
+// Whether the point P that Gauss-Newton reached from U is U itself, refined: within kRefinedDistance, or
+// farther, up to kFlatDistance, where R vanishes to the tolerance all along the segment between them. R
+// can be that flat: where every leg of the Orthoglide is at a limit (the pole of its workspace), R is
+// quartic in the joints, and a point solving R to 1e-10 sits up to 4e-3 off it in v.
+constexpr double kFlatDistance = 1e-2;
+bool same_point(const Residual& residual, const Eigen::VectorXd& U, const Eigen::VectorXd& P, double eps,
+                double scale) {
+  const double d = (P - U).norm();
+  if (d <= kRefinedDistance * scale) return true;
+  if (d > kFlatDistance * scale) return false;
+  constexpr int kProbes = 8;
+  for (int k = 1; k < kProbes; ++k) {
+    if (residual(U + (P - U) * (static_cast<double>(k) / kProbes)).lpNorm<Eigen::Infinity>() > eps)
+      return false;
+  }
+  return true;
+}
+
 // A start found by sampling near a curve of singular points solves R to the tolerance some way off it (R is
 // flat across such a curve to high order: at 1e-10, v within 5e-4 of a limit), where J is merely ill
 // conditioned. Gauss-Newton on the extended system of each co-rank up to the one seen there moves it onto
@@ -457,13 +485,8 @@ constexpr double kNearlySingular = 1e-5;
 // Empty where J is not nearly singular.
 std::vector<Eigen::VectorXd> onto_singular_set(const Residual& residual, const Eigen::VectorXd& U,
                                                double scale, const GraphOptions& options) {
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(residual.jacobian(U));
-  const Eigen::VectorXd& sigma = svd.singularValues();
-  const double big = std::max(1.0, sigma.size() > 0 ? sigma[0] : 0.0);
-  int corank = 0;
-  for (Eigen::Index k = 0; k < sigma.size(); ++k) corank += sigma[k] <= kNearlySingular * big ? 1 : 0;
   std::vector<std::pair<double, Eigen::VectorXd>> reached;
-  for (int c = corank; c >= 1; --c) {
+  for (int c = nearly_singular(residual.jacobian(U)); c >= 1; --c) {
     if (std::optional<Eigen::VectorXd> P = refine_singular_point(residual, U, c, kRefinedResidual * scale)) {
       reached.emplace_back((options.configuration(*P) - options.configuration(U)).norm(), std::move(*P));
     }
@@ -625,14 +648,16 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     // A degenerate point is located on the curve only to about the square root of the tolerance (J
     // vanishes there to first order). Tangents computed that far from it are those of a nearby regular
     // point, and where a surface of solutions passes through it a configuration off by that much is not
-    // on the surface: Gauss-Newton on the extended system of its co-rank, or of one more (the co-rank
-    // read at an estimate can be one short), brings it to the point itself, which may be a node found
-    // already from another branch.
-    if (analysis.corank >= 2) {
-      for (int c = analysis.corank + 1; c >= analysis.corank; --c) {
+    // on the surface: Gauss-Newton on the extended system of its co-rank, or of more (the co-rank read at
+    // an estimate can be short: by one, or by as many as the singular values that are merely small, where
+    // R is flat to high order), brings it to the point itself, which may be a node found already from
+    // another branch. A point read as co-rank 1 or 0 with several small singular values is refined too.
+    const int nearly = nearly_singular(residual.jacobian(U));
+    if (analysis.corank >= 2 || nearly >= 2) {
+      for (int c = std::max(analysis.corank + 1, nearly); c >= std::max(analysis.corank, 2); --c) {
         const std::optional<Eigen::VectorXd> P =
             refine_singular_point(residual, U, c, kRefinedResidual * scale);
-        if (!P || (*P - U).norm() > kRefinedDistance * scale) continue;
+        if (!P || !same_point(residual, U, *P, eps, scale)) continue;
         U = *P;
         if (const int k = find_node(U); k >= 0) return k;
         analysis = analyse_bifurcation(residual, U);

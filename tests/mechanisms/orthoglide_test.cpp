@@ -365,6 +365,27 @@ TEST(OrthoglidePhiSlice, IsCompleteOnItsActiveSurfacesAndHasTheAreaOfItsChords) 
   }
 }
 
+// Every plane through the z axis passes through the poles (0, 0, ±1), where all three legs are singular at
+// once: leg z at a limit, legs x and y at their limits and orthogonal to their axes. R is quartic in their
+// joints there, so a point that solves R to the tolerance can sit 4e-3 off the pole in v, with J merely ill
+// conditioned: a node found there is refined onto the pole, where ξ is free on a sphere (co-rank 5). At
+// 85° and 160° the graph ended early beside such a node before it was. The ends of the curves meet there
+// at a tangency of the sphere |P| = 1 and the two cylinders, and the branches on the sphere are pinned
+// (10 times the tolerance is allowed on them, as on the parallel slices below).
+TEST(OrthoglidePhiSliceThroughAPole, IsCompleteOnItsActiveSurfacesAndHasTheAreaOfItsChords) {
+  for (const double phi : {85.0, 160.0}) {
+    frontier::BoundaryRequest request;
+    request.slice = frontier::phi_slice(phi * M_PI / 180);
+    const WorkspaceBoundary b = frontier::compute_boundary(orthoglide(), request);
+    EXPECT_TRUE(b.failure.empty()) << "phi = " << phi << ": " << b.failure;
+    EXPECT_LE(b.max_residual, 10 * b.anm.tolerance * b.scale) << "phi = " << phi;
+    EXPECT_GT(check_active_conditions(b), 100) << "phi = " << phi;
+    ASSERT_TRUE(b.planar.has_value());
+    EXPECT_NEAR(b.planar->area, phi_slice_area(phi * M_PI / 180), area_tolerance(b) + 1e-6)
+        << "phi = " << phi;
+  }
+}
+
 // The parallel singularities: R_u^T ξ = 0, where the rows of R_u are 2 (P - ρ_i e_i), the unit vectors of
 // the legs. They are singular where the three legs are coplanar: det[L_1; L_2; L_3] = 0, L_i = P - ρ_i e_i.
 const WorkspaceBoundary& parallel_slice(double z) { return slice(z, frontier::Singularity::kParallel); }
