@@ -956,6 +956,30 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
             std::remove_if(met.begin(), met.end(), [&](const auto& m) { return m.second > cut.length(); }),
             met.end());
         branch = std::move(cut);
+        // A pinned system holds R = 0 near the point it was built at, where B spans the range of its
+        // stack (Residual::pinned). Along a closed curve that range turns, B misses it somewhere (every
+        // quarter turn round the circles where two or three legs of the Orthoglide sit at their limits on
+        // the sphere |P| = 1, parallel slices), and past that the system drifts off R = 0; its branch then
+        // fails further on. Where it was taken up on a pinned system after such a failure and cut back
+        // before it (which would leave the failure standing), and the cut is not the end of the set (the
+        // end has a pinned system of its own that goes on along the branch), the end is a node, from which
+        // the curve is followed on a system pinned afresh.
+        if (!failed_before.empty() && branch.length() <= s_offset && !branch.patches.empty() && !xi_only) {
+          const Eigen::VectorXd E = branch.patches.back().end();
+          const Eigen::VectorXd tE = branch.tangent(branch.length());
+          const std::optional<PinnedStart> on = pinned_start(residual, options, {E}, tE, scale);
+          if (on && on->t.dot(tE) >= kSameBranch) {
+            int k = find_node(E);
+            if (k < 0) k = add_node(E);
+            GraphNode& node = graph.nodes[static_cast<std::size_t>(k)];
+            if (!node.tangents.empty()) {
+              node.traced[static_cast<std::size_t>(best_match(node, -tE))] = true;
+              met.emplace_back(k, branch.length());
+              branch.message = "its pinned system left R = 0 here; followed on from this point as a node";
+              failed_before.clear();
+            }
+          }
+        }
       }
       // A pinned system taken up where R (or an earlier pinned system) failed that leaves R = 0 at once
       // pinned a direction the curve moves in (a coordinate at a double root, not held along the curve):

@@ -492,6 +492,17 @@ TEST_P(OrthoglideParallelSlice, EveryCoplanarConfigurationOfAGridIsTraced) {
 // y is also orthogonal to its axis, which its pinned system cannot step over: that point is a node.
 INSTANTIATE_TEST_SUITE_P(Levels, OrthoglideParallelSlice, ::testing::Values(0.2, 0.5, 0.8, 0.95));
 
+// At z = -0.548 and -0.54725 every coplanar configuration has legs at their limits (the grid above finds
+// none off them): the slice is the circle |P| = 1 in its configurations with two or three joints at ρ = 0.
+// A branch round it with legs x and z there drifted off R = 0 on its pinned system, failed further round,
+// and was cut back to the drift, which left the failure standing; the point of the cut is now a node.
+TEST(OrthoglideParallelSliceOnTheSphereAlone, IsCompleteAndEverySampleHasItsLegsCoplanar) {
+  for (const double z : {-0.548, -0.54725}) {
+    SCOPED_TRACE(z);
+    expect_complete_with_coplanar_legs(z);
+  }
+}
+
 // The parallel-singularity surface lofted from 8 levels: open sheets between the slices' traced curves.
 // Every vertex lies on its level and, within the chord of the samples the loft resampled (0.01 apart:
 // sagitta below 2e-5), on that slice's curves, whose samples the slice tests above check against the
