@@ -459,16 +459,18 @@ int nearly_singular(const Eigen::MatrixXd& J) {
   return count;
 }
 
-// Whether the point P that Gauss-Newton reached from U is U itself, refined: within kRefinedDistance, or
-// farther, up to kFlatDistance, where R vanishes to the tolerance all along the segment between them. R
-// can be that flat: where every leg of the Orthoglide is at a limit (the pole of its workspace), R is
-// quartic in the joints, and a point solving R to 1e-10 sits up to 4e-3 off it in v.
+// Whether the point P that Gauss-Newton reached from U, read there as of co-rank `corank`, is U itself,
+// refined: within kRefinedDistance, or farther, up to kFlatDistance, where P's co-rank exceeds the one read
+// at U by two or more and R vanishes to the tolerance all along the segment between them. The co-rank read
+// at an estimate is commonly one short; far short, and that far off, it is where R is flat to high order
+// around a more degenerate point: where every leg of the Orthoglide is at a limit (the pole of its
+// workspace), R is quartic in the joints, and a point solving R to 1e-10 sits up to 4e-3 off it in v.
 constexpr double kFlatDistance = 1e-2;
-bool same_point(const Residual& residual, const Eigen::VectorXd& U, const Eigen::VectorXd& P, double eps,
-                double scale) {
+bool same_point(const Residual& residual, const Eigen::VectorXd& U, int corank, const Eigen::VectorXd& P,
+                double eps, double scale) {
   const double d = (P - U).norm();
   if (d <= kRefinedDistance * scale) return true;
-  if (d > kFlatDistance * scale) return false;
+  if (d > kFlatDistance * scale || nearly_singular(residual.jacobian(P)) < corank + 2) return false;
   constexpr int kProbes = 8;
   for (int k = 1; k < kProbes; ++k) {
     if (residual(U + (P - U) * (static_cast<double>(k) / kProbes)).lpNorm<Eigen::Infinity>() > eps)
@@ -657,7 +659,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       for (int c = std::max(analysis.corank + 1, nearly); c >= std::max(analysis.corank, 2); --c) {
         const std::optional<Eigen::VectorXd> P =
             refine_singular_point(residual, U, c, kRefinedResidual * scale);
-        if (!P || !same_point(residual, U, *P, eps, scale)) continue;
+        if (!P || !same_point(residual, U, analysis.corank, *P, eps, scale)) continue;
         U = *P;
         if (const int k = find_node(U); k >= 0) return k;
         analysis = analyse_bifurcation(residual, U);
@@ -992,16 +994,29 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     }
 
     // A branch that ends on a singular point of its system, which it could not step over, ends at a node
-    // there when the node has branches of its own: they are followed from it like those of any node.
+    // there when the node has branches of its own: they are followed from it like those of any node. So
+    // does one that fails beside a point where R is flat to high order (several singular values of J
+    // merely small at its end: its patches shrink ever more as they approach it), when the node there,
+    // refined onto that point within the flatness (add_node), is degenerate: on the parallel slice z = 0
+    // of the Orthoglide, branches run into (0, 1, 0), where legs x and z are at their limits and
+    // orthogonal to their axes at once, and stop 3e-3 short of it in v.
     if (branch.end == BranchEnd::kFailed && !branch.patches.empty()) {
       const Eigen::VectorXd E = branch.patches.back().end();
       const Eigen::VectorXd tE = branch.tangent(branch.length());
-      if (!tangent_at((sheet ? *sheet : residual).jacobian(E), tE) &&
-          residual(E).lpNorm<Eigen::Infinity>() <= eps) {
-        int k = find_node(E);
-        if (k < 0) k = add_node(E);
+      const bool singular_end = !tangent_at((sheet ? *sheet : residual).jacobian(E), tE);
+      std::optional<Eigen::VectorXd> at = E;  // the node's estimate
+      if (!singular_end) {
+        at.reset();
+        for (int c = nearly_singular(residual.jacobian(E)); c >= 2 && !at; --c) {
+          at = refine_singular_point(residual, E, c, kRefinedResidual * scale);
+          if (at && (*at - E).norm() > kFlatDistance * scale) at.reset();
+        }
+      }
+      if (at && residual(E).lpNorm<Eigen::Infinity>() <= eps) {
+        int k = find_node(*at);
+        if (k < 0) k = add_node(*at);
         GraphNode& node = graph.nodes[static_cast<std::size_t>(k)];
-        if (!node.tangents.empty()) {
+        if (!node.tangents.empty() && (singular_end || node.corank >= 2)) {
           node.traced[static_cast<std::size_t>(best_match(node, -tE))] = true;
           met.emplace_back(k, branch.length());
           branch.end = BranchEnd::kReachedTraced;

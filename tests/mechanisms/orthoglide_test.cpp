@@ -492,12 +492,17 @@ TEST_P(OrthoglideParallelSlice, EveryCoplanarConfigurationOfAGridIsTraced) {
 // y is also orthogonal to its axis, which its pinned system cannot step over: that point is a node.
 INSTANTIATE_TEST_SUITE_P(Levels, OrthoglideParallelSlice, ::testing::Values(0.2, 0.5, 0.8, 0.95));
 
-// At z = -0.548 and -0.54725 every coplanar configuration has legs at their limits (the grid above finds
-// none off them): the slice is the circle |P| = 1 in its configurations with two or three joints at ρ = 0.
-// A branch round it with legs x and z there drifted off R = 0 on its pinned system, failed further round,
-// and was cut back to the drift, which left the failure standing; the point of the cut is now a node.
+// At z = -0.548, -0.54725 and 0 every coplanar configuration has legs at their limits (the grid above finds
+// none off them; at z = 0 legs x and y lie in the plane, and the legs are coplanar only where leg z is too,
+// on r = 1): the slice is the circle |P| = 1 in its configurations with two or three joints at ρ = 0.
+// - At -0.548 and -0.54725 a branch round it with legs x and z there drifted off R = 0 on its pinned system,
+//   failed further round, and was cut back to the drift, which left the failure standing; the point of the
+//   cut is now a node.
+// - At z = 0 branches run into (0, 1, 0) and (1, 0, 0), where two legs are at their limits and orthogonal
+//   to their axes at once (R quartic in their joints) and stop 2e-3 short of them in v; the node there,
+//   refined onto the point, takes them up.
 TEST(OrthoglideParallelSliceOnTheSphereAlone, IsCompleteAndEverySampleHasItsLegsCoplanar) {
-  for (const double z : {-0.548, -0.54725}) {
+  for (const double z : {-0.548, -0.54725, 0.0}) {
     SCOPED_TRACE(z);
     expect_complete_with_coplanar_legs(z);
   }
