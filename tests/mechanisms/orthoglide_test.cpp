@@ -433,6 +433,16 @@ TEST(OrthoglideParallelSliceNearTheBottom, IsCompleteAndEverySampleHasItsLegsCop
   expect_complete_with_coplanar_legs(-0.99806133590153545);
 }
 
+// Just above z = 0 the two roots ρ_z = 0 and ρ_z = 2z of leg z meet within the flatness of R round the
+// circle r = 1: nodes there read co-rank 3 beside points of co-rank 4 some 1.4e-3 away, and a refinement
+// that took them there made the graph at z = 1e-6 run on to its node limit.
+TEST(OrthoglideParallelSliceBesideTheEquator, IsCompleteAndEverySampleHasItsLegsCoplanar) {
+  for (const double z : {1e-6, 1e-4}) {
+    SCOPED_TRACE(z);
+    expect_complete_with_coplanar_legs(z);
+  }
+}
+
 // Independent of the continuation: on a grid of the slice, each of the eight choices of the legs' signs
 // (ρ_i = P_i ∓ sqrt(1 - |P|² + P_i²), kept where every ρ_i lies in [0, 2]) gives the determinant as a
 // function of (x, y); wherever it changes sign between neighbours on a grid line, bisection finds a point of
