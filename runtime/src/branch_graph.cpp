@@ -483,13 +483,15 @@ bool same_point(const Residual& residual, const Eigen::VectorXd& U, int corank, 
 // flat across such a curve to high order: at 1e-10, v within 5e-4 of a limit), where J is merely ill
 // conditioned. Gauss-Newton on the extended system of each co-rank up to the one seen there moves it onto
 // the set, where the held coordinates are exact; the points reached, nearest configuration first. They may
-// lie some way along the set, which for a start is no loss: they are on the solution set all the same.
-// Empty where J is not nearly singular.
+// lie some way along the set, which for a start is no loss: they are on the solution set all the same,
+// as long as they are inside the box (one outside would fail at once, or leave it). Empty where J is not
+// nearly singular.
 std::vector<Eigen::VectorXd> onto_singular_set(const Residual& residual, const Eigen::VectorXd& U,
                                                double scale, const GraphOptions& options) {
   std::vector<std::pair<double, Eigen::VectorXd>> reached;
   for (int c = nearly_singular(residual.jacobian(U)); c >= 1; --c) {
-    if (std::optional<Eigen::VectorXd> P = refine_singular_point(residual, U, c, kRefinedResidual * scale)) {
+    std::optional<Eigen::VectorXd> P = refine_singular_point(residual, U, c, kRefinedResidual * scale);
+    if (P && (!options.branch.box || options.branch.box->contains(*P))) {
       reached.emplace_back((options.configuration(*P) - options.configuration(U)).norm(), std::move(*P));
     }
   }

@@ -126,6 +126,36 @@ TEST(BranchGraph, ACurveOfSingularPointsIsTracedWithItsStuckCoordinateHeld) {
   }
 }
 
+TEST(BranchGraph, ASeedIsNotMovedOntoASingularSetOutsideTheBox) {
+  // The residual above with the box's lower end in v 1e-4 above the circle of singular points: R has no
+  // solution in the box, but points at its lower end solve R to 1e-12 (ρ ≈ 5e-9). Gauss-Newton on the
+  // extended system would carry a seed there onto the circle, outside the box, and its branch would run
+  // along the circle there before it noticed. Left where it is, it leaves the box at once.
+  const Residual r = Residual::from(3, [](const auto* U, auto* R) {
+    const auto rho = 1.0 + sin(U[2]);
+    R[0] = U[0] * U[0] + U[1] * U[1] + rho * rho - 1.0;
+    R[1] = rho * cos(U[2]);
+  });
+  const double lowest = -M_PI / 2 + 1e-4;
+  frontier::Box box{Eigen::Vector3d(-1.5, -1.5, lowest), Eigen::Vector3d(1.5, 1.5, M_PI / 2 + 0.05)};
+  std::vector<Seed> seeds;
+  for (const double a : {0.3, 2.0, 4.1}) {
+    seeds.push_back(
+        {Eigen::Vector3d(std::cos(a), std::sin(a), lowest), Eigen::Vector3d(-std::sin(a), std::cos(a), 0)});
+  }
+  for (const Seed& s : seeds) ASSERT_LE(r(s.U).lpNorm<Eigen::Infinity>(), kTolerance);
+  GraphOptions options;
+  options.branch.box = box;
+  options.configuration = [](const Eigen::VectorXd& U) { return U; };
+  const BranchGraph g = explore(r, seeds, options);
+  for (const frontier::Branch& b : g.branches) {
+    EXPECT_EQ(b.end, frontier::BranchEnd::kLeftBox) << b.message;
+    // Newton's correction of the start, towards the circle, takes it across the box's end, and the
+    // branch ends there, at its first point (a patch along the circle is 1e-2 long).
+    EXPECT_LE(b.length(), 1e-4) << "ran along the circle outside the box";
+  }
+}
+
 }  // namespace
 
 // The failure line of a graph counts the branches that ended early and gives each reason once, with its

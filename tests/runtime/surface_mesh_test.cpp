@@ -756,6 +756,31 @@ TEST(SurfaceMesh, LevelsInsideTheRangeAreMovedOffSlicesThatDoNotComplete) {
   }
 }
 
+TEST(SurfaceMesh, ALevelWithNoCompleteSliceNearItIsKeptIncompleteAndNoted) {
+  // Slices fail over a band wider than the points a level may move to (a quarter and a half of the way to
+  // its neighbours): the middle level of three stays where it is, with the loops its slice found, and the
+  // placement says so instead of leaving that part of the surface out.
+  constexpr double kBand = 0.7;
+  auto sphere = [](double z) {
+    SliceSummary s;
+    const double rho = std::abs(z) < 1 ? std::sqrt(1 - z * z) : 0;
+    s.ok = std::abs(z) >= kBand;
+    s.loops = std::abs(z) < 1 ? 1 : 0;
+    s.area = M_PI * rho * rho;
+    s.perimeter = 2 * M_PI * rho;
+    return s;
+  };
+  const frontier::LevelPlacement p = frontier::place_levels_report(sphere, -1.3, 1.3, 3);
+  ASSERT_EQ(p.levels.size(), 3u);
+  EXPECT_NEAR(p.levels[1], 0.0, 1e-12);
+  EXPECT_FALSE(p.summaries[1].ok);
+  EXPECT_EQ(p.summaries[1].loops, 1);
+  EXPECT_TRUE(p.moved.empty());
+  int kept = 0;
+  for (const std::string& note : p.notes) kept += note.find("is incomplete: kept") != std::string::npos;
+  EXPECT_EQ(kept, 1);
+}
+
 TEST(SurfaceMesh, LevelsFindTheTorusChangesInLoopCount) {
   auto torus = [](double z) {
     const SliceContours s = torus_slice(z, 60);
