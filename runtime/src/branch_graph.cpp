@@ -459,6 +459,17 @@ int nearly_singular(const Eigen::MatrixXd& J) {
   return count;
 }
 
+// Whether R vanishes to eps all along the segment from U to P (at seven points between them): P is on the
+// same flat stretch of the solution set as U, not on another part of it.
+bool flat_between(const Residual& residual, const Eigen::VectorXd& U, const Eigen::VectorXd& P, double eps) {
+  constexpr int kProbes = 8;
+  for (int k = 1; k < kProbes; ++k) {
+    if (residual(U + (P - U) * (static_cast<double>(k) / kProbes)).lpNorm<Eigen::Infinity>() > eps)
+      return false;
+  }
+  return true;
+}
+
 // Whether the point P that Gauss-Newton reached from U, read there as of co-rank `corank`, is U itself,
 // refined: within kRefinedDistance, or farther, up to kFlatDistance, where P's co-rank exceeds the one read
 // at U by two or more and R vanishes to the tolerance all along the segment between them. The co-rank read
@@ -470,13 +481,8 @@ bool same_point(const Residual& residual, const Eigen::VectorXd& U, int corank, 
                 double eps, double scale) {
   const double d = (P - U).norm();
   if (d <= kRefinedDistance * scale) return true;
-  if (d > kFlatDistance * scale || nearly_singular(residual.jacobian(P)) < corank + 2) return false;
-  constexpr int kProbes = 8;
-  for (int k = 1; k < kProbes; ++k) {
-    if (residual(U + (P - U) * (static_cast<double>(k) / kProbes)).lpNorm<Eigen::Infinity>() > eps)
-      return false;
-  }
-  return true;
+  return d <= kFlatDistance * scale && nearly_singular(residual.jacobian(P)) >= corank + 2 &&
+         flat_between(residual, U, P, eps);
 }
 
 // A start found by sampling near a curve of singular points solves R to the tolerance some way off it (R is
@@ -638,6 +644,10 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     }
     return -1;
   };
+  // Whether P is inside the box (a point a refinement reached may not be, a way from where it began).
+  auto inside = [&](const Eigen::VectorXd& P) {
+    return !options.branch.box || options.branch.box->contains(P);
+  };
   auto add_node = [&](const Eigen::VectorXd& located) {
     // A crossing is located on the branch's patches, to their tolerance; at a degenerate point that can
     // leave |R| a few times the tolerance, and every bridge off the node would inherit it. Minimum-norm
@@ -661,7 +671,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       for (int c = std::max(analysis.corank + 1, nearly); c >= std::max(analysis.corank, 2); --c) {
         const std::optional<Eigen::VectorXd> P =
             refine_singular_point(residual, U, c, kRefinedResidual * scale);
-        if (!P || !same_point(residual, U, analysis.corank, *P, eps, scale)) continue;
+        if (!P || !inside(*P) || !same_point(residual, U, analysis.corank, *P, eps, scale)) continue;
         U = *P;
         if (const int k = find_node(U); k >= 0) return k;
         analysis = analyse_bifurcation(residual, U);
@@ -960,30 +970,6 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
             std::remove_if(met.begin(), met.end(), [&](const auto& m) { return m.second > cut.length(); }),
             met.end());
         branch = std::move(cut);
-        // A pinned system holds R = 0 near the point it was built at, where B spans the range of its
-        // stack (Residual::pinned). Along a closed curve that range turns, B misses it somewhere (every
-        // quarter turn round the circles where two or three legs of the Orthoglide sit at their limits on
-        // the sphere |P| = 1, parallel slices), and past that the system drifts off R = 0; its branch then
-        // fails further on. Where it was taken up on a pinned system after such a failure and cut back
-        // before it (which would leave the failure standing), and the cut is not the end of the set (the
-        // end has a pinned system of its own that goes on along the branch), the end is a node, from which
-        // the curve is followed on a system pinned afresh.
-        if (!failed_before.empty() && branch.length() <= s_offset && !branch.patches.empty() && !xi_only) {
-          const Eigen::VectorXd E = branch.patches.back().end();
-          const Eigen::VectorXd tE = branch.tangent(branch.length());
-          const std::optional<PinnedStart> on = pinned_start(residual, options, {E}, tE, scale);
-          if (on && on->t.dot(tE) >= kSameBranch) {
-            int k = find_node(E);
-            if (k < 0) k = add_node(E);
-            GraphNode& node = graph.nodes[static_cast<std::size_t>(k)];
-            if (!node.tangents.empty()) {
-              node.traced[static_cast<std::size_t>(best_match(node, -tE))] = true;
-              met.emplace_back(k, branch.length());
-              branch.message = "its pinned system left R = 0 here; followed on from this point as a node";
-              failed_before.clear();
-            }
-          }
-        }
       }
       // A pinned system taken up where R (or an earlier pinned system) failed that leaves R = 0 at once
       // pinned a direction the curve moves in (a coordinate at a double root, not held along the curve):
@@ -998,10 +984,13 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     // A branch that ends on a singular point of its system, which it could not step over, ends at a node
     // there when the node has branches of its own: they are followed from it like those of any node. So
     // does one that fails beside a point where R is flat to high order (several singular values of J
-    // merely small at its end: its patches shrink ever more as they approach it), when the node there,
-    // refined onto that point within the flatness (add_node), is degenerate: on the parallel slice z = 0
-    // of the Orthoglide, branches run into (0, 1, 0), where legs x and z are at their limits and
-    // orthogonal to their axes at once, and stop 3e-3 short of it in v.
+    // merely small at its end: its patches shrink ever more as they approach it), when the node there is
+    // degenerate: the end refined onto that point by Gauss-Newton on the extended system, inside the box
+    // and within kFlatDistance. On the parallel slice z = 0 of the Orthoglide, branches run into
+    // (0, 1, 0), where legs x and z are at their limits and orthogonal to their axes at once, and stop
+    // 3e-3 short of it in v. A pinned branch cut back to where its system drifted off R = 0
+    // (Residual::pinned) ends the same way, at a degenerate node a step from its end, and the curve goes
+    // on from there on a system pinned afresh (the parallel slices z = -0.548, -0.54725).
     if (branch.end == BranchEnd::kFailed && !branch.patches.empty()) {
       const Eigen::VectorXd E = branch.patches.back().end();
       const Eigen::VectorXd tE = branch.tangent(branch.length());
@@ -1011,7 +1000,10 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
         at.reset();
         for (int c = nearly_singular(residual.jacobian(E)); c >= 2 && !at; --c) {
           at = refine_singular_point(residual, E, c, kRefinedResidual * scale);
-          if (at && (*at - E).norm() > kFlatDistance * scale) at.reset();
+          // No test of R along the chord from E: where the curve bends into the point, the chord leaves
+          // the set (R is 8e-7 on it at the parallel z = 0); the point is within kFlatDistance, and it is
+          // taken only if it is degenerate and has tangents of its own.
+          if (at && ((*at - E).norm() > kFlatDistance * scale || !inside(*at))) at.reset();
         }
       }
       if (at && residual(E).lpNorm<Eigen::Infinity>() <= eps) {

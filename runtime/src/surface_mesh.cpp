@@ -1048,15 +1048,21 @@ LevelPlacement place_levels_report(const std::function<SliceSummary(double level
   // a degenerate configuration, which a small step off avoids.
   auto near = [&](double z, double room) {
     if (at(z).ok) return z;
+    std::vector<double> tried;  // the points near z whose slices did not complete either
     for (const double f : {-0.25, 0.25, -0.5, 0.5}) {
       const double y = z + f * room;
       if (at(y).ok && at(y).loops > 0) {
         result.notes.push_back("slice at " + at_level(z) + " did not complete: the level at " + at_level(y) +
                                " is taken instead");
         result.moved.push_back(z);
+        result.moved.insert(result.moved.end(), tried.begin(), tried.end());
         return y;
       }
+      tried.push_back(y);
     }
+    // No point near z does better: z stays (its slice is kept or left out below), and the points tried
+    // decided nothing.
+    result.moved.insert(result.moved.end(), tried.begin(), tried.end());
     return z;
   };
   std::set<double> chosen;
@@ -1070,14 +1076,10 @@ LevelPlacement place_levels_report(const std::function<SliceSummary(double level
       chosen.insert(k == 0 ? a : k == n0 - 1 ? b : near(a + spacing * k, spacing));
     }
   }
-  // A slice that did not complete but has loops is kept, and noted: its loops are what was found, and
-  // leaving it out would leave its part of the surface out without a word (the caller reports the slice's
-  // failure). A failed slice without loops is left out.
+  // A slice that did not complete but has loops is kept, wherever it was picked, and noted with the levels
+  // at the end: its loops are what was found, and leaving it out would leave its part of the surface out
+  // without a word (the caller reports the slice's failure). A failed slice without loops is left out.
   auto usable = [](const SliceSummary& s) { return s.ok || s.loops > 0; };
-  for (double z : chosen) {
-    if (!at(z).ok && usable(at(z)))
-      result.notes.push_back("slice at " + at_level(z) + " is incomplete: kept");
-  }
   auto drop_failed = [&]() {
     for (auto it = chosen.begin(); it != chosen.end();) {
       if (!usable(at(*it))) {
@@ -1169,7 +1171,10 @@ LevelPlacement place_levels_report(const std::function<SliceSummary(double level
       bisect_change(m, z[best + 1]);
   }
   result.levels.assign(chosen.begin(), chosen.end());
-  for (double z : result.levels) result.summaries.push_back(at(z));
+  for (double z : result.levels) {
+    result.summaries.push_back(at(z));
+    if (!at(z).ok) result.notes.push_back("slice at " + at_level(z) + " is incomplete: kept");
+  }
   return result;
 }
 

@@ -178,7 +178,8 @@ WorkspaceSurface compute_surface(
   surface.placement =
       place_levels_report(slice_at, range.lower[2] - margin, range.upper[2] + margin, count, options);
   // Every slice that did not complete is a failure of the surface (an end, a bisection or a level may be
-  // wrong by it), but for a level the placement moved off: that slice is in no level and decided nothing.
+  // wrong by it), but for a level the placement moved off, or a point it tried instead: that slice is in no
+  // level and decided nothing.
   for (const double z : surface.placement.moved) {
     const std::vector<double>& levels = surface.placement.levels;
     if (!std::binary_search(levels.begin(), levels.end(), z)) failures.erase(z);

@@ -386,6 +386,30 @@ TEST(OrthoglidePhiSliceThroughAPole, IsCompleteOnItsActiveSurfacesAndHasTheAreaO
   }
 }
 
+// A node found beside a point where every leg is at a limit is refined onto that point, however far the
+// co-rank read at the estimate falls short of its own (5: ξ free on a sphere). On the plane φ = 0 a node
+// beside (1, 0, 0), v = (π/2, -π/2, -π/2), was read as co-rank 3 and sat 2.9e-3 off it in v_z, and one of
+// its tangents could not be left.
+TEST(OrthoglidePhiSliceThroughAPole, NodesBesideAPointWhereEveryLegIsAtALimitAreOnIt) {
+  frontier::BoundaryRequest request;
+  request.slice = frontier::phi_slice(0.0);
+  const WorkspaceBoundary b = frontier::compute_boundary(orthoglide(), request);
+  EXPECT_TRUE(b.failure.empty()) << b.failure;
+  int beside = 0;
+  for (const frontier::GraphNode& node : b.graph.nodes) {
+    double off = 0;  // the largest distance of a joint from its nearer limit, in v
+    for (int i = 0; i < 3; ++i) off = std::max(off, M_PI / 2 - std::fabs(node.U[3 + i]));
+    if (std::fabs(off) > 1e-2) continue;
+    ++beside;
+    // Refined by Gauss-Newton on the extended system, which is regular there: to 1e-8 in v.
+    EXPECT_LE(std::fabs(off), 1e-7) << "node at " << node.U.head<6>().transpose();
+    EXPECT_EQ(node.corank, 5) << "node at " << node.U.head<6>().transpose();
+  }
+  EXPECT_GE(beside, 3);
+  for (const std::string& note : b.graph.notes)
+    EXPECT_EQ(note.find("could not leave"), std::string::npos) << note;
+}
+
 // The parallel singularities: R_u^T ξ = 0, where the rows of R_u are 2 (P - ρ_i e_i), the unit vectors of
 // the legs. They are singular where the three legs are coplanar: det[L_1; L_2; L_3] = 0, L_i = P - ρ_i e_i.
 const WorkspaceBoundary& parallel_slice(double z) { return slice(z, frontier::Singularity::kParallel); }
@@ -506,8 +530,8 @@ INSTANTIATE_TEST_SUITE_P(Levels, OrthoglideParallelSlice, ::testing::Values(0.2,
 // none off them; at z = 0 legs x and y lie in the plane, and the legs are coplanar only where leg z is too,
 // on r = 1): the slice is the circle |P| = 1 in its configurations with two or three joints at ρ = 0.
 // - At -0.548 and -0.54725 a branch round it with legs x and z there drifted off R = 0 on its pinned system,
-//   failed further round, and was cut back to the drift, which left the failure standing; the point of the
-//   cut is now a node.
+//   failed further round, and was cut back to the drift, which left the failure standing; its end, a step
+//   from a degenerate point, is now a node there (as at z = 0, below), and the circle goes on from it.
 // - At z = 0 branches run into (0, 1, 0) and (1, 0, 0), where two legs are at their limits and orthogonal
 //   to their axes at once (R quartic in their joints) and stop 2e-3 short of them in v; the node there,
 //   refined onto the point, takes them up.

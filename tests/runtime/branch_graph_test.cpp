@@ -148,6 +148,7 @@ TEST(BranchGraph, ASeedIsNotMovedOntoASingularSetOutsideTheBox) {
   options.branch.box = box;
   options.configuration = [](const Eigen::VectorXd& U) { return U; };
   const BranchGraph g = explore(r, seeds, options);
+  ASSERT_FALSE(g.branches.empty());  // each seed is started, both ways
   for (const frontier::Branch& b : g.branches) {
     EXPECT_EQ(b.end, frontier::BranchEnd::kLeftBox) << b.message;
     // Newton's correction of the start, towards the circle, takes it across the box's end, and the

@@ -729,30 +729,35 @@ TEST(SurfaceMesh, LevelsGatherAtTheSpherePoles) {
 }
 
 // A level the placement picks inside an interval is any point near it: on a sphere whose slices within 1e-3
-// of the equator do not complete (as through a degenerate configuration), the coarse level at the equator
-// (count 5: three coarse levels) and every split that would land there are moved off it, noted, and the
-// count is still met; the slices there are computed but are in no level.
+// of one level do not complete (as through a degenerate configuration), a coarse level there (the equator,
+// count 1, 5 or 9) or a split for curvature that lands there (z = 0.5 at count 5: coarse -1, 0, 1, then
+// splits at -0.5 and 0.5) is moved off it, noted, and the count is still met; the slices there are
+// computed but are in no level.
 TEST(SurfaceMesh, LevelsInsideTheRangeAreMovedOffSlicesThatDoNotComplete) {
   constexpr double kDegenerate = 1e-3;
-  auto sphere = [](double z) {
-    SliceSummary s;
-    const double rho = std::abs(z) < 1 ? std::sqrt(1 - z * z) : 0;
-    s.ok = std::abs(z) >= kDegenerate;
-    s.loops = std::abs(z) < 1 ? 1 : 0;
-    s.area = M_PI * rho * rho;
-    s.perimeter = 2 * M_PI * rho;
-    return s;
+  auto sphere_failing_at = [](double centre) {
+    return [centre](double z) {
+      SliceSummary s;
+      const double rho = std::abs(z) < 1 ? std::sqrt(1 - z * z) : 0;
+      s.ok = std::abs(z - centre) >= kDegenerate;
+      s.loops = std::abs(z) < 1 ? 1 : 0;
+      s.area = M_PI * rho * rho;
+      s.perimeter = 2 * M_PI * rho;
+      return s;
+    };
   };
-  for (const int count : {1, 5, 9}) {
-    const frontier::LevelPlacement p = frontier::place_levels_report(sphere, -1.3, 1.3, count);
-    ASSERT_EQ(p.levels.size(), static_cast<size_t>(count)) << "count " << count;
-    for (double z : p.levels) EXPECT_GE(std::abs(z), kDegenerate) << "count " << count;
-    for (const frontier::SliceSummary& s : p.summaries) EXPECT_TRUE(s.ok) << "count " << count;
-    ASSERT_FALSE(p.moved.empty()) << "count " << count;
+  for (const auto& [centre, count] : std::vector<std::pair<double, int>>{{0, 1}, {0, 5}, {0, 9}, {0.5, 5}}) {
+    const std::string what = "band at " + std::to_string(centre) + ", count " + std::to_string(count);
+    const frontier::LevelPlacement p =
+        frontier::place_levels_report(sphere_failing_at(centre), -1.3, 1.3, count);
+    ASSERT_EQ(p.levels.size(), static_cast<size_t>(count)) << what;
+    for (double z : p.levels) EXPECT_GE(std::abs(z - centre), kDegenerate) << what;
+    for (const frontier::SliceSummary& s : p.summaries) EXPECT_TRUE(s.ok) << what;
+    ASSERT_FALSE(p.moved.empty()) << what;
     int noted = 0;
     for (const std::string& note : p.notes) noted += note.find("is taken instead") != std::string::npos;
-    EXPECT_EQ(noted, static_cast<int>(p.moved.size())) << "count " << count;
-    for (double z : p.moved) EXPECT_LT(std::abs(z), kDegenerate) << "count " << count;
+    EXPECT_GE(noted, 1) << what;
+    for (double z : p.moved) EXPECT_LT(std::abs(z - centre), kDegenerate) << what;
   }
 }
 
@@ -775,7 +780,9 @@ TEST(SurfaceMesh, ALevelWithNoCompleteSliceNearItIsKeptIncompleteAndNoted) {
   EXPECT_NEAR(p.levels[1], 0.0, 1e-12);
   EXPECT_FALSE(p.summaries[1].ok);
   EXPECT_EQ(p.summaries[1].loops, 1);
-  EXPECT_TRUE(p.moved.empty());
+  // The four points tried instead are computed but in no level; the level itself is kept, so not listed.
+  EXPECT_EQ(p.moved.size(), 4u);
+  for (double z : p.moved) EXPECT_NE(z, p.levels[1]);
   int kept = 0;
   for (const std::string& note : p.notes) kept += note.find("is incomplete: kept") != std::string::npos;
   EXPECT_EQ(kept, 1);

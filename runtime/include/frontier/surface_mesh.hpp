@@ -150,7 +150,9 @@ struct LevelPlacement {
   std::vector<std::array<double, 2>> topology_changes;  // brackets [a, b], both levels, with b - a within
                                                         // the topology tolerance (or as found, if wider)
   /// Levels the placement picked inside an interval (coarse levels, splits for curvature) whose slices did
-  /// not complete, each replaced by a nearby level whose slice did (noted): computed, but no level.
+  /// not complete, each replaced by a nearby level whose slice did (noted), and the points it tried near
+  /// them whose slices did not complete either: computed, but no level (a level that no point near it
+  /// could replace stays, and is not listed).
   std::vector<double> moved;
   std::vector<std::string> notes;
 };
