@@ -485,6 +485,12 @@ bool same_point(const Residual& residual, const Eigen::VectorXd& U, int corank, 
          flat_between(residual, U, P, eps);
 }
 
+// Whether P is inside the graph's box, where there is one: a point that a refinement reached may not be, a
+// way from where it began.
+bool inside_box(const GraphOptions& options, const Eigen::VectorXd& P) {
+  return !options.branch.box || options.branch.box->contains(P);
+}
+
 // A start found by sampling near a curve of singular points solves R to the tolerance some way off it (R is
 // flat across such a curve to high order: at 1e-10, v within 5e-4 of a limit), where J is merely ill
 // conditioned. Gauss-Newton on the extended system of each co-rank up to the one seen there moves it onto
@@ -497,7 +503,7 @@ std::vector<Eigen::VectorXd> onto_singular_set(const Residual& residual, const E
   std::vector<std::pair<double, Eigen::VectorXd>> reached;
   for (int c = nearly_singular(residual.jacobian(U)); c >= 1; --c) {
     std::optional<Eigen::VectorXd> P = refine_singular_point(residual, U, c, kRefinedResidual * scale);
-    if (P && (!options.branch.box || options.branch.box->contains(*P))) {
+    if (P && inside_box(options, *P)) {
       reached.emplace_back((options.configuration(*P) - options.configuration(U)).norm(), std::move(*P));
     }
   }
@@ -644,10 +650,6 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
     }
     return -1;
   };
-  // Whether P is inside the box (a point a refinement reached may not be, a way from where it began).
-  auto inside = [&](const Eigen::VectorXd& P) {
-    return !options.branch.box || options.branch.box->contains(P);
-  };
   auto add_node = [&](const Eigen::VectorXd& located) {
     // A crossing is located on the branch's patches, to their tolerance; at a degenerate point that can
     // leave |R| a few times the tolerance, and every bridge off the node would inherit it. Minimum-norm
@@ -671,7 +673,8 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       for (int c = std::max(analysis.corank + 1, nearly); c >= std::max(analysis.corank, 2); --c) {
         const std::optional<Eigen::VectorXd> P =
             refine_singular_point(residual, U, c, kRefinedResidual * scale);
-        if (!P || !inside(*P) || !same_point(residual, U, analysis.corank, *P, eps, scale)) continue;
+        if (!P || !inside_box(options, *P) || !same_point(residual, U, analysis.corank, *P, eps, scale))
+          continue;
         U = *P;
         if (const int k = find_node(U); k >= 0) return k;
         analysis = analyse_bifurcation(residual, U);
@@ -790,7 +793,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       node.traced[static_cast<std::size_t>(start.tangent)] = true;
     } else if (!start.reverse_of_seed && on_a_branch(start.U)) {
       continue;
-    } else if (options.branch.box && !options.branch.box->contains(start.U)) {
+    } else if (!inside_box(options, start.U)) {
       // A branch from it would leave the box at once; at a singular point it would fail first instead.
       ++seeds_outside;
       continue;
@@ -1003,7 +1006,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
           // No test of R along the chord from E: where the curve bends into the point, the chord leaves
           // the set (R is 8e-7 on it at the parallel z = 0); the point is within kFlatDistance, and it is
           // taken only if it is degenerate and has tangents of its own.
-          if (at && ((*at - E).norm() > kFlatDistance * scale || !inside(*at))) at.reset();
+          if (at && ((*at - E).norm() > kFlatDistance * scale || !inside_box(options, *at))) at.reset();
         }
       }
       if (at && residual(E).lpNorm<Eigen::Infinity>() <= eps) {

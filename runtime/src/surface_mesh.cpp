@@ -1048,22 +1048,17 @@ LevelPlacement place_levels_report(const std::function<SliceSummary(double level
   // a degenerate configuration, which a small step off avoids.
   auto near = [&](double z, double room) {
     if (at(z).ok) return z;
-    std::vector<double> tried;  // the points near z whose slices did not complete either
     for (const double f : {-0.25, 0.25, -0.5, 0.5}) {
       const double y = z + f * room;
       if (at(y).ok && at(y).loops > 0) {
         result.notes.push_back("slice at " + at_level(z) + " did not complete: the level at " + at_level(y) +
                                " is taken instead");
         result.moved.push_back(z);
-        result.moved.insert(result.moved.end(), tried.begin(), tried.end());
         return y;
       }
-      tried.push_back(y);
+      result.moved.push_back(y);  // tried, and no better: it decides nothing
     }
-    // No point near z does better: z stays (its slice is kept or left out below), and the points tried
-    // decided nothing.
-    result.moved.insert(result.moved.end(), tried.begin(), tried.end());
-    return z;
+    return z;  // no point near z does better: z stays (its slice is kept or left out below)
   };
   std::set<double> chosen;
   if (!(extent > 0) || count == 1) {

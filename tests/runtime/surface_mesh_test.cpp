@@ -675,16 +675,19 @@ TEST(SurfaceMesh, WritersReadBack) {
   EXPECT_NE(svg.find(">z ["), std::string::npos);
 }
 
+// The summary of the unit sphere's slice at z (a disc, or nothing beyond the poles), `ok` as given.
+SliceSummary unit_sphere_slice(double z, bool ok) {
+  SliceSummary s;
+  s.ok = ok;
+  const double rho = std::abs(z) < 1 ? std::sqrt(1 - z * z) : 0;
+  s.loops = std::abs(z) < 1 ? 1 : 0;
+  s.area = M_PI * rho * rho;
+  s.perimeter = 2 * M_PI * rho;
+  return s;
+}
+
 TEST(SurfaceMesh, LevelsGatherAtTheSpherePoles) {
-  auto sphere = [](double z) {
-    SliceSummary s;
-    s.ok = true;
-    const double rho = std::abs(z) < 1 ? std::sqrt(1 - z * z) : 0;
-    s.loops = std::abs(z) < 1 ? 1 : 0;
-    s.area = M_PI * rho * rho;
-    s.perimeter = 2 * M_PI * rho;
-    return s;
-  };
+  auto sphere = [](double z) { return unit_sphere_slice(z, true); };
   const int count = 25;
   const frontier::LevelPlacement p = frontier::place_levels_report(sphere, -1.3, 1.3, count);
   ASSERT_EQ(p.levels.size(), static_cast<size_t>(count));
@@ -736,15 +739,7 @@ TEST(SurfaceMesh, LevelsGatherAtTheSpherePoles) {
 TEST(SurfaceMesh, LevelsInsideTheRangeAreMovedOffSlicesThatDoNotComplete) {
   constexpr double kDegenerate = 1e-3;
   auto sphere_failing_at = [](double centre) {
-    return [centre](double z) {
-      SliceSummary s;
-      const double rho = std::abs(z) < 1 ? std::sqrt(1 - z * z) : 0;
-      s.ok = std::abs(z - centre) >= kDegenerate;
-      s.loops = std::abs(z) < 1 ? 1 : 0;
-      s.area = M_PI * rho * rho;
-      s.perimeter = 2 * M_PI * rho;
-      return s;
-    };
+    return [centre](double z) { return unit_sphere_slice(z, std::abs(z - centre) >= kDegenerate); };
   };
   for (const auto& [centre, count] : std::vector<std::pair<double, int>>{{0, 1}, {0, 5}, {0, 9}, {0.5, 5}}) {
     const std::string what = "band at " + std::to_string(centre) + ", count " + std::to_string(count);
@@ -766,15 +761,7 @@ TEST(SurfaceMesh, ALevelWithNoCompleteSliceNearItIsKeptIncompleteAndNoted) {
   // its neighbours): the middle level of three stays where it is, with the loops its slice found, and the
   // placement says so instead of leaving that part of the surface out.
   constexpr double kBand = 0.7;
-  auto sphere = [](double z) {
-    SliceSummary s;
-    const double rho = std::abs(z) < 1 ? std::sqrt(1 - z * z) : 0;
-    s.ok = std::abs(z) >= kBand;
-    s.loops = std::abs(z) < 1 ? 1 : 0;
-    s.area = M_PI * rho * rho;
-    s.perimeter = 2 * M_PI * rho;
-    return s;
-  };
+  auto sphere = [](double z) { return unit_sphere_slice(z, std::abs(z) >= kBand); };
   const frontier::LevelPlacement p = frontier::place_levels_report(sphere, -1.3, 1.3, 3);
   ASSERT_EQ(p.levels.size(), 3u);
   EXPECT_NEAR(p.levels[1], 0.0, 1e-12);
