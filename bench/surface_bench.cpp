@@ -62,7 +62,8 @@ void BM_OrthoglideSurface(benchmark::State& state, frontier::Singularity kind) {
   state.counters["slices"] = static_cast<double>(s.slices.size());
   state.counters["incomplete"] = static_cast<double>(s.failures.size());
   state.counters["volume"] = s.volume;
-  state.counters["slice_volume"] = s.slice_volume;
+  state.counters["volume_error"] = s.volume_error;
+  state.counters["mesh_volume"] = s.mesh_volume;
   state.counters["closed"] = s.check.closed_manifold() ? 1 : 0;
 }
 

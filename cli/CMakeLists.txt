@@ -11,8 +11,15 @@ target_include_directories(frontier_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(frontier_output PUBLIC frontier::runtime nlohmann_json::nlohmann_json fmt::fmt
                                       PRIVATE frontier::compile_options)
 
-add_executable(frontier main.cpp)
+find_package(NLopt REQUIRED)
+add_executable(frontier main.cpp design/design_sweep.cpp design/design_optimizer.cpp)
 target_link_libraries(frontier PRIVATE frontier::output frontier::mechanisms CLI11::CLI11 frontier::compile_options)
+# Debian's NLopt packages install the C library's target and the C++ build's; nlopt.hpp works with either.
+if(TARGET NLopt::nlopt_cxx)
+  target_link_libraries(frontier PRIVATE NLopt::nlopt_cxx)
+else()
+  target_link_libraries(frontier PRIVATE NLopt::nlopt)
+endif()
 # GCC 12's -Wnull-dereference fires inside nlohmann::json's inlined accessors (a middle-end warning that
 # system-header suppression does not reach); our own code keeps it everywhere else. Source properties come
 # after the target's options on the command line, so this one wins.

@@ -35,13 +35,18 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <utility>
 #include <vector>
 
+#include "design/design_optimizer.hpp"
+#include "design/design_sweep.hpp"
+#include "frontier/area_sensitivity.hpp"
 #include "frontier/mechanism_model.hpp"
 #include "frontier/surface_mesh.hpp"
 #include "frontier/workspace_boundary.hpp"
 #include "frontier/workspace_surface.hpp"
+#include "number_text.hpp"
 #include "output/atomic_file.hpp"
 #include "output/boundary_json.hpp"
 #include "output/boundary_svg.hpp"
@@ -74,16 +79,11 @@ std::pair<std::string, double> parse_parameter(const std::string& text) {
     throw CLI::ValidationError("--param", "'" + text + "' is not of the form name=value");
   }
   const std::string name = text.substr(0, eq), value = text.substr(eq + 1);
-  std::size_t used = 0;
   double x = 0;
   try {
-    x = std::stod(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != value.size() || value.empty() || !std::isfinite(x)) {
-    throw CLI::ValidationError("--param",
-                               "the value of '" + name + "' is not a finite number: '" + value + "'");
+    x = frontier::cli::parse_finite(value, "the value of '" + name + "'");
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("--param", e.what());
   }
   return {name, x};
 }
@@ -108,6 +108,7 @@ struct CommonArgs {
   std::string out;
   int seeds = 24;
   bool quiet = false;
+  bool sensitivities = false;  // boundary and slices: d area / d p of every parameter
 };
 
 // The mechanism and the parameter overrides, checked before anything runs, and the output folder, checked
@@ -158,6 +159,19 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// When main() began: the summaries' wall time is the whole job, reading the command line and writing the
+// files included.
+std::chrono::steady_clock::time_point job_start;
+
+// d area / d p into `b`, where it has a region and they were asked for.
+void add_sensitivities(const CommonArgs& args, const frontier::MechanismModel& mechanism,
+                       frontier::WorkspaceBoundary& b) {
+  if (!args.sensitivities || !b.planar) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  b.sensitivities = frontier::area_sensitivities(mechanism, b);
+  b.seconds_sensitivities = seconds_since(t0);
+}
+
 // Notes go to the JSON file in full; a person at the terminal gets the first few.
 void print_notes(const std::vector<std::string>& notes, const fs::path& file) {
   constexpr std::size_t kNotesShown = 5;
@@ -196,7 +210,6 @@ int run_boundary(const CommonArgs& args) {
     return kUsage;
   }
   const frontier::BoundaryRequest request = request_for(args, *p);
-  const auto t0 = std::chrono::steady_clock::now();
   frontier::WorkspaceBoundary boundary;
   try {
     if (!args.quiet) fmt::print(stderr, "frontier: boundary of '{}' ({})\n", args.name, mechanism.source());
@@ -205,14 +218,15 @@ int run_boundary(const CommonArgs& args) {
     print_error(e.what());
     return kMechanism;
   }
-  const double seconds = seconds_since(t0);
-
+  add_sensitivities(args, mechanism, boundary);
+  const auto t_output = std::chrono::steady_clock::now();
   const nlohmann::json doc = frontier::output::boundary_json(mechanism, boundary);
   std::vector<std::pair<fs::path, std::string>> files = {
       {p->dir / "boundary.json", doc.dump(1) + "\n"},
       {p->dir / "branches.csv", frontier::output::branches_csv(mechanism, boundary)}};
   if (boundary.planar) files.emplace_back(p->dir / "boundary.svg", frontier::output::boundary_svg(doc));
   if (!write_all(p->dir, files)) return kOutput;
+  const double output_seconds = seconds_since(t_output);
 
   fmt::print("{:<22} {}\n", "mechanism", args.name);
   fmt::print("{:<22} {}\n", "branches", boundary.graph.branches.size());
@@ -220,10 +234,19 @@ int run_boundary(const CommonArgs& args) {
              boundary.graph.nodes.size(), distinct_points(boundary));
   fmt::print("{:<22} {}\n", "patches", boundary.patches);
   fmt::print("{:<22} {:.2e} (bound {:.2e})\n", "max residual", boundary.max_residual,
-             boundary.anm.tolerance * boundary.scale);
+             boundary.residual_bound);
   if (boundary.planar) fmt::print("{:<22} {:.9f}\n", "workspace area", boundary.planar->area);
-  fmt::print("{:<22} {:.1f} ms (graph {:.1f} ms, classification {:.1f} ms)\n", "wall time", 1e3 * seconds,
-             1e3 * boundary.seconds_graph, 1e3 * boundary.seconds_classification);
+  for (std::size_t k = 0; k < boundary.sensitivities.size(); ++k) {
+    fmt::print("{:<22} {:.9g}\n", "d area / d " + mechanism.spec().parameters[k].name,
+               boundary.sensitivities[k]);
+  }
+  const std::string sensitivities_part =
+      boundary.sensitivities.empty()
+          ? ""
+          : fmt::format(", sensitivities {:.1f} ms", 1e3 * boundary.seconds_sensitivities);
+  fmt::print("{:<22} {:.1f} ms (graph {:.1f} ms, classification {:.1f} ms{}, files {:.1f} ms)\n", "wall time",
+             1e3 * seconds_since(job_start), 1e3 * boundary.seconds_graph,
+             1e3 * boundary.seconds_classification, sensitivities_part, 1e3 * output_seconds);
   fmt::print("{:<22} {}\n", "written to", p->dir.string());
   print_notes(boundary.notes, p->dir / "boundary.json");
   if (!boundary.failure.empty()) {
@@ -263,6 +286,7 @@ std::optional<Traced> trace(const CommonArgs& args, const Prepared& p, frontier:
       code = kMechanism;
       return std::nullopt;
     }
+    if (kind == frontier::Singularity::kSerial) add_sensitivities(args, *p.mechanism, b);
     const std::string label = plane ? plane->label() : std::string(frontier::to_string(kind));
     if (!args.quiet) {
       fmt::print(stderr, "  {:<16} {:>3} branches {:>3} points {:>5} patches  max |R| {:.1e}{}  {:.1f} ms\n",
@@ -458,7 +482,7 @@ int run_surface(const CommonArgs& args, int count, bool parallel) {
   const frontier::LevelPlacement& placement = surface.placement;
   const frontier::SurfaceMesh &outer = surface.outer, &interior = surface.interior;
   const frontier::MeshCheck& check = surface.check;
-  const double volume = surface.volume, slice_integral = surface.slice_volume, seconds = surface.seconds;
+  const double seconds = surface.seconds;
   const std::vector<std::string>& failures = surface.failures;
 
   nlohmann::json levels = nlohmann::json::array();
@@ -484,8 +508,14 @@ int run_surface(const CommonArgs& args, int count, bool parallel) {
   if (parallel) {
     doc["sheets"] = mesh;  // open sheets: boundary edges are expected
   } else {
-    doc["volume"] = volume;
-    doc["slice_volume"] = slice_integral;
+    doc["volume"] = surface.volume;
+    doc["volume_error"] = surface.volume_error;
+    nlohmann::json breakpoints = nlohmann::json::array();
+    for (const auto& bracket : surface.breakpoints) breakpoints.push_back({bracket[0], bracket[1]});
+    doc["volume_breakpoints"] = breakpoints;
+    doc["volume_slices"] = surface.volume_slices;
+    doc["seconds_volume"] = surface.seconds_volume;
+    doc["mesh_volume"] = surface.mesh_volume;
     doc["outer"] = mesh;
     doc["interior"] = {{"vertices", interior.vertices.size()}, {"triangles", interior.triangles.size()}};
   }
@@ -518,7 +548,10 @@ int run_surface(const CommonArgs& args, int count, bool parallel) {
     fmt::print("{:<22} {} vertices, {} triangles, {}\n", "outer surface", check.vertices, check.triangles,
                check.closed_manifold() ? "closed manifold" : "NOT a closed manifold");
     fmt::print("{:<22} {} triangles\n", "interior sheets", interior.triangles.size());
-    fmt::print("{:<22} {:.6f} (slice integral {:.6f})\n", "volume", volume, slice_integral);
+    fmt::print("{:<22} {:.9f} +- {:.1e} (slice areas over z, {} breakpoints, {} slices more, {:.1f} s)\n",
+               "volume", surface.volume, surface.volume_error, surface.breakpoints.size(),
+               surface.volume_slices, surface.seconds_volume);
+    fmt::print("{:<22} {:.6f}\n", "mesh volume", surface.mesh_volume);
   }
   fmt::print("{:<22} {:.1f} ms\n", "wall time", 1e3 * seconds);
   fmt::print("{:<22} {}\n", "written to", p->dir.string());
@@ -538,6 +571,172 @@ void add_common_options(CLI::App* command, CommonArgs& args) {
   command->add_flag("--quiet,-q", args.quiet, "No progress on stderr");
 }
 
+struct SweepArgs {
+  std::string name;
+  std::vector<std::string> params;
+  int jobs = 0;  // 0: every core
+  std::string shard = "1/1";
+  std::string out;
+  bool quiet = false;
+};
+
+// frontier sweep: the grid of designs, every design a planar boundary with its area and sensitivities.
+int run_sweep(const SweepArgs& args) {
+  const frontier::MechanismModel* mechanism = nullptr;
+  std::vector<frontier::design::Axis> axes;
+  frontier::design::Shard shard;
+  try {
+    mechanism = &frontier::find_mechanism(args.name);
+    std::map<std::string, double> check;
+    for (const std::string& text : args.params) {
+      axes.push_back(frontier::design::parse_axis(text));
+      check[axes.back().name] = axes.back().values.front();
+    }
+    mechanism->parameters(check);  // unknown names fail here
+    shard = frontier::design::parse_shard(args.shard);
+  } catch (const frontier::MechanismError& e) {
+    print_error(e.what());
+    return kMechanism;
+  } catch (const std::invalid_argument& e) {
+    print_error(std::string(e.what()) + "; run 'frontier sweep --help' for the usage");
+    return kUsage;
+  }
+  if (mechanism->dimension(frontier::Singularity::kSerial) != 1) {
+    print_error(fmt::format("'{}' has {} outputs: sweeps take planar mechanisms (areas) for now", args.name,
+                            mechanism->sizes().outputs));
+    return kUsage;
+  }
+  const fs::path dir = args.out.empty() ? fs::path("out") / (args.name + "-sweep") : fs::path(args.out);
+  try {
+    frontier::output::check_output_directory(dir);
+  } catch (const frontier::output::OutputError& e) {
+    print_error(e.what());
+    return kOutput;
+  }
+  const int jobs =
+      args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const std::vector<frontier::design::Design> designs =
+      frontier::design::run_sweep(*mechanism, axes, shard, jobs);
+  std::vector<std::pair<fs::path, std::string>> files = {
+      {dir / "sweep.csv", frontier::design::sweep_csv(*mechanism, axes, designs, shard.index == 0)}};
+  const std::string svg = frontier::design::sweep_svg(args.name, axes, designs);
+  if (!svg.empty()) files.emplace_back(dir / "sweep.svg", svg);
+  if (!write_all(dir, files)) return kOutput;
+  int ok = 0;
+  for (const auto& d : designs) ok += d.status == "ok" ? 1 : 0;
+  fmt::print("{:<22} {}\n", "mechanism", args.name);
+  fmt::print("{:<22} {} (shard {}), {} complete\n", "designs", designs.size(), args.shard, ok);
+  fmt::print("{:<22} {}\n", "jobs", jobs);
+  fmt::print("{:<22} {:.1f} ms\n", "wall time", 1e3 * seconds_since(job_start));
+  fmt::print("{:<22} {}\n", "written to", dir.string());
+  for (const auto& d : designs) {
+    if (d.status != "ok" && !args.quiet)
+      print_message("  not complete: ", fmt::format("design {}: {} ({})", d.id, d.status, d.message));
+  }
+  return ok == static_cast<int>(designs.size()) ? kOk : kPartial;
+}
+
+struct OptimizeArgs {
+  std::string name;
+  std::string maximize = "area";
+  std::vector<std::string> vary;
+  std::string sum;
+  std::string out;
+};
+
+// frontier optimize: the design of largest area within bounds and a budget, into optimize.json.
+int run_optimize(const OptimizeArgs& args) {
+  const frontier::MechanismModel* mechanism = nullptr;
+  std::vector<frontier::design::Variable> variables;
+  std::optional<frontier::design::Budget> budget;
+  try {
+    mechanism = &frontier::find_mechanism(args.name);
+    std::map<std::string, double> check;
+    for (const std::string& text : args.vary) {
+      variables.push_back(frontier::design::parse_variable(text));
+      check[variables.back().name] = variables.back().lower;
+    }
+    if (!args.sum.empty()) {
+      budget = frontier::design::parse_budget(args.sum);
+      for (const std::string& n : budget->names) check.emplace(n, 0.0);
+    }
+    mechanism->parameters(check);  // unknown names fail here
+  } catch (const frontier::MechanismError& e) {
+    print_error(e.what());
+    return kMechanism;
+  } catch (const std::invalid_argument& e) {
+    print_error(std::string(e.what()) + "; run 'frontier optimize --help' for the usage");
+    return kUsage;
+  }
+  if (mechanism->dimension(frontier::Singularity::kSerial) != 1) {
+    print_error(fmt::format("'{}' has {} outputs: optimize maximises planar areas for now", args.name,
+                            mechanism->sizes().outputs));
+    return kUsage;
+  }
+  const fs::path dir = args.out.empty() ? fs::path("out") / (args.name + "-optimize") : fs::path(args.out);
+  try {
+    frontier::output::check_output_directory(dir);
+  } catch (const frontier::output::OutputError& e) {
+    print_error(e.what());
+    return kOutput;
+  }
+  const frontier::design::Optimum best = frontier::design::maximise_area(*mechanism, variables, budget);
+  nlohmann::json doc;
+  doc["frontier"] = "0.1.0";
+  doc["mechanism"] = args.name;
+  doc["maximize"] = "area";
+  nlohmann::json parameters = nlohmann::json::object(), sensitivities = nlohmann::json::object(),
+                 history = nlohmann::json::array();
+  for (std::size_t k = 0; k < best.values.size(); ++k) parameters[variables[k].name] = best.values[k];
+  for (std::size_t k = 0; k < best.d_area.size(); ++k)
+    sensitivities[mechanism->spec().parameters[k].name] = best.d_area[k];
+  for (const auto& e : best.history) {
+    nlohmann::json at = nlohmann::json::object();
+    for (std::size_t k = 0; k < e.values.size(); ++k) at[variables[k].name] = e.values[k];
+    history.push_back({{"parameters", at}, {"area", e.area}});
+  }
+  doc["parameters"] = parameters;
+  doc["area"] = best.area;
+  doc["sensitivities"] = sensitivities;
+  doc["iterations"] = best.iterations;
+  doc["history"] = history;
+  doc["status"] = best.status;
+  doc["complete"] = best.complete;
+  if (!args.sum.empty()) doc["budget"] = args.sum;
+  if (!write_all(dir, {{dir / "optimize.json", doc.dump(1) + "\n"}})) return kOutput;
+  fmt::print("{:<22} {}\n", "mechanism", args.name);
+  for (std::size_t k = 0; k < best.values.size(); ++k)
+    fmt::print("{:<22} {:.9g}\n", variables[k].name, best.values[k]);
+  fmt::print("{:<22} {:.9f}\n", "workspace area", best.area);
+  fmt::print("{:<22} {} ({})\n", "iterations", best.iterations, best.status);
+  fmt::print("{:<22} {:.1f} ms\n", "wall time", 1e3 * seconds_since(job_start));
+  fmt::print("{:<22} {}\n", "written to", dir.string());
+  if (!best.complete) {
+    print_message("frontier: incomplete: ", best.status);
+    return kPartial;
+  }
+  return kOk;
+}
+
+void add_optimize_options(CLI::App* command, OptimizeArgs& args) {
+  command->add_option("name", args.name, "The mechanism (see frontier list)")->required();
+  command->add_option("--maximize", args.maximize, "What to maximise")->check(CLI::IsMember({"area"}));
+  command->add_option("--vary", args.vary, "A parameter and its bounds: P=LO:HI (repeatable)")->required();
+  command->add_option("--sum", args.sum, "A budget on a sum of parameters: P1+P2+...=S");
+  command->add_option("--out", args.out, "Output folder (default: out/NAME-optimize)");
+}
+
+void add_sweep_options(CLI::App* command, SweepArgs& args) {
+  command->add_option("name", args.name, "The mechanism (see frontier list)")->required();
+  command->add_option("--param", args.params, "P=LO:HI:N (N values, both ends included) or P=V (repeatable)")
+      ->required();
+  command->add_option("--jobs", args.jobs, "Designs computed at once (default: every core)")
+      ->check(CLI::Range(1, 1024));
+  command->add_option("--shard", args.shard, "Compute the I-th of K interleaved parts of the grid: I/K");
+  command->add_option("--out", args.out, "Output folder (default: out/NAME-sweep)");
+  command->add_flag("--quiet,-q", args.quiet, "No list of incomplete designs on stderr");
+}
+
 void add_slice_options(CLI::App* command, SliceArgs& s) {
   command->add_option("--z", s.z, "Slice levels z = c, comma separated")->delimiter(',');
   command
@@ -550,6 +749,7 @@ void add_slice_options(CLI::App* command, SliceArgs& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  job_start = std::chrono::steady_clock::now();
   CLI::App app{"Frontier: workspace boundaries of mechanisms by higher-order continuation"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "frontier 0.1.0");
@@ -561,8 +761,12 @@ int main(int argc, char** argv) {
   std::string kind = "both";
   CLI::App* boundary = app.add_subcommand("boundary", "Compute the workspace boundary of a planar mechanism");
   add_common_options(boundary, args);
+  const char* kSensitivitiesHelp =
+      "Also d area / d p of every parameter, from the boundary's normal velocity";
+  boundary->add_flag("--sensitivities", args.sensitivities, kSensitivitiesHelp);
   CLI::App* slices = app.add_subcommand("slices", "Slices of a spatial workspace (default: 6 z levels)");
   add_common_options(slices, args);
+  slices->add_flag("--sensitivities", args.sensitivities, kSensitivitiesHelp);
   add_slice_options(slices, slice_args);
   CLI::App* singularities =
       app.add_subcommand("singularities", "Serial and parallel singularities (R_v or R_u singular)");
@@ -573,6 +777,12 @@ int main(int argc, char** argv) {
 
   int surface_levels = 50;
   std::string surface_kind = "serial";
+  SweepArgs sweep_args;
+  add_sweep_options(app.add_subcommand("sweep", "Areas and their sensitivities over a grid of designs"),
+                    sweep_args);
+  OptimizeArgs optimize_args;
+  add_optimize_options(
+      app.add_subcommand("optimize", "The design of largest area within bounds and a budget"), optimize_args);
   CLI::App* surface = app.add_subcommand(
       "surface",
       "The boundary surface of a spatial workspace (or its parallel singularities), from z slices");
@@ -604,6 +814,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (app.got_subcommand("list")) return list_mechanisms();
+    if (app.got_subcommand("sweep")) return run_sweep(sweep_args);
+    if (app.got_subcommand("optimize")) return run_optimize(optimize_args);
     if (app.got_subcommand("slices")) return run_slices(args, slice_args);
     if (app.got_subcommand("singularities")) return run_singularities(args, slice_args, kind);
     if (app.got_subcommand("surface")) return run_surface(args, surface_levels, surface_kind == "parallel");

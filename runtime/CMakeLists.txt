@@ -13,7 +13,9 @@ add_library(frontier_runtime STATIC
   src/branch_graph.cpp
   src/mechanism_model.cpp
   src/workspace_boundary.cpp
-  src/workspace_surface.cpp)
+  src/workspace_surface.cpp
+  src/area_sensitivity.cpp
+  src/slice_volume.cpp)
 add_library(frontier::runtime ALIAS frontier_runtime)
 target_include_directories(frontier_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(frontier_runtime PUBLIC cxx_std_17)

@@ -1,4 +1,5 @@
-# GoogleTest suites, mirroring the source tree: tests/codegen for frontier-ad, tests/runtime for the runtime.
+# GoogleTest suites, mirroring the source tree: tests/codegen for frontier-ad, tests/runtime for the runtime;
+# tests/support holds the independent oracles they check against.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -10,6 +11,8 @@ function(frontier_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(support)
 add_subdirectory(codegen)
 add_subdirectory(runtime)
 add_subdirectory(mechanisms)
+add_subdirectory(cli)

@@ -93,7 +93,7 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
   doc["settings"] = {{"order", boundary.anm.order},
                      {"tolerance", boundary.anm.tolerance},
                      {"scale", boundary.scale},
-                     {"residual_bound", boundary.anm.tolerance * boundary.scale},
+                     {"residual_bound", boundary.residual_bound},
                      {"sample_spacing", kSampleSpacing * boundary.scale}};
 
   // Points: the graph's nodes, then one end point per branch end that is no node.
@@ -199,6 +199,12 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
                        {"outline", outline}});
     }
     doc["workspace"] = {{"area", boundary.planar->area}, {"loops", loops}};
+    if (!boundary.sensitivities.empty()) {
+      json d = json::object();
+      for (std::size_t k = 0; k < boundary.sensitivities.size() && k < spec.parameters.size(); ++k)
+        d[spec.parameters[k].name] = boundary.sensitivities[k];
+      doc["workspace"]["sensitivities"] = d;
+    }
   }
   int distinct = 0;
   for (const GraphNode& n : graph.nodes) distinct += n.mirror_of < 0 ? 1 : 0;
@@ -210,6 +216,7 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
                   {"duplicates_dropped", graph.duplicates_dropped},
                   {"seconds_graph", boundary.seconds_graph},
                   {"seconds_classification", boundary.seconds_classification}};
+  if (!boundary.sensitivities.empty()) doc["stats"]["seconds_sensitivities"] = boundary.seconds_sensitivities;
   doc["notes"] = boundary.notes;
   if (!boundary.failure.empty()) doc["failure"] = boundary.failure;
   return doc;

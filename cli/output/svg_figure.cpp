@@ -10,6 +10,12 @@ namespace frontier::output {
 
 namespace {
 
+// Marker labels: their size on the page, and the rings of places tried around a marker for a label that
+// would overlap another (kLabelDirections places a ring, each ring kLabelStep farther out).
+constexpr double kFontSize = 11, kCharWidth = 6.5, kMarkerRadius = 4;
+constexpr int kLabelRings = 6, kLabelDirections = 8;
+constexpr double kLabelStep = 7;
+
 // A step of 1, 2 or 5 times a power of ten giving about `count` ticks over `span`.
 double tick_step(double span, int count) {
   const double raw = span / count;
@@ -107,13 +113,44 @@ void PlaneFigure::polyline(const std::vector<Eigen::Vector2d>& points, const std
       stroke, width, dash_attribute(dash), pts);
 }
 
+bool PlaneFigure::free(const PageBox& box) const {
+  return std::none_of(occupied_.begin(), occupied_.end(), [&](const PageBox& o) { return o.overlaps(box); });
+}
+
 void PlaneFigure::marker(const Eigen::Vector2d& p, const std::string& fill, const std::string& label) {
-  body_ += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"4\" fill=\"{}\" stroke=\"black\"/>\n",
-                       X(p.x()), Y(p.y()), fill);
-  if (!label.empty()) {
-    body_ += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"11\">{}</text>\n", X(p.x()) + 5,
-                         Y(p.y()) - 5, xml_escape(label));
+  const double cx = X(p.x()), cy = Y(p.y());
+  body_ += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"4\" fill=\"{}\" stroke=\"black\"/>\n", cx, cy,
+                       fill);
+  occupied_.push_back(
+      PageBox{cx - kMarkerRadius, cy - kMarkerRadius, cx + kMarkerRadius, cy + kMarkerRadius});
+  if (label.empty()) return;
+  // The label's box with its baseline's left end at (x, y): font-size 11, digits about 6.2 wide.
+  const double width = kCharWidth * static_cast<double>(label.size()), height = kFontSize;
+  auto box_at = [&](double x, double y) { return PageBox{x, y - height, x + width, y}; };
+  double x = cx + 5, y = cy - 5;  // the first choice: up and to the right
+  bool placed = free(box_at(x, y));
+  for (int ring = 1; ring <= kLabelRings && !placed; ++ring) {
+    const double r = 6.0 + kLabelStep * (ring - 1);
+    for (int k = 0; k < kLabelDirections && !placed; ++k) {
+      const double angle = 2 * M_PI * k / kLabelDirections - M_PI / 4;
+      // The box is placed so that its nearest side faces the marker in that direction.
+      const double dx = r * std::cos(angle), dy = r * std::sin(angle);
+      const double bx = dx >= 0 ? cx + dx : cx + dx - width;
+      const double by = dy <= 0 ? cy + dy : cy + dy + height;
+      if (free(box_at(bx, by))) x = bx, y = by, placed = true;
+    }
   }
+  const PageBox box = box_at(x, y);
+  occupied_.push_back(box);
+  const double lx = std::clamp(cx, box.x0, box.x1), ly = std::clamp(cy, box.y0, box.y1);
+  if (std::hypot(lx - cx, ly - cy) > 8) {
+    body_ += fmt::format(
+        "<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"#666\" "
+        "stroke-width=\"0.5\"/>\n",
+        cx, cy, lx, ly);
+  }
+  body_ +=
+      fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"11\">{}</text>\n", x, y, xml_escape(label));
 }
 
 void PlaneFigure::legend_swatch(const std::string& fill, const std::string& text) {

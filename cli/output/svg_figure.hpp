@@ -25,7 +25,9 @@ class PlaneFigure {
   void axes(const std::string& x_label, const std::string& y_label);
   void polyline(const std::vector<Eigen::Vector2d>& points, const std::string& stroke, double width,
                 const std::string& dash = "");
-  /// A round marker with a small label next to it.
+  /// A round marker with a small label next to it, placed where it overlaps no earlier label or marker
+  /// (the first free spot of a ring of candidates around the marker, farther out ring by ring; a label
+  /// set away from its marker gets a thin leader line to it).
   void marker(const Eigen::Vector2d& p, const std::string& fill, const std::string& label);
 
   // The legend column, top to bottom.
@@ -42,8 +44,15 @@ class PlaneFigure {
  private:
   static constexpr double kPlot = 640, kLeft = 70, kTop = 60, kBottom = 60, kRight = 220;
   double xmin_, xmax_, ymin_, ymax_, k_;
+  /// A rectangle of the page, for the labels' placement.
+  struct PageBox {
+    double x0, y0, x1, y1;
+    bool overlaps(const PageBox& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+  };
+  bool free(const PageBox& box) const;
   std::string title_, subtitle_, body_;
   double legend_y_;
+  std::vector<PageBox> occupied_;  // labels and markers drawn so far
 };
 
 }  // namespace frontier::output

@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <regex>
 #include <set>
+#include <utility>
 
+#include "clang/AST/Attr.h"
 #include "clang/AST/Expr.h"
 #include "clang/AST/ExprCXX.h"
 #include "clang/AST/RecursiveASTVisitor.h"
@@ -210,9 +212,12 @@ bool mentions_var(const Stmt* s, const VarDecl* var) {
   return finder.found;
 }
 
-// The number of elements of an output parameter: 1 for a reference or a pointer used only as `*p` or
-// `p[0]`, N for `T p[N]`, -1 when unknown (a pointer indexed otherwise).
-long long output_size(const ParmVarDecl* p) {
+// The number of elements of an output parameter: 1 for a reference, N for `T p[N]`; for a pointer, one more
+// than the largest constant index the body uses (`*p` is p[0], and p handed to a routine of the translation
+// unit counts with that routine's size for its parameter), or -1 when unknown (an index that is not a
+// constant, a negative one, any other use of p), since only the elements the body can reach need a tangent
+// cleared.
+long long output_size(const ParmVarDecl* p, int depth = 0) {
   const QualType type = p->getOriginalType();
   if (type->isReferenceType()) return 1;
   if (const auto* array = dyn_cast_or_null<ConstantArrayType>(p->getASTContext().getAsArrayType(type))) {
@@ -221,22 +226,51 @@ long long output_size(const ParmVarDecl* p) {
   struct Finder : RecursiveASTVisitor<Finder> {
     const VarDecl* var;
     ASTContext* ctx;
-    bool indexed = false;
+    int depth;
+    long long largest = 0;
+    bool unknown = false;
+    int mentions = 0;  // every name of var
+    int counted = 0;   // those in an element access or a call argument accounted for
+    bool names_var(const Expr* e) const {
+      const auto* ref = dyn_cast<DeclRefExpr>(e->IgnoreParenImpCasts());
+      return ref && ref->getDecl() == var;
+    }
+    void reaches(long long size) {
+      if (size < 0) unknown = true;
+      largest = std::max(largest, size - 1);
+      ++counted;
+    }
+    bool VisitDeclRefExpr(DeclRefExpr* e) {
+      mentions += e->getDecl() == var;
+      return true;
+    }
     bool VisitArraySubscriptExpr(ArraySubscriptExpr* e) {
-      const auto* ref = dyn_cast<DeclRefExpr>(e->getBase()->IgnoreParenImpCasts());
+      if (!names_var(e->getBase())) return true;
       Expr::EvalResult value;
-      if (ref && ref->getDecl() == var &&
-          !(e->getIdx()->EvaluateAsInt(value, *ctx) && value.Val.getInt().getExtValue() == 0)) {
-        indexed = true;
+      const bool constant = e->getIdx()->EvaluateAsInt(value, *ctx) && !value.Val.getInt().isNegative();
+      reaches(constant ? value.Val.getInt().getExtValue() + 1 : -1);
+      return true;
+    }
+    bool VisitUnaryOperator(UnaryOperator* e) {
+      if (e->getOpcode() == UO_Deref && names_var(e->getSubExpr())) reaches(1);
+      return true;
+    }
+    bool VisitCallExpr(CallExpr* call) {
+      const FunctionDecl* callee = user_callee(call);
+      for (unsigned i = 0; i < call->getNumArgs(); ++i) {
+        if (!names_var(call->getArg(i))) continue;
+        const bool known = callee && i < callee->getNumParams() && depth < 8;
+        reaches(known ? output_size(callee->getParamDecl(i), depth + 1) : -1);
       }
       return true;
     }
   } finder;
   finder.var = p;
   finder.ctx = &p->getASTContext();
+  finder.depth = depth;
   const FunctionDecl* fn = dyn_cast<FunctionDecl>(p->getDeclContext());
   if (fn && fn->getBody()) finder.TraverseStmt(fn->getBody());
-  return finder.indexed ? -1 : 1;
+  return finder.unknown || finder.counted != finder.mentions ? -1 : finder.largest + 1;
 }
 
 // True when `e` is `var`, `*var` or `var[c]` with a constant c; sets `index` to c (0 for the first two).
@@ -321,6 +355,35 @@ bool is_read(const FunctionDecl* fn, const ParmVarDecl* p) {
   return finder.mentions > finder.targets;
 }
 
+// True when evaluating `e` changes a variable: an assignment, ++, --, or a call of a routine of the
+// translation unit with an output parameter.
+bool mutates(const Expr* e) {
+  if (!e) return false;
+  if (const auto* bin = dyn_cast<BinaryOperator>(e); bin && bin->isAssignmentOp()) return true;
+  if (const auto* un = dyn_cast<UnaryOperator>(e); un && un->isIncrementDecrementOp()) return true;
+  if (const auto* call = dyn_cast<CallExpr>(e)) {
+    if (const FunctionDecl* callee = user_callee(call)) {
+      for (const ParmVarDecl* p : callee->parameters()) {
+        if (is_output_parameter(p)) return true;
+      }
+    }
+  }
+  for (const Stmt* child : e->children()) {
+    if (mutates(dyn_cast_or_null<Expr>(child))) return true;
+  }
+  return false;
+}
+
+// True for `[[fallthrough]];`.
+bool is_fallthrough(const Stmt* s) {
+  const auto* attributed = dyn_cast<AttributedStmt>(s);
+  if (!attributed) return false;
+  for (const Attr* attr : attributed->getAttrs()) {
+    if (isa<FallThroughAttr>(attr)) return true;
+  }
+  return false;
+}
+
 // ---------------------------------------------------------------------------------------------------------
 // One generated routine.
 
@@ -398,7 +461,29 @@ class FunctionEmitter {
   void local(const VarDecl* v);
   void assignment(const BinaryOperator* op);
   void tangent_loop(const std::string& target, const char* op, std::vector<Term> terms);
+  const Expr* hoisted_assignment(const BinaryOperator* op);
+  Code evaluated_once(const Expr* e);
   std::string loop_header_part(const Stmt* s);
+  bool needs_tangent_code(const Stmt* s) const;
+  void for_loop(const ForStmt* loop);
+  void while_loop(const WhileStmt* loop);
+  void do_loop(const DoStmt* loop);
+  void loop_body(const Stmt* body, const std::string& before_continue);
+  void guarded_loop(const Code& cond, const std::string& cond_code, const Stmt* body,
+                    const std::string& step);
+  void switch_statement(const SwitchStmt* s);
+  const Stmt* switch_label(const SwitchCase* label);
+  /// What `emit` writes, taken aside instead of appended to the routine.
+  template <class Emit>
+  std::string rendered(Emit emit) {
+    std::string text = std::exchange(out_, std::string());
+    std::vector<std::string> pending = std::exchange(pending_, {});
+    emit();
+    flush_pending();
+    std::swap(text, out_);  // text now holds what emit wrote
+    pending_ = std::move(pending);
+    return text;
+  }
 
   TangentGenerator& gen_;
   ASTContext& ctx_;
@@ -415,6 +500,12 @@ class FunctionEmitter {
   std::string t_, nbdirs_, nd_, retd_;
   std::vector<std::string> pending_;
   std::string out_;
+  // Per enclosing loop, innermost last: the code a `continue` must run first (a for loop's increment moved
+  // into its body, a do loop's hoisted condition code), empty when none.
+  std::vector<std::string> continue_code_;
+  // Above zero while printing code that runs only on a condition (a branch of ?:, the right of && and ||),
+  // where an assignment cannot be hoisted before the statement.
+  int conditional_depth_ = 0;
 };
 
 std::string FunctionEmitter::declarator(const VarDecl* v, bool t_typed) const {
@@ -527,6 +618,7 @@ Code FunctionEmitter::print(const Expr* e) {
   if (const auto* p = dyn_cast<ParenExpr>(e)) return print(p->getSubExpr());
   if (const auto* m = dyn_cast<MaterializeTemporaryExpr>(e)) return print(m->getSubExpr());
   if (const auto* c = dyn_cast<ExprWithCleanups>(e)) return print(c->getSubExpr());
+  if (const auto* c = dyn_cast<ConstantExpr>(e)) return print(c->getSubExpr());  // as a case label
   if (const auto* d = dyn_cast<CXXDefaultArgExpr>(e)) return print(d->getExpr());
   if (const auto* cast = dyn_cast<ImplicitCastExpr>(e)) {
     Code sub = print(cast->getSubExpr());
@@ -563,7 +655,7 @@ Code FunctionEmitter::print(const Expr* e) {
     }
     return bad(e, "reference to '" + ref->getDecl()->getNameAsString() + "' is not supported by frontier-ad");
   }
-  if (isa<IntegerLiteral>(e) || isa<FloatingLiteral>(e)) return literal(e);
+  if (isa<IntegerLiteral>(e) || isa<FloatingLiteral>(e) || isa<CharacterLiteral>(e)) return literal(e);
   if (const auto* b = dyn_cast<CXXBoolLiteralExpr>(e)) return Code::atom(b->getValue() ? "true" : "false");
   if (const auto* un = dyn_cast<UnaryOperator>(e)) {
     const Code sub = print(un->getSubExpr());
@@ -585,10 +677,7 @@ Code FunctionEmitter::print(const Expr* e) {
     if (op == BO_Comma) return bad(e, "the comma operator is not supported by frontier-ad");
     if (bin->isAssignmentOp()) {
       const VarDecl* target = base_variable(bin->getLHS());
-      if (target && is_active(target)) {
-        return bad(e, "assignment to the active variable '" + cpp_name(target) +
-                          "' inside an expression is not supported by frontier-ad; make it a statement");
-      }
+      if (target && is_active(target)) return print(hoisted_assignment(bin));
     }
     int prec = kConditional;
     switch (op) {
@@ -604,7 +693,10 @@ Code FunctionEmitter::print(const Expr* e) {
         return bad(e, "operator '" + BinaryOperator::getOpcodeStr(op).str() + "' is not supported by frontier-ad");
     }
     const Code l = print(bin->getLHS());
+    const bool conditional = op == BO_LAnd || op == BO_LOr;  // the right runs only on a condition
+    conditional_depth_ += conditional;
     const Code r = print(bin->getRHS());
+    conditional_depth_ -= conditional;
     const std::string ops = BinaryOperator::getOpcodeStr(op).str();
     if (prec == kConditional) {  // assignments are right-associative
       return Code{l.at(kUnary) + " " + ops + " " + r.at(kConditional), kConditional, l.is_t};
@@ -615,8 +707,10 @@ Code FunctionEmitter::print(const Expr* e) {
   }
   if (const auto* cond = dyn_cast<ConditionalOperator>(e)) {
     const Code c = print(cond->getCond());
+    ++conditional_depth_;
     const Code a = print(cond->getTrueExpr());
     const Code b = print(cond->getFalseExpr());
+    --conditional_depth_;
     return Code{c.at(kLogicalOr) + " ? " + a.at(kConditional) + " : " + b.at(kConditional), kConditional,
                 a.is_t || b.is_t};
   }
@@ -681,7 +775,10 @@ Code FunctionEmitter::print(const Expr* e) {
 
 // The primal value and the tangent of an expression; may add temporaries to `pending_`.
 Diff FunctionEmitter::diff(const Expr* e) {
-  if (!refers_to_active(e)) return Diff{print(e), {}};
+  if (const auto* bin = dyn_cast<BinaryOperator>(e->IgnoreParens()); bin && bin->isAssignmentOp()) {
+    return diff(hoisted_assignment(bin));
+  }
+  if (!refers_to_active(e)) return Diff{evaluated_once(e), {}};
   if (const auto* p = dyn_cast<ParenExpr>(e)) return diff(p->getSubExpr());
   if (const auto* m = dyn_cast<MaterializeTemporaryExpr>(e)) return diff(m->getSubExpr());
   if (const auto* c = dyn_cast<ExprWithCleanups>(e)) return diff(c->getSubExpr());
@@ -754,8 +851,10 @@ Diff FunctionEmitter::diff(const Expr* e) {
   }
   if (const auto* cond = dyn_cast<ConditionalOperator>(e)) {
     Code c = print(cond->getCond());
+    ++conditional_depth_;
     Diff a = diff(cond->getTrueExpr());
     Diff b = diff(cond->getFalseExpr());
+    --conditional_depth_;
     c = hoist(c, cond->getCond()->getType());
     Diff d{Code{c.at(kLogicalOr) + " ? " + a.primal.at(kConditional) + " : " + b.primal.at(kConditional),
                 kConditional, a.primal.is_t || b.primal.is_t},
@@ -1010,6 +1109,43 @@ void FunctionEmitter::assignment(const BinaryOperator* op) {
   emit_line(l.text + " " + ops + " " + r.primal.text + ";");
 }
 
+// An assignment used as a value, as in `r = (s = x * y) + 1`, `return r = e` or `a = b = x`, where its target
+// is active or its text could be written twice (see evaluated_once): it is written as its own statement
+// (tangent, then primal) before the statement that uses it, whose value is then the assigned variable. C++
+// leaves the order of the assignment and the other operands' reads of its target unspecified (undefined, for
+// a scalar), so code that is valid reads it only afterwards; this holds unless the assignment runs on a
+// condition, which a statement hoisted in front cannot express.
+const Expr* FunctionEmitter::hoisted_assignment(const BinaryOperator* op) {
+  const Expr* lhs = op->getLHS();
+  if (conditional_depth_ > 0) {
+    const VarDecl* target = base_variable(lhs);
+    bad(op, "an assignment to " + (target ? "the variable '" + cpp_name(target) + "'" : std::string("this")) +
+                " inside a branch of ?: or on the right of && or || is not supported by frontier-ad in an "
+                "expression that has a derivative; make it a statement");
+  } else if (lhs->HasSideEffects(ctx_)) {
+    bad(lhs, "an assignment used as a value must have a target without side effects");
+  } else {
+    assignment(op);
+  }
+  return lhs;
+}
+
+// A value without a tangent, as part of an expression that has one. The tangent code may repeat its text (as
+// a factor of a partial derivative, and in the primal statement), so a value whose evaluation changes a
+// variable (`k++`, a call with outputs) is evaluated once, into a temporary, before the statement.
+Code FunctionEmitter::evaluated_once(const Expr* e) {
+  if (!mutates(e)) return print(e);
+  const auto* bin = dyn_cast<BinaryOperator>(e->IgnoreParenLValueCasts());
+  if (bin && bin->isAssignmentOp()) return print(hoisted_assignment(bin));  // `s = e;`, then the value s
+  const Code c = print(e);
+  if (conditional_depth_ > 0) {
+    return bad(e,
+               "an expression that changes a variable inside a branch of ?: or on the right of && or || "
+               "is not supported by frontier-ad in an expression that has a derivative; make it a statement");
+  }
+  return hoist(c, e->getType());
+}
+
 void FunctionEmitter::local(const VarDecl* v) {
   QualType type = v->getType();
   if (type->isReferenceType()) {
@@ -1089,15 +1225,15 @@ void FunctionEmitter::local(const VarDecl* v) {
   }
 }
 
-// The init or increment of a for loop, which must not need tangent code.
+// The init or increment of a for loop that needs no tangent code (see needs_tangent_code).
 std::string FunctionEmitter::loop_header_part(const Stmt* s) {
   if (!s) return "";
   if (const auto* decls = dyn_cast<DeclStmt>(s)) {
     std::string text;
     for (const Decl* d : decls->decls()) {
       const auto* v = dyn_cast<VarDecl>(d);
-      if (!v || is_active(v)) {
-        error(d->getLocation(), "an active variable cannot be declared in a for-loop header; declare it before the loop");
+      if (!v) {
+        error(d->getLocation(), "this declaration is not supported in a for-loop header by frontier-ad");
         return "";
       }
       std::string part = text.empty() ? declarator(v, activity_.is_t_typed(v)) : cpp_name(v);
@@ -1106,9 +1242,164 @@ std::string FunctionEmitter::loop_header_part(const Stmt* s) {
     }
     return text;
   }
+  // A temporary in the header (a constant bound to std::min's reference) wraps it in ExprWithCleanups.
+  if (const auto* cleanups = dyn_cast<ExprWithCleanups>(s)) s = cleanups->getSubExpr();
+  if (const auto* bin = dyn_cast<BinaryOperator>(s); bin && bin->getOpcode() == BO_Comma) {
+    return loop_header_part(bin->getLHS()) + ", " + loop_header_part(bin->getRHS());  // `++i, --j`
+  }
   if (const auto* e = dyn_cast<Expr>(s)) return print(e).text;
   error(s->getBeginLoc(), "unsupported for-loop header");
   return "";
+}
+
+// True when `s` declares or assigns an active variable, or calls a routine with active arguments: it then
+// becomes several statements (temporaries, tangent loops, the primal one), which a loop header cannot hold.
+bool FunctionEmitter::needs_tangent_code(const Stmt* s) const {
+  if (!s) return false;
+  if (const auto* decls = dyn_cast<DeclStmt>(s)) {
+    for (const Decl* d : decls->decls()) {
+      if (const auto* v = dyn_cast<VarDecl>(d); v && is_active(v)) return true;
+    }
+  }
+  if (const auto* bin = dyn_cast<BinaryOperator>(s); bin && bin->isAssignmentOp()) {
+    if (const VarDecl* target = base_variable(bin->getLHS()); target && is_active(target)) return true;
+  }
+  if (const auto* call = dyn_cast<CallExpr>(s); call && user_callee(call) && refers_to_active(call))
+    return true;
+  for (const Stmt* child : s->children()) {
+    if (needs_tangent_code(child)) return true;
+  }
+  return false;
+}
+
+// A loop body, in braces; a `continue` in it (not in a nested loop) runs `before_continue` first.
+void FunctionEmitter::loop_body(const Stmt* body, const std::string& before_continue) {
+  continue_code_.push_back(before_continue);
+  const bool wrap = !isa<CompoundStmt>(body);
+  if (wrap) emit_line("{");
+  statement(body);
+  if (wrap) emit_line("}");
+  continue_code_.pop_back();
+}
+
+// `while (cond) { body step }`, or, when the condition needs code of its own (an assignment hoisted out of
+// it), `while (true) { cond_code if (!cond) break; body step }`; `continue` runs `step` first, as a for
+// loop's continue runs its increment.
+void FunctionEmitter::guarded_loop(const Code& cond, const std::string& cond_code, const Stmt* body,
+                                   const std::string& step) {
+  if (cond_code.empty()) {
+    emit_line("while (" + cond.text + ") {");
+  } else {
+    emit_line("while (true) {");
+    out_ += cond_code;
+    emit_line("if (!" + cond.at(kUnary) + ") break;");
+  }
+  loop_body(body, step);
+  out_ += step;
+  emit_line("}");
+}
+
+// A for loop as written, unless its init or increment needs tangent code (an active variable declared in the
+// header, `t *= x` as the increment) or its condition does: then
+// `{ init  while (cond) { body  increment } }`.
+void FunctionEmitter::for_loop(const ForStmt* loop) {
+  if (loop->getConditionVariable()) {
+    error(loop->getBeginLoc(), "a for loop with a condition variable is not supported by frontier-ad");
+    return;
+  }
+  Code cond = Code::atom("true");
+  const std::string cond_code = loop->getCond() ? rendered([&] { cond = print(loop->getCond()); }) : "";
+  if (cond_code.empty() && !needs_tangent_code(loop->getInit()) && !needs_tangent_code(loop->getInc())) {
+    const std::string init = loop_header_part(loop->getInit());
+    const std::string inc = loop_header_part(loop->getInc());
+    emit_line("for (" + init + "; " + (loop->getCond() ? cond.text : "") + "; " + inc + ")");
+    loop_body(loop->getBody(), "");
+    return;
+  }
+  emit_line("{");  // the scope of the variables the header declares
+  statement(loop->getInit());
+  const std::string step = rendered([&] { statement(loop->getInc()); });
+  guarded_loop(cond, cond_code, loop->getBody(), step);
+  emit_line("}");
+}
+
+void FunctionEmitter::while_loop(const WhileStmt* loop) {
+  if (loop->getConditionVariable()) {
+    error(loop->getBeginLoc(), "a while loop with a condition variable is not supported by frontier-ad");
+    return;
+  }
+  Code cond;
+  const std::string cond_code = rendered([&] { cond = print(loop->getCond()); });
+  if (!cond_code.empty()) return guarded_loop(cond, cond_code, loop->getBody(), "");
+  emit_line("while (" + cond.text + ")");
+  loop_body(loop->getBody(), "");
+}
+
+// The code a hoisted assignment in the condition needs goes at the end of the body, and before each continue.
+void FunctionEmitter::do_loop(const DoStmt* loop) {
+  Code cond;
+  const std::string cond_code = rendered([&] { cond = print(loop->getCond()); });
+  if (cond_code.empty()) {
+    emit_line("do");
+    loop_body(loop->getBody(), "");
+  } else {
+    emit_line("do {");
+    loop_body(loop->getBody(), cond_code);
+    out_ += cond_code;
+    emit_line("}");
+  }
+  emit_line("while (" + cond.text + ");");
+}
+
+// Emits `case K:` or `default:` and returns the statement the label is on.
+const Stmt* FunctionEmitter::switch_label(const SwitchCase* label) {
+  if (const auto* c = dyn_cast<CaseStmt>(label)) {
+    if (c->caseStmtIsGNURange()) error(c->getBeginLoc(), "case ranges are not supported by frontier-ad");
+    emit_line("case " + print(c->getLHS()).text + ":");
+  } else {
+    emit_line("default:");
+  }
+  return label->getSubStmt();
+}
+
+// A switch as written: labels, breaks and fall-through keep their places, and a `continue` in it belongs to
+// the enclosing loop. The statements after each label go in a block of their own, since their tangent code
+// declares temporaries and tangents, which a jump to a later label must not cross; a variable the user
+// declares after a label is in scope up to the next label only, as C++ requires already.
+void FunctionEmitter::switch_statement(const SwitchStmt* s) {
+  if (s->getInit() || s->getConditionVariable()) {
+    error(s->getBeginLoc(),
+          "switch with an initialiser or a condition variable is not supported by frontier-ad");
+    return;
+  }
+  const auto* body = dyn_cast<CompoundStmt>(s->getBody());
+  if (!body) {
+    error(s->getBody()->getBeginLoc(), "the body of a switch must be a block for frontier-ad");
+    return;
+  }
+  emit_line("switch (" + print(s->getCond()).text + ") {");
+  bool open = false;
+  auto close = [&] {
+    if (open) emit_line("}");
+    open = false;
+  };
+  for (const Stmt* child : body->body()) {
+    const Stmt* stmt = child;
+    while (const auto* label = dyn_cast<SwitchCase>(stmt)) {
+      close();
+      stmt = switch_label(label);
+    }
+    if (is_fallthrough(stmt)) {
+      close();
+      emit_line("[[fallthrough]];");
+      continue;
+    }
+    if (!open) emit_line("{");
+    open = true;
+    statement(stmt);
+  }
+  close();
+  emit_line("}");
 }
 
 void FunctionEmitter::statement(const Stmt* s) {
@@ -1158,48 +1449,43 @@ void FunctionEmitter::statement(const Stmt* s) {
     if (!isa<CompoundStmt>(branch->getThen())) emit_line("}");
     if (const Stmt* otherwise = branch->getElse()) {
       emit_line("else");
-      const bool wrap = !isa<CompoundStmt>(otherwise) && !isa<IfStmt>(otherwise);
+      // An `else if` stays one, unless its condition needs statements of its own (a hoisted assignment).
+      const auto* chained = dyn_cast<IfStmt>(otherwise);
+      const bool wrap =
+          !isa<CompoundStmt>(otherwise) && !(chained && !needs_tangent_code(chained->getCond()));
       if (wrap) emit_line("{");
       statement(otherwise);
       if (wrap) emit_line("}");
     }
     return;
   }
-  if (const auto* loop = dyn_cast<ForStmt>(s)) {
-    if (loop->getConditionVariable()) {
-      error(s->getBeginLoc(), "a for loop with a condition variable is not supported by frontier-ad");
-      return;
-    }
-    const std::string init = loop_header_part(loop->getInit());
-    const std::string cond = loop->getCond() ? print(loop->getCond()).text : "";
-    const std::string inc = loop_header_part(loop->getInc());
-    emit_line("for (" + init + "; " + cond + "; " + inc + ")");
-    if (!isa<CompoundStmt>(loop->getBody())) emit_line("{");
-    statement(loop->getBody());
-    if (!isa<CompoundStmt>(loop->getBody())) emit_line("}");
+  if (const auto* loop = dyn_cast<ForStmt>(s)) return for_loop(loop);
+  if (const auto* loop = dyn_cast<WhileStmt>(s)) return while_loop(loop);
+  if (const auto* loop = dyn_cast<DoStmt>(s)) return do_loop(loop);
+  if (const auto* sw = dyn_cast<SwitchStmt>(s)) return switch_statement(sw);
+  if (isa<SwitchCase>(s)) {
+    error(s->getBeginLoc(),
+          "a case label inside a nested statement of its switch is not supported by frontier-ad");
     return;
   }
-  if (const auto* loop = dyn_cast<WhileStmt>(s)) {
-    if (loop->getConditionVariable()) {
-      error(s->getBeginLoc(), "a while loop with a condition variable is not supported by frontier-ad");
-      return;
-    }
-    emit_line("while (" + print(loop->getCond()).text + ")");
-    if (!isa<CompoundStmt>(loop->getBody())) emit_line("{");
-    statement(loop->getBody());
-    if (!isa<CompoundStmt>(loop->getBody())) emit_line("}");
-    return;
-  }
-  if (const auto* loop = dyn_cast<DoStmt>(s)) {
-    emit_line("do");
-    if (!isa<CompoundStmt>(loop->getBody())) emit_line("{");
-    statement(loop->getBody());
-    if (!isa<CompoundStmt>(loop->getBody())) emit_line("}");
-    emit_line("while (" + print(loop->getCond()).text + ");");
-    return;
+  if (is_fallthrough(s)) return emit_line("[[fallthrough]];");
+  if (const auto* attributed = dyn_cast<AttributedStmt>(s)) {
+    return statement(attributed->getSubStmt());  // [[likely]] and the like change no value
   }
   if (isa<BreakStmt>(s)) return emit_line("break;");
-  if (isa<ContinueStmt>(s)) return emit_line("continue;");
+  if (isa<ContinueStmt>(s)) {
+    if (continue_code_.empty() || continue_code_.back().empty()) return emit_line("continue;");
+    // The code may declare temporaries, which the loop's own copy of it declares again: give them a scope.
+    // (A continue is never the only statement of an unbraced body: if, loops and cases add braces.)
+    const std::string& code = continue_code_.back();
+    const bool declares =
+        code.find("const ") != std::string::npos || code.find("LocalTangent") != std::string::npos;
+    if (declares) emit_line("{");
+    out_ += code;
+    emit_line("continue;");
+    if (declares) emit_line("}");
+    return;
+  }
   if (isa<NullStmt>(s)) return;
   if (isa<GotoStmt>(s) || isa<IndirectGotoStmt>(s)) {
     error(s->getBeginLoc(), "goto is not supported by frontier-ad");
@@ -1207,10 +1493,6 @@ void FunctionEmitter::statement(const Stmt* s) {
   }
   if (isa<LabelStmt>(s)) {
     error(s->getBeginLoc(), "labels (goto targets) are not supported by frontier-ad");
-    return;
-  }
-  if (isa<SwitchStmt>(s)) {
-    error(s->getBeginLoc(), "switch is not supported by frontier-ad; use if/else");
     return;
   }
   if (isa<CXXForRangeStmt>(s)) {
@@ -1224,6 +1506,10 @@ void FunctionEmitter::statement(const Stmt* s) {
   if (const auto* e = dyn_cast<Expr>(s)) {
     const Expr* bare = e->IgnoreParens();
     if (const auto* cleanups = dyn_cast<ExprWithCleanups>(bare)) bare = cleanups->getSubExpr();
+    if (const auto* bin = dyn_cast<BinaryOperator>(bare); bin && bin->getOpcode() == BO_Comma) {
+      statement(bin->getLHS());  // `a = x, b = y;` is `a = x; b = y;`: the comma sequences them
+      return statement(bin->getRHS());
+    }
     if (const auto* bin = dyn_cast<BinaryOperator>(bare); bin && bin->isAssignmentOp()) return assignment(bin);
     if (const auto* call = dyn_cast<CallExpr>(bare); call && user_callee(call) && refers_to_active(call)) {
       std::string text;

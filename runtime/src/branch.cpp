@@ -10,18 +10,12 @@
 #include <stdexcept>
 
 #include "frontier/bifurcation.hpp"
+#include "frontier/gauss_legendre.hpp"
 
 namespace frontier {
 
 namespace {
 
-// 8-point Gauss-Legendre nodes and weights on [-1, 1].
-constexpr double kGaussNodes[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
-                                   -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
-                                   0.7966664774136267,  0.9602898564975363};
-constexpr double kGaussWeights[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
-                                     0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
-                                     0.2223810344533745, 0.1012285362903763};
 constexpr int kQuadraturePieces = 8;
 
 // Bisection to rounding on [lo, hi] of a function with f(lo) and f(hi) of opposite signs.
@@ -106,8 +100,9 @@ double Branch::arclength_in_patch(std::size_t i, double a) const {
     const std::vector<double>& q = speed2_[i];
     for (int piece = 0; piece < kQuadraturePieces; ++piece) {
       const double mid = h * (piece + 0.5);
-      for (int g = 0; g < 8; ++g)
-        s += kGaussWeights[g] * 0.5 * h * std::sqrt(std::max(0.0, horner(q, mid + 0.5 * h * kGaussNodes[g])));
+      for (int g = 0; g < kGaussLegendrePoints; ++g)
+        s += kGaussLegendreWeights[g] * 0.5 * h *
+             std::sqrt(std::max(0.0, horner(q, mid + 0.5 * h * kGaussLegendreNodes[g])));
     }
     return s;
   }
@@ -115,9 +110,9 @@ double Branch::arclength_in_patch(std::size_t i, double a) const {
   Eigen::VectorXd U(p.coefficients.rows()), dU(p.coefficients.rows());
   for (int piece = 0; piece < kQuadraturePieces; ++piece) {
     const double mid = h * (piece + 0.5);
-    for (int g = 0; g < 8; ++g) {
-      p.evaluate(mid + 0.5 * h * kGaussNodes[g], U.data(), dU.data());
-      s += kGaussWeights[g] * 0.5 * h * dU.norm();
+    for (int g = 0; g < kGaussLegendrePoints; ++g) {
+      p.evaluate(mid + 0.5 * h * kGaussLegendreNodes[g], U.data(), dU.data());
+      s += kGaussLegendreWeights[g] * 0.5 * h * dU.norm();
     }
   }
   return s;
@@ -212,9 +207,46 @@ Patch hermite_bridge(const Residual& residual, const Eigen::VectorXd& P, const E
   bridge.coefficients.col(2) = (3 * (Q - P) / h - 2 * tP - tQ) / h;
   bridge.coefficients.col(3) = (tP + tQ - 2 * (Q - P) / h) / (h * h);
   bridge.a_max = h;
-  for (int i = 0; i <= 8; ++i) {
+  // Off the curve a cubic's residual is a smooth bump between its two ends (O(h^4) where the tangents are
+  // exact), so this many evenly spaced checks find its largest value.
+  constexpr int kChecks = 16;
+  for (int i = 0; i <= kChecks; ++i) {
     bridge.residual_max =
-        std::max(bridge.residual_max, residual(bridge.at(h * i / 8)).lpNorm<Eigen::Infinity>());
+        std::max(bridge.residual_max, residual(bridge.at(h * i / kChecks)).lpNorm<Eigen::Infinity>());
+  }
+  return bridge;
+}
+
+Patch bridge_from_point(const Residual& residual, const Eigen::VectorXd& N, const Patch& series, int order) {
+  const Eigen::VectorXd V = series.start();
+  const Eigen::VectorXd U1 = series.tangent();
+  const int m = std::clamp(order, 1, series.order());
+  // p(a) = sum_{k <= m} a^k U_k + a^(m+1) c reaches N at a = h, its projection on U_1 (the U_k of higher
+  // order are orthogonal to U_1, so c is too); q(b) = p(h - b) runs from N to V.
+  const double h = (N - V).dot(U1);
+  Eigen::MatrixXd c(V.size(), m + 2);
+  c.leftCols(m + 1) = series.coefficients.leftCols(m + 1);
+  Eigen::VectorXd reached = Eigen::VectorXd::Zero(V.size());
+  for (int k = m; k >= 0; --k) reached = reached * h + c.col(k);
+  c.col(m + 1) = (N - reached) / std::pow(h, m + 1);
+  // The Taylor shift: q's coefficient j is (-1)^j sum_{k >= j} binomial(k, j) h^(k - j) c_k.
+  Patch bridge;
+  bridge.coefficients = Eigen::MatrixXd::Zero(V.size(), m + 2);
+  for (int j = 0; j <= m + 1; ++j) {
+    double binomial = 1.0, power = 1.0;  // binomial(k, j), h^(k - j) for k = j
+    for (int k = j; k <= m + 1; ++k) {
+      bridge.coefficients.col(j) += binomial * power * c.col(k);
+      binomial = binomial * (k + 1) / (k + 1 - j);
+      power *= h;
+    }
+    if (j % 2 == 1) bridge.coefficients.col(j) *= -1.0;
+  }
+  bridge.a_max = h;
+  bridge.kind = Patch::Kind::kBridge;
+  constexpr int kChecks = 16;
+  for (int i = 0; i <= kChecks; ++i) {
+    bridge.residual_max =
+        std::max(bridge.residual_max, residual(bridge.at(h * i / kChecks)).lpNorm<Eigen::Infinity>());
   }
   return bridge;
 }
@@ -307,6 +339,57 @@ CorrectedEnd limit_gap(const Residual& residual, Patch& p, double max_gap, doubl
   }
   out.a_max = -1.0;  // the range was shortened after the last check
   return out;
+}
+
+// A step over a singular point ahead of a series patch p: p is cut at a_cut, and a Hermite bridge joins
+// P = p(a_cut) to Q, the point P + 2 d0 t_P corrected onto the curve, when det [J; t^T] changes sign
+// between them (a simple bifurcation point between).
+struct StepOver {
+  double a_cut = 0.0;
+  Patch bridge;
+  Eigen::VectorXd Q, tQ;
+};
+
+std::optional<StepOver> bridge_ahead(const Residual& residual, const Patch& p, double a_cut, double d0,
+                                     double eps) {
+  const Eigen::VectorXd P = p.at(a_cut);
+  const Eigen::VectorXd tP = p.derivative(a_cut).normalized();
+  Eigen::VectorXd Q = P + 2 * d0 * tP;
+  if (!correct(residual, Q, tP, eps)) return std::nullopt;
+  const double det_P = bordered_determinant(residual, P, tP);
+  const double det_Q = bordered_determinant(residual, Q, tP);
+  if (sign_of(det_P) == sign_of(det_Q)) return std::nullopt;
+  std::optional<Eigen::VectorXd> tQ = tangent_at(residual.jacobian(Q), tP);
+  if (!tQ) return std::nullopt;
+  StepOver out{a_cut, hermite_bridge(residual, P, tP, Q, *tQ), std::move(Q), *std::move(tQ)};
+  out.bridge.kind = Patch::Kind::kBridge;
+  out.bridge.determinant = det_P;
+  return out;
+}
+
+// Halvings of the step over a singular point tried until its bridge meets the tolerance: a cubic between
+// two points of the curve leaves it by O(d0^4), so each halving gains a factor of 16.
+constexpr int kStepOverHalvings = 8;
+
+// The step over a singular point at a = a_point of p (or just past the patch), from d0 before it: the
+// step is halved until the bridge's residual, checked along it, meets eps. A shorter step needs p to
+// reach nearer the point: where it does not, nothing is returned and the next patch comes nearer. Where
+// no step meets eps, the best one is returned (its residual is what the branch then carries, and what
+// the graph's residual figure reports).
+std::optional<StepOver> step_over_point(const Residual& residual, const Patch& p, double a_point, double d0,
+                                        double eps) {
+  std::optional<StepOver> best;
+  for (int halving = 0; halving <= kStepOverHalvings; ++halving, d0 *= 0.5) {
+    if (halving > 0 && a_point - d0 > p.a_max) return std::nullopt;
+    std::optional<StepOver> step = bridge_ahead(residual, p, std::clamp(a_point - d0, 0.0, p.a_max), d0, eps);
+    if (!step) {
+      if (halving == 0) return std::nullopt;
+      continue;
+    }
+    if (step->bridge.residual_max <= eps) return step;
+    if (!best || step->bridge.residual_max < best->bridge.residual_max) best = std::move(step);
+  }
+  return best;
 }
 
 // Records a crossing located on `piece` (the last patch of the branch) between a = lo and a = hi.
@@ -562,44 +645,30 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
     }
 
     const double jump = options.jump_radius * options.anm.scale;
-    // Steps over a singular point ahead of the patch, at distance d0 past a_cut: the patch is cut at a_cut,
-    // and a Hermite bridge joins P = U(a_cut) to Q, the point P + 2 d0 t_P corrected onto the curve, when
-    // det [J; t^T] changes sign between them (a simple bifurcation point between). The crossing is located
-    // on the bridge. Returns false when it does not apply; `stop` when the branch ends there.
-    bool stop = false;
-    auto step_over = [&](double a_cut, double d0) {
-      const Eigen::VectorXd P = p.at(a_cut);
-      const Eigen::VectorXd tP = p.derivative(a_cut).normalized();
-      Eigen::VectorXd Q = P + 2 * d0 * tP;
-      if (!correct(residual, Q, tP, eps)) return false;
-      const double det_P = bordered_determinant(residual, P, tP);
-      const double det_Q = bordered_determinant(residual, Q, tP);
-      if (sign_of(det_P) == sign_of(det_Q)) return false;
-      const std::optional<Eigen::VectorXd> tQ = tangent_at(residual.jacobian(Q), tP);
-      if (!tQ) return false;
-      p.a_max = a_cut;
+    // Cuts p where `step` leaves it and goes on past the bridge; false when the branch ends at the
+    // crossing located on the bridge.
+    auto take_step = [&](StepOver over) {
+      p.a_max = over.a_cut;
       branch.append(std::move(p));
-      Patch bridge = hermite_bridge(residual, P, tP, Q, *tQ);
-      bridge.kind = Patch::Kind::kBridge;
-      bridge.determinant = det_P;
-      branch.append(bridge);
-      Crossing c = crossing_on(residual, branch, branch.patches.back(), 0.0, bridge.a_max, eps, options);
+      branch.append(std::move(over.bridge));
+      Crossing c = crossing_on(residual, branch, branch.patches.back(), 0.0, branch.patches.back().a_max, eps,
+                               options);
       branch.crossings.push_back(c);
+      U = std::move(over.Q);
+      t = std::move(over.tQ);
       if (options.on_crossing && !options.on_crossing(c)) {
         branch.end = BranchEnd::kReachedTraced;
         branch.message = "reached a bifurcation point from which this direction is already traced";
-        stop = true;
+        return false;
       }
-      U = Q;
-      t = *tQ;
       return true;
     };
     // A bifurcation point ahead: step over it.
     if (const std::optional<double> alpha = geometric_series_ratio(p);
         alpha && *alpha > 0 && *alpha <= p.a_max + jump) {
-      const double d0 = std::min(jump, 0.5 * *alpha);
-      if (step_over(std::min(p.a_max, std::max(0.0, *alpha - d0)), d0)) {
-        if (stop) return branch;
+      if (std::optional<StepOver> over =
+              step_over_point(residual, p, *alpha, std::min(jump, 0.5 * *alpha), eps)) {
+        if (!take_step(*std::move(over))) return branch;
         continue;
       }
     }
@@ -638,9 +707,9 @@ Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const E
     // short of the point and bridged over it like a point seen ahead.
     if (p.kind == Patch::Kind::kSeries &&
         !tangent_at(end_known() ? end_of_patch.J : residual.jacobian(p.end()), p.derivative(p.a_max))) {
-      const double d0 = std::min(jump, 0.5 * p.a_max);
-      if (step_over(p.a_max - d0, d0)) {
-        if (stop) return branch;
+      if (std::optional<StepOver> over =
+              step_over_point(residual, p, p.a_max, std::min(jump, 0.5 * p.a_max), eps)) {
+        if (!take_step(*std::move(over))) return branch;
         continue;
       }
       branch.append(std::move(p));

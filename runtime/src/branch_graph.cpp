@@ -275,13 +275,62 @@ std::vector<Eigen::VectorXd> perturbed_tangents(const Residual& residual, const 
 // step away from a node. Below kStill the direction moves only the auxiliary unknowns.
 constexpr double kStill = 1e-3;
 // How far above the corrector's tolerance R may be on a branch of a pinned system (sheet_system below).
-constexpr double kPinnedSlack = 10.0;
+constexpr double kPinnedSlack = kPinnedResidualSlack;
 // A degenerate node is refined to this residual (times the scale), and moved only this far (times the
 // scale): farther, Gauss-Newton went to another point.
 constexpr double kRefinedResidual = 1e-12;
 constexpr double kRefinedDistance = 1e-3;
-// Steps off a node tried for its bridge: GraphOptions::start_offset, then 10, 100, ... times shorter.
-constexpr int kBridgeAttempts = 4;
+// Steps off a node tried for its bridge: GraphOptions::start_offset, then shorter by kBridgeShrink each
+// time. Where the tangent is exact the bridge leaves the curve by O(offset^4); at a degenerate node its
+// tangent may be off by 1e-3 or so, and the bridge leaves it by that much times its length.
+constexpr int kBridgeAttempts = 9;
+constexpr double kBridgeShrink = 0.3;
+// The highest order of the series at the first point of a branch that a lead-in bridge follows back to
+// its node.
+constexpr int kLeadInSeriesOrder = 8;
+// The bridge off a node N along t to the first point V of its branch, and the branch's tangent there.
+struct LeadIn {
+  Patch bridge;
+  Eigen::VectorXd V, tV;
+};
+
+// The lead-in off N along t: V is N + offset t corrected onto `system` (the system the branch is traced
+// on), and the bridge must hold R, the boundary system, to the tolerance. Two kinds of bridge are tried at
+// each offset: the Hermite cubic with N's tangent, and the series at V followed back to N to increasing
+// orders (for a tangent at N that is off, as at a degenerate node); the offset shrinks until one holds. Where
+// none does, the best is returned: the branch carries its residual, and the graph's figure reports it.
+std::optional<LeadIn> lead_in_from_node(const Residual& R, const Residual& system, const Eigen::VectorXd& N,
+                                        const Eigen::VectorXd& t, double offset, const AnmOptions& anm) {
+  const double eps = anm.tolerance * anm.scale;
+  std::optional<LeadIn> best;
+  auto keep = [&best](Patch bridge, const Eigen::VectorXd& V, const Eigen::VectorXd& tV) {
+    if (best && bridge.residual_max >= best->bridge.residual_max) return;
+    bridge.kind = Patch::Kind::kBridge;
+    best = LeadIn{std::move(bridge), V, tV};
+  };
+  for (int attempt = 0; attempt < kBridgeAttempts; ++attempt, offset *= kBridgeShrink) {
+    Eigen::VectorXd V = N + offset * t;
+    // Where J is near singular the correction may converge far away, on another part of the set.
+    if (!correct(system, V, t, eps) || (V - N).norm() > 2 * offset) continue;
+    const std::optional<Eigen::VectorXd> tV = tangent_at(system.jacobian(V), t);
+    if (!tV) continue;
+    keep(hermite_bridge(R, N, t, V, *tV), V, *tV);
+    if (best->bridge.residual_max <= eps) return best;
+    try {
+      // Low orders first: the series at V may not converge as far as N, which is a singular point.
+      const Patch series = compute_patch(system, V, -*tV, anm);
+      if ((N - V).dot(series.tangent()) <= 0) continue;
+      for (int order = 2; order <= std::min(series.order(), kLeadInSeriesOrder); ++order) {
+        keep(bridge_from_point(R, N, series, order), V, *tV);
+        if (best->bridge.residual_max <= eps) return best;
+      }
+    } catch (const std::runtime_error&) {
+      continue;  // J singular at V: no series there
+    }
+  }
+  return best;
+}
+
 Eigen::VectorXd configuration_motion(const GraphOptions& options, const Eigen::VectorXd& U,
                                      const Eigen::VectorXd& t, double scale) {
   const double h = options.start_offset * scale;
@@ -844,31 +893,15 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
         visits[visit].auxiliary_from = start.node;
       }
       const Residual& system = sheet ? *sheet : residual;
-      // The bridge from the node to the first corrected point must stay on the curve to the tolerance.
-      // At a degenerate node the tangent can be off by 1e-3 or so (from the bifurcation equation, or
-      // because it also turns ξ where the system is pinned), and the bridge leaves the curve by that much
-      // times its length: the step is shortened until the bridge holds, by 10 at a time.
-      std::optional<Eigen::VectorXd> tU;
-      for (int attempt = 0; attempt < kBridgeAttempts; ++attempt, offset *= 0.1) {
-        Eigen::VectorXd V = start.U + offset * t;
-        // Where J is near singular the correction may converge far away, on another part of the set.
-        if (!correct(system, V, t, eps) || (V - start.U).norm() > 2 * offset) continue;
-        const std::optional<Eigen::VectorXd> tV = tangent_at(system.jacobian(V), t);
-        if (!tV) continue;
-        Patch bridge = hermite_bridge(system, start.U, t, V, *tV);
-        if (tU && bridge.residual_max >= lead_in.residual_max) continue;
-        U = V;
-        tU = tV;
-        lead_in = std::move(bridge);
-        if (lead_in.residual_max <= kPinnedSlack * eps) break;
-      }
-      if (!tU) {
+      std::optional<LeadIn> off = lead_in_from_node(residual, system, start.U, t, offset, options.branch.anm);
+      if (!off) {
         graph.notes.push_back("could not leave node " + std::to_string(start.node) +
                               " along one of its tangents");
         continue;
       }
-      lead_in.kind = Patch::Kind::kBridge;
-      t = *tU;
+      U = std::move(off->V);
+      lead_in = std::move(off->bridge);
+      t = std::move(off->tV);
     }
 
     std::vector<std::pair<int, double>> met;  // node ids and arclengths of the crossings
@@ -956,6 +989,7 @@ BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, co
       }
     }
     if (sheet) {
+      ++graph.pinned_branches;
       std::size_t keep = 0;
       for (; keep < branch.patches.size(); ++keep) {
         const Patch& p = branch.patches[keep];

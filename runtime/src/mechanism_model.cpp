@@ -2,6 +2,7 @@
 #include "frontier/mechanism_model.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <type_traits>
 
@@ -269,6 +270,14 @@ Eigen::VectorXd MechanismModel::checked_start(const std::vector<double>& paramet
     throw MechanismError(out.str());
   }
   return U;
+}
+
+double MechanismModel::start_residual(const std::vector<double>& parameters) const {
+  if (spec_.start.empty() || !serial_) return std::numeric_limits<double>::infinity();
+  const Eigen::VectorXd U = Eigen::Map<const Eigen::VectorXd>(spec_.start.data(), unknowns());
+  Eigen::VectorXd R(static_cast<Eigen::Index>(equation_names().size()));
+  serial_.value(U.data(), parameters.data(), R.data());
+  return R.lpNorm<Eigen::Infinity>();
 }
 
 }  // namespace frontier

@@ -43,6 +43,10 @@ Eigen::VectorXd sample_inputs(const MechanismModel& m, Samples& rng) {
   return v;
 }
 
+constexpr int kLoopProjectionIterations = 50;
+// Configurations sampled with each limited joint at each of its limits (compute_boundary).
+constexpr int kLimitSamples = 2;
+
 // Outputs u with RW(u, v) = 0 by Newton's method in u from `guess` (central differences: the loop equations
 // are cheap, and this only has to find a point, not be exact to rounding; the projection that follows is).
 std::optional<Eigen::VectorXd> solve_outputs(
@@ -66,6 +70,49 @@ std::optional<Eigen::VectorXd> solve_outputs(
     }
     u -= J.colPivHouseholderQr().solve(R);
   }
+  return std::nullopt;
+}
+
+// A configuration (u, v) with RW(u, v) = 0 near (guess, v) by minimum-norm Gauss-Newton in u and v
+// together: where there are more loop equations than outputs (a platform with more legs than outputs) a
+// sampled v fixes u over-determined and solves nothing, and where v alone cannot be assembled the loop
+// equations still pass near it. Central differences, as in solve_outputs.
+std::optional<std::pair<Eigen::VectorXd, Eigen::VectorXd>> project_onto_loops(
+    const std::function<void(const double*, const double*, double*)>& loop, Eigen::VectorXd u,
+    Eigen::VectorXd v, int equations) {
+  const Eigen::Index nu = u.size(), nv = v.size();
+  Eigen::VectorXd R(equations), Rp(equations), Rm(equations);
+  for (int it = 0; it < kLoopProjectionIterations; ++it) {
+    loop(u.data(), v.data(), R.data());
+    if (!R.allFinite()) return std::nullopt;
+    if (R.lpNorm<Eigen::Infinity>() <= 1e-12 * (1 + u.lpNorm<Eigen::Infinity>())) return std::pair(u, v);
+    Eigen::MatrixXd J(equations, nu + nv);
+    for (Eigen::Index j = 0; j < nu + nv; ++j) {
+      Eigen::VectorXd up = u, um = u, vp = v, vm = v;
+      double& xp = j < nu ? up[j] : vp[j - nu];
+      double& xm = j < nu ? um[j] : vm[j - nu];
+      const double h = 1e-6 * std::max(1.0, std::fabs(xp));
+      xp += h;
+      xm -= h;
+      loop(up.data(), vp.data(), Rp.data());
+      loop(um.data(), vm.data(), Rm.data());
+      J.col(j) = (Rp - Rm) / (2 * h);
+    }
+    const Eigen::VectorXd step = J.completeOrthogonalDecomposition().solve(R);
+    u -= step.head(nu);
+    v -= step.tail(nv);
+  }
+  return std::nullopt;
+}
+
+// A configuration from the sampled inputs v: where the loop equations are as many as the outputs, the
+// outputs solved for at v (none where v cannot be assembled: the samples stay uniform in the joint
+// space); else the nearest point of the loop equations in (u, v).
+std::optional<std::pair<Eigen::VectorXd, Eigen::VectorXd>> sample_configuration(
+    const std::function<void(const double*, const double*, double*)>& loop, const Eigen::VectorXd& v,
+    const Eigen::VectorXd& guess, int equations) {
+  if (equations != guess.size()) return project_onto_loops(loop, guess, v, equations);
+  if (const auto u = solve_outputs(loop, v, guess, equations)) return std::pair(*u, v);
   return std::nullopt;
 }
 
@@ -134,8 +181,54 @@ Eigen::VectorXd principal_inputs(const MechanismModel& mechanism, Eigen::VectorX
 constexpr double kParallelRayStep = 0.02;
 constexpr double kSameAssembly = 0.5;
 
+// How close to the boundary system (times the scale) a declared start must be to be taken as it is.
+constexpr double kDeclaredStartTolerance = 1e-8;
+
+// |R|∞ over everything the graph holds, as a reader of its patches would evaluate it: every patch at
+// kResidualPoints + 1 evenly spaced parameters of [0, a_max] (the written samples and cut points are
+// points of the patches), and every node.
+constexpr int kResidualPoints = 32;
+double largest_residual(const Residual& residual, const BranchGraph& graph) {
+  double worst = 0;
+  for (const Branch& b : graph.branches) {
+    for (const Patch& p : b.patches) {
+      for (int k = 0; k <= kResidualPoints; ++k)
+        worst = std::max(worst, residual(p.at(p.a_max * k / kResidualPoints)).lpNorm<Eigen::Infinity>());
+    }
+  }
+  for (const GraphNode& n : graph.nodes) worst = std::max(worst, residual(n.U).lpNorm<Eigen::Infinity>());
+  return worst;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// A slice on which no start was found. The sampled configurations say what was searched: where some lie
+// on either side of the plane, the plane cuts the workspace (the image of a connected configuration space
+// is connected), and the slice is reported incomplete; where all lie on one side, it is taken as empty,
+// with the distances that say how far the samples stayed from it. Nothing here proves a slice empty.
+void report_no_start_on_slice(
+    WorkspaceBoundary& out, const SlicePlane& plane,
+    const std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>>& configurations) {
+  double below = std::numeric_limits<double>::infinity(), above = -below;
+  for (const auto& [u, v] : configurations) {
+    const double d = plane.normal.dot(u.head<3>() - plane.origin);
+    below = std::min(below, d);
+    above = std::max(above, d);
+  }
+  if (below < 0 && above > 0) {
+    out.failure = fmt::format(
+        "no start was found on the slice {}, although {} sampled configurations lie on both sides of its "
+        "plane (signed distances {:.3g} to {:.3g}): the plane cuts the workspace, and the slice is "
+        "incomplete. Try more samples (--seeds)",
+        plane.label(), configurations.size(), below, above);
+    return;
+  }
+  out.notes.push_back(fmt::format(
+      "no start on the slice {}: all {} sampled configurations lie on one side of its plane (signed "
+      "distances {:.3g} to {:.3g}), and none of their projections reached it; the slice is taken as empty",
+      plane.label(), configurations.size(), below, above));
 }
 
 }  // namespace
@@ -196,10 +289,10 @@ OutputRange sampled_output_range(const MechanismModel& mechanism, const std::vec
   Samples rng(seed);
   Eigen::VectorXd guess = Eigen::VectorXd::Zero(nu);
   for (int k = 0; k < samples; ++k) {
-    if (const auto u = solve_outputs(loop, sample_inputs(mechanism, rng), guess, ne)) {
-      range.lower = range.lower.cwiseMin(*u);
-      range.upper = range.upper.cwiseMax(*u);
-      guess = *u;
+    if (const auto c = sample_configuration(loop, sample_inputs(mechanism, rng), guess, ne)) {
+      range.lower = range.lower.cwiseMin(c->first);
+      range.upper = range.upper.cwiseMax(c->first);
+      guess = c->first;
     }
   }
   return range;
@@ -275,9 +368,9 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
     const Eigen::VectorXd v = sample_inputs(mechanism, rng);
     const Eigen::VectorXd guess =
         configurations.empty() ? Eigen::VectorXd(Eigen::VectorXd::Zero(nu)) : configurations.back().first;
-    if (const auto u = solve_outputs(loop, v, guess, ne)) {
-      configurations.emplace_back(*u, v);
-      extent = std::max(extent, u->lpNorm<Eigen::Infinity>());
+    if (auto c = sample_configuration(loop, v, guess, ne)) {
+      extent = std::max(extent, c->first.lpNorm<Eigen::Infinity>());
+      configurations.push_back(*std::move(c));
     }
   }
   out.scale = extent > 0 ? extent : 1.0;
@@ -298,11 +391,22 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
     }
     seeds.push_back(Seed{U, direction});
   };
+  // A declared start is a hint: at other parameters than the ones it was written for it may solve
+  // nothing, and the starts are then searched for as if none were declared.
   if (!mechanism.spec().start.empty() && serial && !request.slice) {
-    Eigen::VectorXd U = mechanism.checked_start(out.parameters, 1e-8 * out.scale);
-    correct(residual, U, Eigen::VectorXd::Unit(U.size(), 0), eps);
-    out.start = U;
-    seed_at(U);
+    const double off = mechanism.start_residual(out.parameters);
+    if (off <= kDeclaredStartTolerance * out.scale) {
+      Eigen::VectorXd U = mechanism.checked_start(out.parameters, kDeclaredStartTolerance * out.scale);
+      correct(residual, U, Eigen::VectorXd::Unit(U.size(), 0), eps);
+      out.start = U;
+      seed_at(U);
+    } else {
+      out.notes.push_back(fmt::format(
+          "the declared start point does not solve the boundary system at these parameters (|R| = {:.3g}); "
+          "starts were searched for as if none were declared",
+          off));
+      say(out.notes.back());
+    }
   }
   int projected = 0, shot = 0;
   // A configuration (u, v) made a point of the system: ξ the left singular vector of the smallest singular
@@ -323,6 +427,28 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
   };
   for (std::size_t k = 0; k < configurations.size() && static_cast<int>(k) < request.sample_seeds; ++k) {
     projected += project_configuration(configurations[k].first, configurations[k].second) ? 1 : 0;
+  }
+  // A joint at a limit (v = ±π/2, where dθ/dv = 0) empties a column of R_v; where R_v has no more
+  // columns than rows, that alone makes it rank deficient, and the configurations with the joint there
+  // form curves of the serial system that may touch nothing else: a leg of a platform at its shortest all
+  // round a hole inside the workspace. Uniform samples come near such a curve only by chance, so each
+  // limit of each joint is sampled on its own. Not yet on slices: there a seed with its joints at their
+  // limits may lie at a point where every joint is, and the graph does not yet leave every node it then
+  // finds there.
+  if (serial && nv <= ne && !request.slice) {
+    for (int k = 0; k < kLimitSamples; ++k) {
+      for (int i = 0; i < nv; ++i) {
+        if (!mechanism.spec().joints[static_cast<std::size_t>(i)].limited) continue;
+        for (const double limit : {-M_PI / 2, M_PI / 2}) {
+          Eigen::VectorXd v = sample_inputs(mechanism, rng);
+          v[i] = limit;
+          const Eigen::VectorXd guess = configurations.empty() ? Eigen::VectorXd(Eigen::VectorXd::Zero(nu))
+                                                               : configurations.front().first;
+          if (const auto c = sample_configuration(loop, v, guess, ne))
+            projected += project_configuration(c->first, c->second) ? 1 : 0;
+        }
+      }
+    }
   }
   // Rays: from a reachable point of the plane, bisection on reachability (inverse kinematics) along evenly
   // spaced directions finds points where reachability changes, which are on the boundary. Joint-space
@@ -426,13 +552,17 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
     }
   }
   if (seeds.empty()) {
-    if (!serial || request.slice) {
-      // Not an error: a serial arm has no parallel singularities, and a slice may miss the workspace.
+    if (serial && request.slice) {
+      report_no_start_on_slice(out, *request.slice, configurations);
+      say(out.failure.empty() ? out.notes.back() : out.failure);
+      return out;
+    }
+    if (!serial) {
+      // Not an error: a serial arm has no parallel singularities.
       out.notes.push_back(fmt::format(
-          "no joint-space sample projects onto the {} system{}: it has no solutions near them, and most "
-          "likely none at all{}",
-          to_string(request.kind), request.slice ? " of the slice " + request.slice->label() : "",
-          request.slice ? " (the slice misses the workspace)" : ""));
+          "no joint-space sample projects onto the {} system: it has no solutions near them, and maybe "
+          "none at all",
+          to_string(request.kind)));
       say(out.notes.back());
       return out;
     }
@@ -454,20 +584,24 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
   const auto t0 = std::chrono::steady_clock::now();
   out.graph = explore(residual, seeds, options);
   out.seconds_graph = seconds_since(t0);
-  for (const Branch& b : out.graph.branches) {
-    out.patches += static_cast<int>(b.patches.size());
-    for (const Eigen::VectorXd& U : b.samples(0.01 * out.scale)) {
-      out.max_residual = std::max(out.max_residual, residual(U).lpNorm<Eigen::Infinity>());
-    }
-  }
+  for (const Branch& b : out.graph.branches) out.patches += static_cast<int>(b.patches.size());
+  out.max_residual = largest_residual(residual, out.graph);
   // Branches that ended early, counted by reason: one line of failure, with its advice once.
   if (const std::string early = early_ends(out.graph); !early.empty()) {
     out.failure += (out.failure.empty() ? "" : "\n") + early +
                    "; the graph may be incomplete. Try a lower order or a larger tolerance (--order, --tol).";
   }
-  // The engine promises |R| <= bound along every patch; samples between its checks may exceed it a little,
+  // The engine promises |R| <= bound along every patch; points between its checks may exceed it a little,
   // and the first-order method only puts the ends of its steps on the curve.
-  const double bound = out.anm.tolerance * out.scale;
+  out.residual_bound = out.anm.tolerance * out.scale;
+  if (out.graph.pinned_branches > 0) {
+    out.residual_bound *= kPinnedResidualSlack;
+    out.notes.push_back(fmt::format(
+        "{} branches lie on surfaces of solutions or curves of singular points, traced on pinned systems "
+        "that hold R to {:g} times the tolerance: the residual bound is {:.2e}",
+        out.graph.pinned_branches, kPinnedResidualSlack, out.residual_bound));
+  }
+  const double bound = out.residual_bound;
   if (out.max_residual > bound) {
     char what_text[160];
     std::snprintf(what_text, sizeof what_text,

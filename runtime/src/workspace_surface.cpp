@@ -6,10 +6,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 #include <stdexcept>
+#include <utility>
+
+#include "frontier/slice_volume.hpp"
 
 namespace frontier {
 
@@ -62,6 +67,182 @@ double to_polyline(const Eigen::Vector3d& q, const std::vector<Eigen::Vector3d>&
     best = std::min(best, (a + t * d - q).norm());
   }
   return best;
+}
+
+// A slice's shape, as the volume integration sees it: its loop count, and the corners along its loops,
+// where two arcs meet with tangents more than kCornerAngle apart. While the same arcs make the boundary, they
+// and their corners move smoothly with z; where an arc appears or vanishes (another condition becomes
+// active), the count changes and A(z) has a kink in some derivative. Arcs shorter than kShortArc (times the
+// scale) are left out, and their neighbours compared across them: the traces that run past a joint limit
+// and back leave spikes of about 1e-3 on the loops (the joint box's margin). The joint configurations along
+// an arc say nothing reliable here: where several legs sit at limits, one arc is traced by several
+// assemblies, each with other joints at limits and another xi. An arc born tangent to its neighbour (the
+// Orthoglide's cylinders above z = 0, at an angle of about z) is seen once its corner exceeds the angle, a
+// little beyond the breakpoint: an error of about the jump in A'' times that distance cubed, 1e-7 for 5e-3.
+constexpr double kCornerAngle = 5e-3;
+constexpr double kShortArc = 5e-3;
+constexpr double kShapeSize = 0.3;  // x scale: three times the smallest slice traced
+// A change of the slices' shape is bisected to this, times the extent: the gap between two panels.
+constexpr double kBreakTolerance = 1e-4;
+// The volume's target error, relative, and how many panels may be halved to meet it.
+constexpr double kVolumeTolerance = 2.5e-7;
+constexpr int kVolumeSplits = 2;
+
+using SliceShape = std::pair<int, int>;
+
+// The tangents at the start and the end of a piece, in the direction its loop runs.
+std::pair<Eigen::Vector2d, Eigen::Vector2d> loop_tangents(const WorkspaceBoundary& slice,
+                                                          const PlanarPiece& piece, bool reversed) {
+  const BranchPlanarCurve c = figure_curve(slice, slice.planar_curves[static_cast<std::size_t>(piece.curve)]);
+  const Eigen::Vector2d begin = c.curve.derivative(piece.s_begin).normalized();
+  const Eigen::Vector2d end = c.curve.derivative(piece.s_end).normalized();
+  if (reversed) return {-end, -begin};
+  return {begin, end};
+}
+
+SliceShape slice_shape(const WorkspaceBoundary& slice) {
+  SliceShape shape{0, 0};
+  if (!slice.planar) return shape;
+  for (const RegionLoop& loop : slice.planar->loops) {
+    if (is_sliver(slice, loop)) continue;
+    ++shape.first;
+    std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> arcs;  // of the pieces long enough
+    for (std::size_t k = 0; k < loop.pieces.size(); ++k) {
+      const PlanarPiece& piece = slice.planar->pieces[static_cast<std::size_t>(loop.pieces[k])];
+      const std::vector<Eigen::Vector2d> line = piece_polyline(slice, piece, 16);
+      double length = 0;
+      for (std::size_t i = 0; i + 1 < line.size(); ++i) length += (line[i + 1] - line[i]).norm();
+      if (length >= kShortArc * slice.scale) arcs.push_back(loop_tangents(slice, piece, loop.reversed[k]));
+    }
+    for (std::size_t k = 0; k < arcs.size(); ++k) {
+      const Eigen::Vector2d out = arcs[k].second, in = arcs[(k + 1) % arcs.size()].first;
+      if (std::abs(std::atan2(out.x() * in.y() - out.y() * in.x(), out.dot(in))) > kCornerAngle)
+        ++shape.second;
+    }
+  }
+  return shape;
+}
+
+using Computed = std::function<const SliceSummary&(double level)>;
+
+// The brackets [z0, z1] (both completed slices) of every change in the slices' shape over [lo, hi], between
+// the placement's levels, each bisected to `tolerance`.
+std::vector<std::array<double, 2>> shape_breakpoints(const WorkspaceSurface& surface,
+                                                     const Computed& computed, double lo, double hi,
+                                                     double tolerance) {
+  auto usable = [&](double z) {
+    const SliceSummary& s = computed(z);
+    return s.ok && !s.too_small && s.loops > 0;
+  };
+  // The placement's levels only (the probes of its extent's bisections crowd near the ends), and of those
+  // the slices kShapeSize or more across: in a smaller one, near a pole, the spikes and probes are no
+  // longer small beside its arcs, and a kink there moves the volume little.
+  std::vector<double> known;
+  for (const double z : surface.placement.levels) {
+    const bool large = computed(z).size >= kShapeSize * surface.slices.at(z).scale;
+    if (z >= lo && z <= hi && usable(z) && large) known.push_back(z);
+  }
+  std::vector<std::array<double, 2>> brackets;
+  std::map<double, SliceShape> shapes;
+  auto shape = [&](double z) {
+    auto it = shapes.find(z);
+    if (it == shapes.end()) it = shapes.emplace(z, slice_shape(surface.slices.at(z))).first;
+    return it->second;
+  };
+  // A slice whose shape differs from its two neighbours' while they agree is an outlier, not two
+  // breakpoints: a spike long enough to count, an odd corner. Real changes persist over more than one
+  // level. (An end level has one neighbour: it is kept, so that the placement's last level above a
+  // breakpoint still shows it.)
+  std::vector<double> kept;
+  const std::size_t n = known.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k > 0 && k + 1 < n && shape(known[k - 1]) == shape(known[k + 1]) &&
+        shape(known[k]) != shape(known[k - 1]))
+      continue;
+    kept.push_back(known[k]);
+  }
+  for (std::size_t k = 0; k + 1 < kept.size(); ++k) {
+    double z0 = kept[k], z1 = kept[k + 1];
+    if (shape(z0) == shape(z1)) continue;
+    while (z1 - z0 > tolerance) {
+      const double m = 0.5 * (z0 + z1);
+      if (!(m > z0 && m < z1) || !usable(m)) break;  // a slice that did not complete decides nothing
+      (shape(m) == shape(z0) ? z0 : z1) = m;
+    }
+    brackets.push_back({z0, z1});
+  }
+  return brackets;
+}
+
+// The volume of the surface's solid by integrating its slice areas (compute_surface's last step).
+void measure_volume(WorkspaceSurface& surface, const Computed& computed) {
+  const std::vector<double>& levels = surface.placement.levels;
+  if (levels.size() < 2) return;
+  const std::size_t before = surface.slices.size();
+  const auto t0 = std::chrono::steady_clock::now();
+  const double lo = levels.front(), hi = levels.back();
+  surface.breakpoints = shape_breakpoints(surface, computed, lo, hi, kBreakTolerance * (hi - lo));
+  // An end is capped when slices too small to trace lie beyond it: the solid goes on to a pole there.
+  // `empty`: the nearest slice beyond without curves, `traced`: the farthest with curves.
+  struct Beyond {
+    bool capped = false;
+    double traced, empty;
+  };
+  auto beyond = [&](double end, double direction) {
+    Beyond b{false, end, end + direction * (hi - lo)};
+    for (const auto& entry : surface.slices) {
+      const double d = (entry.first - end) * direction;
+      const SliceSummary& s = computed(entry.first);
+      if (!(d > 0)) continue;
+      if (s.too_small) b.capped = true;
+      if (s.size > 0 && d > (b.traced - end) * direction) b.traced = entry.first;
+      if (s.size == 0 && d < (b.empty - end) * direction) b.empty = entry.first;
+    }
+    return b;
+  };
+  const Beyond below = beyond(lo, -1), above = beyond(hi, +1);
+  std::vector<VolumePanel> panels;
+  double a = lo;
+  PanelEnd at_a = below.capped ? PanelEnd::kExtrapolate : PanelEnd::kRoot;
+  for (const auto& bracket : surface.breakpoints) {
+    panels.push_back({a, bracket[0], at_a, PanelEnd::kSmooth});
+    a = bracket[1], at_a = PanelEnd::kSmooth;
+  }
+  panels.push_back({a, hi, at_a, above.capped ? PanelEnd::kExtrapolate : PanelEnd::kRoot});
+  std::set<double> reported;  // nodes whose slice failed, each listed once
+  auto area = [&](double z) {
+    const SliceSummary& s = computed(z);
+    const WorkspaceBoundary& b = surface.slices.at(z);
+    if ((!s.ok || s.too_small) && reported.insert(z).second) {
+      surface.failures.push_back(
+          fmt::format("z = {:.9g}: a node of the volume's quadrature {}: its area as "
+                      "traced is used",
+                      z, s.too_small ? "is below the surface's resolution" : "failed"));
+    }
+    const double traced = s.too_small ? (b.planar ? b.planar->area : 0.0) : s.area;
+    return std::isfinite(traced) ? traced : 0.0;
+  };
+  // Adaptive halving where the estimate says more than a quarter of issue 18's 1e-6 (relative) is at stake,
+  // twice at most: 60 slices more.
+  const double target = kVolumeTolerance * std::abs(integrate_slice_areas(area, panels).volume);
+  const SliceVolume v = integrate_slice_areas(area, panels, target, kVolumeSplits);
+  surface.volume = v.volume;
+  surface.volume_error = v.error;
+  // Each extrapolated pole must lie where the slices beyond the end say the solid ends.
+  auto check_pole = [&](double pole, double end, const Beyond& b, double direction) {
+    const bool inside = (pole - b.traced) * direction >= 0 && (b.empty - pole) * direction >= 0;
+    if (inside) return;
+    const double bound = std::abs(computed(end).area * (b.empty - end));
+    surface.volume_error += bound;
+    surface.notes.push_back(fmt::format(
+        "the volume's cap beyond z = {:.9g}: the slice areas continued vanish at z = {:.9g}, not between "
+        "z = {:.9g} (curves) and z = {:.9g} (empty): the error estimate takes {:.2g} more",
+        end, pole, b.traced, b.empty, bound));
+  };
+  if (below.capped) check_pole(v.panels.front().pole_a, lo, below, -1);
+  if (above.capped) check_pole(v.panels.back().pole_b, hi, above, +1);
+  surface.volume_slices = static_cast<int>(surface.slices.size() - before);
+  surface.seconds_volume = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace
@@ -240,11 +421,16 @@ WorkspaceSurface compute_surface(
   if (boundary) {
     surface.outer = loft_outer(stack);
     surface.check = check_mesh(surface.outer);
-    surface.volume = enclosed_volume(surface.outer);
-    surface.slice_volume = slice_volume(stack);
+    surface.mesh_volume = enclosed_volume(surface.outer);
   }
   surface.interior = loft_open(stack);
   if (!boundary) surface.check = check_mesh(surface.interior);
+  if (boundary) {
+    measure_volume(surface, [&](double level) -> const SliceSummary& {
+      if (!summaries.count(level)) slice_at(level);
+      return summaries.at(level);
+    });
+  }
   surface.notes.insert(surface.notes.end(), surface.placement.notes.begin(), surface.placement.notes.end());
   surface.notes.insert(surface.notes.end(), surface.outer.notes.begin(), surface.outer.notes.end());
   surface.notes.insert(surface.notes.end(), surface.interior.notes.begin(), surface.interior.notes.end());

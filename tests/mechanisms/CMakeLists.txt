@@ -1,7 +1,7 @@
 # The bundled mechanisms through the registry, and the frontier command line end to end.
 frontier_add_test(mechanism_model_test SOURCES mechanism_model_test.cpp LIBRARIES frontier::mechanisms)
 frontier_add_test(workspace_boundary_test SOURCES workspace_boundary_test.cpp
-                  LIBRARIES frontier::mechanisms frontier::output)
+                  LIBRARIES frontier::mechanisms frontier::output frontier::test_oracles)
 add_test(NAME cli_test COMMAND ${CMAKE_COMMAND} -DFRONTIER=$<TARGET_FILE:frontier> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
                                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
 
@@ -14,3 +14,5 @@ add_test(NAME new_mechanism_is_picked_up
 set_tests_properties(new_mechanism_is_picked_up PROPERTIES TIMEOUT 900)
 frontier_add_test(fivebar_test SOURCES fivebar_test.cpp LIBRARIES frontier::mechanisms)
 frontier_add_test(orthoglide_test SOURCES orthoglide_test.cpp LIBRARIES frontier::mechanisms)
+frontier_add_test(area_sensitivity_test SOURCES area_sensitivity_test.cpp LIBRARIES frontier::mechanisms)
+frontier_add_test(ball_test SOURCES ball_test.cpp LIBRARIES frontier::mechanisms)

@@ -175,12 +175,22 @@ expect(unwritable_output 4 "not a folder; give another --out" boundary rrr --out
 # Checked before the computation, and nothing is created on the way.
 expect(output_below_a_file 4 "cannot create the output folder .*a-file is not a folder" boundary rrr
        --out ${WORK}/a-file/sub)
-# The mechanism error comes from the computation itself, after the arguments were accepted.
-expect_refused(start_off_the_boundary 3
-               "^frontier: boundary of 'rrr'[^\n]*\nfrontier: error: .*start point does not solve"
-               boundary rrr --param l1=5)
+# A declared start is a hint: at other parameters it solves nothing, and starts are searched for as if
+# none were declared, which the notes say.
+expect(start_off_the_boundary 0 "workspace area" boundary rrr --param l1=5 --out ${WORK}/rrr-l1-5)
+file(READ ${WORK}/rrr-l1-5/boundary.json l1_5_doc)
+if(NOT l1_5_doc MATCHES "declared start point does not solve the boundary system at these parameters")
+  fail("boundary rrr --param l1=5: no note that the declared start was not used")
+endif()
 
 expect(boundary 0 "branches.*bifurcation points.*max residual" boundary rrr --quiet --out ${WORK}/rrr)
+# The area's sensitivities, printed and written beside the area.
+expect(sensitivities 0 "d area / d l1 +3\\.26483[0-9]*\nd area / d l2 +5\\.44139[0-9]*" boundary rr --sensitivities
+       --quiet --out ${WORK}/rr-sensitivities)
+file(READ ${WORK}/rr-sensitivities/boundary.json rr_sensitivities_doc)
+if(NOT rr_sensitivities_doc MATCHES "\"sensitivities\": {")
+  fail("boundary rr --sensitivities: no workspace.sensitivities in boundary.json")
+endif()
 expect_files("boundary rrr" ${WORK}/rrr boundary.json branches.csv boundary.svg)
 
 # The 3-D commands refuse what does not apply before they compute anything, with status 2 and what to do,
@@ -401,6 +411,50 @@ if(json)
 else()
   fail("surface orthoglide --kind parallel: exit ${parallel_surface_status}\n${parallel_surface_output}")
 endif()
+
+# Sweeps: the same table whatever the number of jobs (the seconds column aside), and the shards of a grid
+# together are the whole grid, the header in the first shard only.
+function(sweep_rows file out)
+  file(STRINGS ${file} rows)
+  set(kept "")
+  foreach(row IN LISTS rows)
+    string(REGEX REPLACE ",(ok|incomplete|error),[0-9.]+," ",\\1,," row "${row}")
+    list(APPEND kept "${row}")
+  endforeach()
+  list(SORT kept)
+  set(${out} "${kept}" PARENT_SCOPE)
+endfunction()
+expect(sweep_one_job 0 "designs +3 \\(shard 1/1\\), 3 complete" sweep rrr --param l1=3:5:3 --jobs 1
+       --out ${WORK}/sweep1)
+expect(sweep_two_jobs 0 "designs +3 \\(shard 1/1\\), 3 complete" sweep rrr --param l1=3:5:3 --jobs 2
+       --out ${WORK}/sweep2)
+expect_files("sweep rrr" ${WORK}/sweep2 sweep.csv sweep.svg)
+sweep_rows(${WORK}/sweep1/sweep.csv one_job)
+sweep_rows(${WORK}/sweep2/sweep.csv two_jobs)
+if(NOT one_job STREQUAL two_jobs)
+  fail("sweep: --jobs 1 and --jobs 2 differ:\n${one_job}\n${two_jobs}")
+endif()
+expect(sweep_shard_1 0 "designs +2 \\(shard 1/2\\)" sweep rrr --param l1=3:5:3 --shard 1/2 --out ${WORK}/shard1)
+expect(sweep_shard_2 0 "designs +1 \\(shard 2/2\\)" sweep rrr --param l1=3:5:3 --shard 2/2 --out ${WORK}/shard2)
+file(READ ${WORK}/shard1/sweep.csv shard_1)
+file(READ ${WORK}/shard2/sweep.csv shard_2)
+file(WRITE ${WORK}/shards.csv "${shard_1}${shard_2}")
+sweep_rows(${WORK}/shards.csv shards)
+if(NOT shards STREQUAL one_job)
+  fail("sweep: the shards together are not the whole grid:\n${shards}\n${one_job}")
+endif()
+expect_refused(sweep_bad_range 2 "LO:HI:N" sweep rrr --param l1=3:5)
+expect_refused(sweep_unknown_parameter 3 "l9" sweep rrr --param l9=1:2:2)
+
+# The optimiser on a problem whose optimum is known: the 2R arm's area (b1 - a1) l1 l2 (cos a2 - cos b2) with
+# l1 + l2 = 1.6 is largest at l1 = l2 = 0.8, area 0.64 pi sqrt(3) = 3.48249478; from (0.7, 0.9).
+expect(optimize 0 "l1 +0\\.(7999999|8000000)[0-9]*\nl2 +0\\.(7999999|8000000)[0-9]*\nworkspace area +3\\.4824947[0-9]*" optimize rr
+       --vary l1=0.2:1.6 --vary l2=0.4:1.8 --sum l1+l2=1.6 --out ${WORK}/optimize)
+read_output(optimize_doc ${WORK}/optimize/optimize.json)
+if(NOT optimize_doc MATCHES "\"history\": \\[" OR NOT optimize_doc MATCHES "\"sensitivities\": {")
+  fail("optimize rr: optimize.json has no history or sensitivities")
+endif()
+expect_refused(optimize_bad_bounds 2 "LO must be below HI" optimize rr --vary l1=2:1)
 
 if(NOT failures STREQUAL "")
   message(FATAL_ERROR "${failures}")

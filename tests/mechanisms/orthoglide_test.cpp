@@ -12,7 +12,6 @@
 #include <limits>
 #include <map>
 #include <optional>
-#include <random>
 #include <utility>
 #include <vector>
 
@@ -131,7 +130,7 @@ class OrthoglideSlice : public ::testing::TestWithParam<double> {};
 TEST_P(OrthoglideSlice, IsComplete) {
   const WorkspaceBoundary& b = slice(GetParam());
   EXPECT_TRUE(b.failure.empty()) << b.failure;
-  EXPECT_LE(b.max_residual, b.anm.tolerance * b.scale);
+  EXPECT_LE(b.max_residual, b.residual_bound);
 }
 
 // Checks that every sample of b's branches lies, to 1e-9, on the surface that its active condition names
@@ -273,7 +272,7 @@ TEST(OrthoglideSliceBesideANodeOfCoRankFive, IsCompleteOnTheCurveAndHasTheAnalyt
   const double z = 0.24137830748961209;
   const WorkspaceBoundary& b = slice(z);
   EXPECT_EQ(b.failure, "");
-  EXPECT_LE(b.max_residual, 10 * b.anm.tolerance * b.scale);
+  EXPECT_LE(b.max_residual, b.residual_bound);
   ASSERT_TRUE(b.planar);
   EXPECT_NEAR(b.planar->area, analytic_slice_area(z), 1e-6);
 }
@@ -358,7 +357,7 @@ TEST(OrthoglidePhiSlice, IsCompleteOnItsActiveSurfacesAndHasTheAreaOfItsChords) 
     request.slice = frontier::phi_slice(phi * M_PI / 180);
     const WorkspaceBoundary b = frontier::compute_boundary(orthoglide(), request);
     EXPECT_TRUE(b.failure.empty()) << "phi = " << phi << ": " << b.failure;
-    EXPECT_LE(b.max_residual, b.anm.tolerance * b.scale) << "phi = " << phi;
+    EXPECT_LE(b.max_residual, b.residual_bound) << "phi = " << phi;
     EXPECT_GT(check_active_conditions(b), 100) << "phi = " << phi;
     ASSERT_TRUE(b.planar.has_value());
     EXPECT_NEAR(b.planar->area, expected.area, area_tolerance(b) + expected.error) << "phi = " << phi;
@@ -378,7 +377,7 @@ TEST(OrthoglidePhiSliceThroughAPole, IsCompleteOnItsActiveSurfacesAndHasTheAreaO
     request.slice = frontier::phi_slice(phi * M_PI / 180);
     const WorkspaceBoundary b = frontier::compute_boundary(orthoglide(), request);
     EXPECT_TRUE(b.failure.empty()) << "phi = " << phi << ": " << b.failure;
-    EXPECT_LE(b.max_residual, 10 * b.anm.tolerance * b.scale) << "phi = " << phi;
+    EXPECT_LE(b.max_residual, b.residual_bound) << "phi = " << phi;
     EXPECT_GT(check_active_conditions(b), 100) << "phi = " << phi;
     ASSERT_TRUE(b.planar.has_value());
     EXPECT_NEAR(b.planar->area, phi_slice_area(phi * M_PI / 180), area_tolerance(b) + 1e-6)
@@ -428,7 +427,7 @@ void expect_complete_with_coplanar_legs(double z) {
   // Where two or three legs sit at ρ_i = 0 on |P| = 1, ξ is free on a circle or a sphere, and those curves
   // are traced on pinned systems, whose branches hold R to 10 times the tolerance (branch_graph.cpp): at
   // z = 0.5 one reaches 1.3 times it.
-  EXPECT_LE(b.max_residual, 10 * b.anm.tolerance * b.scale);
+  EXPECT_LE(b.max_residual, b.residual_bound);
   int checked = 0;
   for (const frontier::Branch& branch : b.graph.branches) {
     for (const Eigen::VectorXd& U : branch.samples(0.01 * b.scale)) {
@@ -567,6 +566,12 @@ TEST(OrthoglideParallelSurface, EveryVertexOfItsSheetsLiesOnItsSlicesCurves) {
   }
 }
 
+// What the volume must hold to: issue 18's requirement, relative. The slice areas are traced to about
+// 1e-9 each (area_tolerance above, for the slices' perimeters of a few units), and so is their integral
+// over an extent of 2, beyond what the quadrature's estimate knows of.
+constexpr double kVolumeTolerance = 1e-6;
+constexpr double kAreaError = 2e-9;
+
 // The boundary surface from 12 levels. The extent is bisected to 1e-4 of its length (the CLI's 1e-6 costs
 // some twenty slices more and changes nothing below).
 const frontier::WorkspaceSurface& surface() {
@@ -577,7 +582,7 @@ const frontier::WorkspaceSurface& surface() {
 
 // One test, not four: CTest runs each test in a process of its own, and the surface (some 50 slices) would
 // be computed once per property; under the sanitizers that is minutes each.
-TEST(OrthoglideSurface, SpansTheWorkspaceHasTheExactSlicesIsAClosedManifoldAndHasTheMonteCarloVolume) {
+TEST(OrthoglideSurface, SpansTheWorkspaceHasTheExactSlicesIsAClosedManifoldAndHasTheExactVolume) {
   {
     SCOPED_TRACE("the extent");
     // The capsule intersection reaches z = -1 at (0, 0, -1), on the sphere around the origin, and z = 1
@@ -629,29 +634,33 @@ TEST(OrthoglideSurface, SpansTheWorkspaceHasTheExactSlicesIsAClosedManifoldAndHa
     EXPECT_EQ(c.duplicate_vertices, 0);
     EXPECT_EQ(c.inconsistent_edges, 0);
     EXPECT_EQ(c.degenerate_triangles, 0);
-    EXPECT_GT(surface().volume, 0.0);  // outward orientation
+    EXPECT_GT(surface().mesh_volume, 0.0);  // outward orientation
   }
   {
-    SCOPED_TRACE("the volume agrees with Monte Carlo, the mesh with the slice integral");
-    // Monte Carlo over the box [-1, 1]^3, which holds the workspace, with the capsule test as the
-    // membership: independent of the continuation. The estimate's standard error is 8 sqrt(p (1 - p) / N).
-    constexpr int kSamples = 400000;
-    std::mt19937_64 rng(20261214);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    int inside = 0;
-    for (int k = 0; k < kSamples; ++k)
-      inside += outside(Eigen::Vector3d(u(rng), u(rng), u(rng))) <= 0 ? 1 : 0;
-    const double p = static_cast<double>(inside) / kSamples;
-    const double estimate = 8 * p, sigma = 8 * std::sqrt(p * (1 - p) / kSamples);
-    // The slice integral (trapezoids over the levels, exact areas) is within a few 1e-3 of the volume at 12
-    // levels, well inside 4 sigma (about 0.025).
-    EXPECT_NEAR(surface().slice_volume, estimate, 4 * sigma);
+    SCOPED_TRACE("the volume is the capsule intersection's, to its error estimate");
+    // Below z = 0 the slices are the discs x^2 + y^2 <= 1 - z^2 (the sphere around the origin): 2 pi / 3.
+    // Above, with s = sqrt(1 - z^2), three quarters of the disc of radius s (the capsules' spheres around
+    // the origin, for x < 0 or y < 0) and the square [0, s]^2 within the unit disc (the cylinders): pi / 2
+    // and, integrated over z, 2 - sqrt 2. The slice areas change their form at z = 0 and at z = 1 / sqrt 2,
+    // where the square's corner leaves the cylinder x^2 + y^2 = 1: the breakpoints.
+    const double exact = 7 * M_PI / 6 + 2 - std::sqrt(2.0);
+    EXPECT_NEAR(surface().volume, exact, kVolumeTolerance * exact);
+    // The estimate covers the error, but for the areas' own, about 1e-9 each (area_tolerance, above).
+    EXPECT_LE(std::abs(surface().volume - exact), surface().volume_error + kAreaError);
+    EXPECT_LT(surface().volume_error, kVolumeTolerance * exact);
+    ASSERT_EQ(surface().breakpoints.size(), 2u);
+    // The corner where the cylinders x^2 + y^2 = 1 meet the planes |x| = s leaves them at an angle of about
+    // z, seen once it exceeds the corner angle 1e-3: that far above 0 at most.
+    EXPECT_GE(surface().breakpoints[0][1], 0.0);
+    EXPECT_LE(surface().breakpoints[0][0], 2e-3);
+    EXPECT_LE(surface().breakpoints[1][0], 1 / std::sqrt(2.0));
+    EXPECT_GE(surface().breakpoints[1][1], 1 / std::sqrt(2.0) - 2e-3);
     // The mesh: 64 chords per loop (1.6e-3 of a circle's area) and ruled strips between levels, which cut
-    // off the profile's sagitta, second order in the spacing: 2.5 % below the slice integral at 12 levels,
-    // 0.8 % at 24 (docs/BENCHMARKS.md has 50). Never above it: the chords lose area, and between two similar
+    // off the profile's sagitta, second order in the spacing: 2.5 % below the volume at 12 levels, 0.8 %
+    // at 24 (docs/BENCHMARKS.md has 50). Never above it: the chords lose area, and between two similar
     // loops the strips enclose a frustum, h (A0 + A1 + sqrt(A0 A1)) / 3 <= the trapezoid's h (A0 + A1) / 2.
-    EXPECT_LT(surface().volume, surface().slice_volume);
-    EXPECT_NEAR(surface().volume, surface().slice_volume, 0.04 * surface().slice_volume);
+    EXPECT_LT(surface().mesh_volume, surface().volume);
+    EXPECT_NEAR(surface().mesh_volume, surface().volume, 0.04 * surface().volume);
   }
 }
 

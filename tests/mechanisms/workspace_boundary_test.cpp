@@ -6,8 +6,10 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
+#include "area_oracles.hpp"
 #include "frontier/inverse_kinematics.hpp"
 #include "output/boundary_json.hpp"
 #include "output/boundary_svg.hpp"
@@ -33,7 +35,7 @@ TEST(WorkspaceBoundary, RrrEverySampleSatisfiesTheBoundarySystem) {
     }
   }
   EXPECT_LE(worst, bound);
-  EXPECT_NEAR(worst, b.max_residual, 1e-15);
+  EXPECT_LE(worst, b.max_residual);  // the summary figure covers the patches more densely
   EXPECT_TRUE(b.failure.empty()) << b.failure;
 }
 
@@ -276,6 +278,160 @@ TEST(WorkspaceBoundary, JsonPatchesRebuildTheCurvesTheyDescribe) {
     }
   }
   EXPECT_EQ(rebuilt_pade, 1);
+}
+
+// What a reader of boundary.json finds at the worst point of everything written: every patch rebuilt from
+// its coefficients (or its Padé form) at dense parameters of [0, a_max], every sample of every piece and
+// every point, each put into the boundary system. It must never exceed the document's own residual_bound.
+struct WrittenResidual {
+  double worst = 0;
+  std::string where;
+};
+
+Eigen::VectorXd json_vector(const nlohmann::json& c) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(c.size()));
+  for (std::size_t i = 0; i < c.size(); ++i) v[static_cast<Eigen::Index>(i)] = c[i].get<double>();
+  return v;
+}
+
+Eigen::VectorXd rebuilt_patch_point(const nlohmann::json& patch, double a) {
+  auto polynomial = [a](const nlohmann::json& columns) {
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(json_vector(columns[0]).size());
+    for (std::size_t k = columns.size(); k-- > 0;) sum = sum * a + json_vector(columns[k]);
+    return sum;
+  };
+  if (!patch.contains("pade")) return polynomial(patch["coefficients"]);
+  const Eigen::VectorXd q = json_vector(patch["pade"]["denominator"]);
+  double Q = 0;
+  for (Eigen::Index k = q.size(); k-- > 0;) Q = Q * a + q[k];
+  return json_vector(patch["coefficients"][0]) + polynomial(patch["pade"]["numerator"]) / Q;
+}
+
+WrittenResidual written_residual(const nlohmann::json& doc, const frontier::Residual& R) {
+  WrittenResidual out;
+  auto check = [&](const Eigen::VectorXd& U, const std::string& where) {
+    const double r = R(U).lpNorm<Eigen::Infinity>();
+    if (r > out.worst) out.worst = r, out.where = where;
+  };
+  constexpr int kDense = 96;
+  for (const auto& branch : doc["branches"]) {
+    const std::string id = "branch " + std::to_string(branch["id"].get<int>());
+    for (std::size_t j = 0; j < branch["patches"].size(); ++j) {
+      const auto& patch = branch["patches"][j];
+      for (int k = 0; k <= kDense; ++k) {
+        check(rebuilt_patch_point(patch, patch["a_max"].get<double>() * k / kDense),
+              id + " patch " + std::to_string(j) + " (" + patch["kind"].get<std::string>() + ")");
+      }
+    }
+    for (const auto& piece : branch["pieces"]) {
+      for (const auto& sample : piece["samples"]) check(json_vector(sample), id + " piece sample");
+    }
+  }
+  for (const auto& point : doc["points"]) {
+    check(json_vector(point["U"]), "point " + std::to_string(point["id"].get<int>()));
+  }
+  return out;
+}
+
+void expect_written_within_bound(const frontier::MechanismModel& m, const WorkspaceBoundary& b) {
+  std::vector<frontier::MechanismModel::Slice> slices;
+  if (b.slice) slices.push_back(b.slice->equation());
+  const frontier::Residual R = m.boundary(b.parameters, slices, b.kind);
+  const nlohmann::json doc = frontier::output::boundary_json(m, b);
+  const double bound = doc["settings"]["residual_bound"].get<double>();
+  const WrittenResidual written = written_residual(doc, R);
+  EXPECT_LE(written.worst, bound) << m.name() << ": worst at " << written.where;
+  // The summary's figure is the same evaluation over the same points, up to the density of the patches.
+  EXPECT_GE(doc["stats"]["max_residual"].get<double>(), 0.5 * written.worst) << m.name();
+  EXPECT_LE(doc["stats"]["max_residual"].get<double>(), bound) << m.name();
+}
+
+TEST(WorkspaceBoundary, EverythingWrittenSatisfiesTheBoundarySystemWithinItsBound) {
+  expect_written_within_bound(frontier::find_mechanism("rrr"), rrr());
+  for (const char* name : {"rr", "fivebar"}) {
+    const auto& m = frontier::find_mechanism(name);
+    expect_written_within_bound(m, frontier::compute_boundary(m, {}));
+  }
+}
+
+TEST(WorkspaceBoundary, EverythingWrittenOfASliceSatisfiesItsSystemWithinItsBound) {
+  const auto& m = frontier::find_mechanism("orthoglide");
+  for (double z : {0.4, 0.8}) {
+    frontier::BoundaryRequest request;
+    request.slice = frontier::z_slice(z);
+    expect_written_within_bound(m, frontier::compute_boundary(m, request));
+  }
+  frontier::BoundaryRequest request;
+  request.slice = frontier::phi_slice(M_PI / 6);
+  expect_written_within_bound(m, frontier::compute_boundary(m, request));
+}
+
+// Other link lengths through the parameters, where the declared start (7, 0, ...) solves nothing: starts
+// are found as if none were declared (and a note says so), and the area is that of an exact polar
+// integral of the reachable set (area_oracles.hpp), to the accuracy of the area quadrature on the patches.
+TEST(WorkspaceBoundary, RrrAtOtherLinkLengthsHasTheAreaOfItsExactIntegral) {
+  const auto& m = frontier::find_mechanism("rrr");
+  const Eigen::Vector3d lower = Eigen::Vector3d::Constant(-M_PI / 3), upper = -lower;
+  for (const Eigen::Vector3d& l : {Eigen::Vector3d(3, 2, 1), Eigen::Vector3d(5, 2.5, 1.5),
+                                   Eigen::Vector3d(4.5, 2.2, 1.2), Eigen::Vector3d(5, 2, 1)}) {
+    SCOPED_TRACE(::testing::Message() << "l = " << l.transpose());
+    frontier::BoundaryRequest request;
+    request.parameters = {{"l1", l[0]}, {"l2", l[1]}, {"l3", l[2]}};
+    const WorkspaceBoundary b = frontier::compute_boundary(m, request);
+    EXPECT_TRUE(b.failure.empty()) << b.failure;
+    ASSERT_TRUE(b.planar.has_value());
+    const double exact = frontier::testing::rrr_workspace_area(l, lower, upper);
+    EXPECT_NEAR(b.planar->area, exact, 1e-9 * exact);
+    EXPECT_LE(b.max_residual, b.residual_bound);
+    bool noted = false;
+    for (const std::string& n : b.notes)
+      noted = noted || n.rfind("the declared start point does not solve", 0) == 0;
+    EXPECT_EQ(noted, l != Eigen::Vector3d(4, 2, 1));
+  }
+}
+
+// A platform with more legs than outputs (three loop equations, two outputs) and no declared start: the
+// starts come from the loop equations in (u, v) together, and the workspace, the intersection of the
+// legs' annuli about A_i - b_i, has the area of the annuli's exact boundary integral.
+TEST(WorkspaceBoundary, ThreeRprWithoutAStartHasTheAreaOfItsAnnuli) {
+  const auto& m = frontier::find_mechanism("rpr3");
+  ASSERT_TRUE(m.spec().start.empty());
+  const WorkspaceBoundary b = frontier::compute_boundary(m, {});
+  EXPECT_TRUE(b.failure.empty()) << b.failure;
+  ASSERT_TRUE(b.planar.has_value());
+  using frontier::testing::Annulus;
+  const std::vector<Annulus> legs = {Annulus{{0.5, 0.3}, 1.0, 4.0}, Annulus{{3.5, 0.3}, 1.2, 4.2},
+                                     Annulus{{1.5, 2.9}, 0.8, 3.8}};
+  const double exact = frontier::testing::annuli_intersection_area(legs);
+  // The curves are off the circles by at most the residual bound over |grad RW_i| = 2 rho_i >= 1.6, and
+  // the area by that much times the perimeter.
+  const double perimeter = frontier::testing::annuli_intersection_perimeter(legs);
+  EXPECT_NEAR(b.planar->area, exact, b.residual_bound / 1.6 * perimeter);
+  EXPECT_NEAR(b.planar->area, exact, 1e-9 * exact);
+  expect_written_within_bound(m, b);
+}
+
+// A slice without a start is never guessed empty: where sampled configurations lie on both sides of its
+// plane the plane cuts the workspace, and the slice is reported incomplete (here no seeds were asked for);
+// where all lie on one side it is taken as empty, and the note says how far they stayed.
+TEST(WorkspaceBoundary, ASliceWithoutAStartIsIncompleteWhereSamplesLieOnBothSidesOfIt) {
+  const auto& m = frontier::find_mechanism("orthoglide");
+  frontier::BoundaryRequest request;
+  request.slice = frontier::z_slice(0.4);
+  request.sample_seeds = 0;
+  request.ray_seeds = 0;
+  const WorkspaceBoundary cut = frontier::compute_boundary(m, request);
+  EXPECT_TRUE(cut.graph.branches.empty());
+  EXPECT_NE(cut.failure.find("the plane cuts the workspace"), std::string::npos) << cut.failure;
+
+  request = {};
+  request.slice = frontier::z_slice(5.0);
+  const WorkspaceBoundary beyond = frontier::compute_boundary(m, request);
+  EXPECT_TRUE(beyond.failure.empty()) << beyond.failure;
+  EXPECT_TRUE(beyond.graph.branches.empty());
+  ASSERT_FALSE(beyond.notes.empty());
+  EXPECT_NE(beyond.notes.back().find("lie on one side of its plane"), std::string::npos)
+      << beyond.notes.back();
 }
 
 }  // namespace

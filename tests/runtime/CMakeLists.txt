@@ -10,3 +10,4 @@ frontier_add_test(planar_workspace_test SOURCES planar_workspace_test.cpp LIBRAR
 frontier_add_test(pade_test SOURCES pade_test.cpp LIBRARIES frontier::runtime)
 frontier_add_test(surface_mesh_test SOURCES surface_mesh_test.cpp LIBRARIES frontier::runtime)
 frontier_add_test(rrr_graph_orders_test SOURCES rrr_graph_orders_test.cpp LIBRARIES frontier::runtime)
+frontier_add_test(slice_volume_test SOURCES slice_volume_test.cpp LIBRARIES frontier::runtime)

@@ -12,16 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "frontier/box.hpp"
 #include "frontier/patch.hpp"
 
 namespace frontier {
-
-struct Box {
-  Eigen::VectorXd lower, upper;  // per unknown; ±inf for an unbounded coordinate
-  bool contains(const Eigen::VectorXd& U) const {
-    return (U.array() >= lower.array()).all() && (U.array() <= upper.array()).all();
-  }
-};
 
 /// A simple bifurcation point that a branch went through.
 struct Crossing {
@@ -124,6 +118,13 @@ class Branch {
 /// A cubic Hermite piece from P to Q with unit tangents tP and tQ, parametrised on [0, |Q - P|].
 Patch hermite_bridge(const Residual& residual, const Eigen::VectorXd& P, const Eigen::VectorXd& tP,
                      const Eigen::VectorXd& Q, const Eigen::VectorXd& tQ);
+
+/// A polynomial piece from the point N to the start V of `series`, a patch whose direction U_1 points back
+/// towards N: the series to `order`, with one more term that makes it end exactly at N, parametrised on
+/// [0, <N - V, U_1>]. A bridge off a node whose own tangent is poor (a degenerate node): it leaves the
+/// curve by the series' remainder at N whatever the tangent there, where a Hermite bridge leaves it by
+/// the tangent's error times the length.
+Patch bridge_from_point(const Residual& residual, const Eigen::VectorXd& N, const Patch& series, int order);
 
 /// Follows the curve through U0 in the direction of `tangent` (which need not be exact). `lead_in`, when
 /// given, is a piece that ends at U0 (from a bifurcation point) and becomes the branch's first patch.

@@ -82,7 +82,14 @@ struct BranchGraph {
   std::vector<std::string> notes;  // what a person should know: fallbacks, limits, failures
   int duplicates_dropped = 0;      // traced branches whose identity is that of a kept one
   std::string stopped;             // empty when the work queue ran out; else the limit that stopped it
+  /// Branches traced on a pinned system (a surface of solutions, or a curve of singular points), which
+  /// holds only a combination of R's equations to the tolerance, and R itself to kPinnedResidualSlack
+  /// times it.
+  int pinned_branches = 0;
 };
+
+/// How far above the tolerance R may be on a branch of a pinned system.
+constexpr double kPinnedResidualSlack = 10.0;
 
 BranchGraph explore(const Residual& residual, const std::vector<Seed>& seeds, const GraphOptions& options);
 

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "frontier/branch.hpp"
+#include "frontier/box.hpp"
 #include "frontier/mechanism.hpp"
 #include "frontier/residual.hpp"
 
@@ -119,6 +119,8 @@ class MechanismModel {
   /// The declared start point, checked: throws MechanismError when it does not solve the (serial) boundary
   /// system to `tolerance`, naming the worst equation.
   Eigen::VectorXd checked_start(const std::vector<double>& parameters, double tolerance) const;
+  /// |R|∞ of the (serial) boundary system at the declared start point; +inf when none is declared.
+  double start_residual(const std::vector<double>& parameters) const;
   /// Names of the unknowns (x, y, v:theta1, ..., xi1, ...) and of the equations, for messages and files.
   std::vector<std::string> unknown_names() const;
   std::vector<std::string> equation_names(Singularity kind = Singularity::kSerial) const;

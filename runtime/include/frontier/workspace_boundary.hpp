@@ -73,9 +73,15 @@ struct WorkspaceBoundary {
   /// parameter, and the pieces' s_begin and s_end, are the patches' own parameter laid end to end;
   /// planar_curve(branch).arclength converts to the branch's arclength.
   std::vector<int> planar_curves;
-  double max_residual = 0;  // |R|∞ over samples of every branch, at most 0.01 apart
+  double max_residual = 0;  // |R|∞ over every patch at dense points of its range, and every node
+  /// What max_residual is promised to stay below: the tolerance times the scale, or kPinnedResidualSlack
+  /// times that where branches were traced on pinned systems (a note then says so).
+  double residual_bound = 0;
   int patches = 0;
-  double seconds_graph = 0, seconds_classification = 0;
+  /// d area / d p for every parameter, in declaration order, when they were asked for
+  /// (area_sensitivities, area_sensitivity.hpp); empty otherwise.
+  std::vector<double> sensitivities;
+  double seconds_graph = 0, seconds_classification = 0, seconds_sensitivities = 0;
   std::vector<std::string> notes;
   /// Empty when the computation went through; otherwise what stopped it and what to do. Whatever was
   /// computed before is kept in the other fields.

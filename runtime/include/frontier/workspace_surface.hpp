@@ -1,10 +1,11 @@
 // The boundary surface of a spatial workspace (three outputs), assembled from z-slices: the levels placed
 // where the surface needs them (surface_mesh.hpp, place_levels_report), each slice traced as a complete
 // boundary graph (workspace_boundary.hpp), its outer loops lofted into a triangle mesh and its interior
-// barriers into open sheets, and the enclosed volume measured two ways (the mesh, and the integral of the
-// slice areas).
+// barriers into open sheets, and the volume: the integral of the slice areas over z, panel by panel between
+// the levels where the slices change their shape (slice_volume.hpp), beside the volume the mesh encloses.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <map>
 #include <string>
@@ -28,11 +29,17 @@ struct WorkspaceSurface {
   SurfaceMesh outer;                           // the lofted outer boundary (none for a singularity surface)
   SurfaceMesh interior;                        // the lofted interior barriers, or singularity sheets
   MeshCheck check;                             // of `outer`, or of the singularity sheets
-  double volume = 0;                           // enclosed by `outer`
-  double slice_volume = 0;                     // the integral of the slices' areas over z
-  std::vector<std::string> failures;           // slices that did not complete, with their reason
-  std::vector<std::string> notes;              // from the placement and the lofts
-  double seconds = 0;                          // wall time of the whole computation
+  // The volume: the slice areas integrated over z between breakpoints (slice_volume.hpp), and its error
+  // estimate; the brackets [z0, z1] of the breakpoints, where the slices' loops or corners change in
+  // number; the slices computed for it beyond the placement's.
+  double volume = 0, volume_error = 0;
+  std::vector<std::array<double, 2>> breakpoints;
+  int volume_slices = 0;
+  double seconds_volume = 0;          // of those slices and the integration, within `seconds`
+  double mesh_volume = 0;             // enclosed by `outer`
+  std::vector<std::string> failures;  // slices that did not complete, with their reason
+  std::vector<std::string> notes;     // from the placement and the lofts
+  double seconds = 0;                 // wall time of the whole computation
 };
 
 /// The boundary surface of `mechanism` (three outputs, else MechanismError) from `count` z levels, each
@@ -47,6 +54,17 @@ struct WorkspaceSurface {
 /// is left out (noted). With request.kind parallel, the parallel-singularity surface instead: each slice's
 /// curves (singularity_contours) lofted into open sheets (`interior`), no outer boundary and no volume; a
 /// slice that has curves counts as non-empty for the placement.
+///
+/// The volume (serial only): each of the placement's levels inside the extent whose slice completed and is
+/// at least 0.3 times the scale across gets a shape, its loop count and the number of corners along its
+/// loops (where two arcs of 5e-3 times the scale or more meet with tangents more than 5e-3 rad apart); a
+/// level whose shape differs from both its neighbours' while they agree is an outlier; where consecutive
+/// levels differ in shape, the change is bisected to 1e-4 of the extent, and the extent is cut there into
+/// panels (slice_volume.hpp). An end capped for small slices is extrapolated to its pole (the pole is
+/// checked against the slices beyond: it must lie past the last one with curves and before the first empty
+/// one, else the old bound is added to the error and noted); another end is integrated with the square-root
+/// substitution. Where the estimate exceeds 2.5e-7 of the volume, the worst panel is halved, twice at most.
+/// A slice at a node that does not complete is a failure.
 WorkspaceSurface compute_surface(
     const MechanismModel& mechanism, const BoundaryRequest& request, int count,
     const std::function<void(const WorkspaceBoundary&, const SliceSummary&)>& progress = nullptr,

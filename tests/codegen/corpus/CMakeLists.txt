@@ -50,7 +50,7 @@ endforeach()
 set(corpus_unsupported
   "ReadOfAnOutputPointerOfUnknownSize|reads_unsized_output|error: the body reads the output 'y'"
   "RecursiveCall|recursive|error: recursive call of 'recursive'"
-  "ActiveAssignmentInsideAnExpression|active_assignment_in_expression|error: assignment to the active variable 's'"
+  "ActiveAssignmentInAConditionalBranch|active_assignment_in_conditional_branch|error: an assignment to the variable 's' inside a branch of"
   "CallOfAFunctionWithoutBody|calls_function_without_body|error: call to 'unknown_function'")
 file(RELATIVE_PATH unsupported_source ${PROJECT_SOURCE_DIR} ${corpus_dir}/unsupported.cpp)
 foreach(entry IN LISTS corpus_unsupported)

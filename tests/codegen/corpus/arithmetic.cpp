@@ -145,3 +145,44 @@ double self_multiply_and_divide(double x) {
   s /= s + 1.0;
   return s;
 }
+
+// Assignments used as values (issue 24): the inner assignment happens first, and its variable is the value.
+double assignment_as_value(double x, double y) {
+  double s;
+  double r;
+  r = (s = x * y) + 1.0;
+  double t = (s += x) * r;
+  return t * s;
+}
+
+double return_of_assignment(double x) {
+  double r;
+  return r = x * x + 1.0;
+}
+
+double chained_assignment(double x) {
+  double a;
+  double b;
+  a = b = x * 2.0;
+  double c = 1.0;
+  a += c *= b;
+  return a * b + c;
+}
+
+// A character literal compared with a passive char, as a mode flag.
+double character_literal(double x, char mode) {
+  if (mode == 'a') return x * x;
+  const char other = 'b';
+  return mode == other ? sin(x) : x;
+}
+
+// Passive values that change a variable, inside an expression that has a derivative: their text would be
+// written twice (as the factor of a partial derivative and in the primal statement), so each runs once, before
+// the statement. Found by the random differential test (s0 = (s2 = -s2) * x[0] negated s2 twice).
+double passive_side_effects_in_product(double x) {
+  double s = 1.0;
+  int k = 0;
+  double r = 0.0;
+  for (int i = 0; i < 3; ++i) r += (s = -s) * x + x * (k++);
+  return r + k;
+}

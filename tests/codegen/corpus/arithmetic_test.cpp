@@ -275,4 +275,47 @@ TEST(CorpusArithmetic, CompoundAssignmentWithItselfOnTheRight) {
       }));
 }
 
+TEST(CorpusArithmetic, AssignmentUsedAsAValue) {
+  EXPECT_TRUE(tangent_agrees(
+      kTwo, 1, [](const auto* x, auto* y) { y[0] = assignment_as_value(x[0], x[1]); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::assignment_as_value::assignment_as_value_d(x[0], xd, x[1], xd + nb, yd, nb);
+      }));
+}
+
+TEST(CorpusArithmetic, ReturnOfAnAssignment) {
+  EXPECT_TRUE(tangent_agrees(
+      kOne, 1, [](const auto* x, auto* y) { y[0] = return_of_assignment(x[0]); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::return_of_assignment::return_of_assignment_d(x[0], xd, yd, nb);
+      }));
+}
+
+TEST(CorpusArithmetic, ChainedAssignments) {
+  EXPECT_TRUE(tangent_agrees(
+      kOne, 1, [](const auto* x, auto* y) { y[0] = chained_assignment(x[0]); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::chained_assignment::chained_assignment_d(x[0], xd, yd, nb);
+      }));
+}
+
+TEST(CorpusArithmetic, CharacterLiteralsSelectTheBranch) {
+  for (char mode : {'a', 'b', 'c'}) {
+    EXPECT_TRUE(tangent_agrees(
+        kOne, 1, [mode](const auto* x, auto* y) { y[0] = character_literal(x[0], mode); },
+        [mode](const double* x, const double* xd, double* y, double* yd, int nb) {
+          y[0] = ad::character_literal::character_literal_d(x[0], xd, mode, yd, nb);
+        }))
+        << "mode = " << mode;
+  }
+}
+
+TEST(CorpusArithmetic, PassiveSideEffectsRunOnceInAnActiveExpression) {
+  EXPECT_TRUE(tangent_agrees(
+      kOne, 1, [](const auto* x, auto* y) { y[0] = passive_side_effects_in_product(x[0]); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::passive_side_effects_in_product::passive_side_effects_in_product_d(x[0], xd, yd, nb);
+      }));
+}
+
 }  // namespace

@@ -3,6 +3,8 @@
 // Checked by corpus_control_flow_test.cpp, which includes this file as written and with `double` mapped to
 // a dual-number type. Branch conditions depend on active values on purpose; the test keeps its points away
 // from the places where a branch or an iteration count changes.
+#include <algorithm>
+#include <cmath>
 
 double if_else(double x, double y) {
   double r = 0.0;
@@ -163,5 +165,98 @@ double local_declared_in_loop(double x) {
     double t = x * i;
     s += t * t;
   }
+  return s;
+}
+
+// An active variable declared in the loop header (issue 24): its tangent lives as long as the loop, and the
+// number of iterations depends on x (fixed on the test's domain).
+double for_loop_active_variable(double x) {
+  double s = 0.0;
+  for (double t = x; t < 3.0; t += 0.5) s += t * t;
+  return s;
+}
+
+// An increment that changes an active variable, beside a passive one; `continue` must run it too.
+double for_loop_active_increment(double x) {
+  double s = 0.0;
+  int i = 0;
+  for (double t = 1.0; i < 5; t *= x, ++i) {
+    if (i == 2) continue;
+    s += t;
+  }
+  return s;
+}
+
+// Cases with several labels, fall-through, a local and a default; the mode selects the branch.
+double switch_on_integer(double x, int mode) {
+  double r = x;
+  switch (mode) {
+    case 0:
+      r = x * x;
+      break;
+    case 1:
+    case 2:
+      r = sin(x) + r;
+      [[fallthrough]];
+    case 3: {
+      const double w = r * x;
+      r += w;
+      break;
+    }
+    default:
+      r = -x;
+  }
+  return r * 2.0;
+}
+
+// A switch in a loop: its break leaves the switch, its continue goes on with the loop.
+double switch_in_loop(double x) {
+  double s = 0.0;
+  for (int i = 0; i < 6; ++i) {
+    switch (i % 3) {
+      case 0:
+        s += x;
+        break;
+      case 1:
+        continue;
+      default:
+        s *= x;
+    }
+    s += 0.5;
+  }
+  return s;
+}
+
+// A loop condition that assigns an active variable: computed at the top of every iteration (while) or after
+// the body and before each continue (do).
+double loop_condition_assigns(double x) {
+  double s = x;
+  int k = 0;
+  while ((s = s * 1.5 + x) < 10.0) ++k;
+  do {
+    ++k;
+    if (k % 2 == 0) continue;
+    s -= 0.25 * x;
+  } while ((s = s * 0.5) > 1.0);
+  return s + k;
+}
+
+// An else-if whose condition assigns an active variable: the assignment belongs to the else branch.
+double else_if_condition_assigns(double x) {
+  double s = x;
+  if (x > 1.5) {
+    s = 2.0 * x;
+  } else if ((s = s * x) > 1.0) {
+    s += x;
+  }
+  return s;
+}
+
+// A passive header whose increment is a comma expression with a temporary in it (std::min binds its
+// arguments to references): found by bench/random-ad-corpus (seed 20240602), which frontier-ad refused.
+double for_header_comma_with_temporary(double x) {
+  double s = 0.0;
+  int k = 0;
+  for (double u = 1.0; k < 3; ++k, u *= std::min(0.5, 0.75)) s += u * x;
   return s;
 }

@@ -186,4 +186,70 @@ TEST(CorpusControlFlow, LocalDeclaredInsideLoopBody) {
       }));
 }
 
+TEST(CorpusControlFlow, ActiveVariableDeclaredInForHeader) {
+  // Six iterations everywhere on the domain (t = x, x + 0.5, ..., x + 2.5 < 3).
+  EXPECT_TRUE(tangent_agrees(
+      {{0.1, 0.4}}, 1, [](const auto* x, auto* y) { y[0] = for_loop_active_variable(x[0]); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::for_loop_active_variable::for_loop_active_variable_d(x[0], xd, yd, nb);
+      }));
+}
+
+TEST(CorpusControlFlow, ActiveIncrementRunsOnContinue) {
+  EXPECT_TRUE(tangent_agrees(
+      kOne, 1, [](const auto* x, auto* y) { y[0] = for_loop_active_increment(x[0]); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::for_loop_active_increment::for_loop_active_increment_d(x[0], xd, yd, nb);
+      }));
+}
+
+TEST(CorpusControlFlow, SwitchTakesEveryCase) {
+  for (int mode : {0, 1, 2, 3, 4, -1}) {
+    EXPECT_TRUE(tangent_agrees(
+        kOne, 1, [mode](const auto* x, auto* y) { y[0] = switch_on_integer(x[0], mode); },
+        [mode](const double* x, const double* xd, double* y, double* yd, int nb) {
+          y[0] = ad::switch_on_integer::switch_on_integer_d(x[0], xd, mode, yd, nb);
+        }))
+        << "mode = " << mode;
+  }
+}
+
+TEST(CorpusControlFlow, SwitchInLoopWithBreakAndContinue) {
+  EXPECT_TRUE(tangent_agrees(
+      kOne, 1, [](const auto* x, auto* y) { y[0] = switch_in_loop(x[0]); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::switch_in_loop::switch_in_loop_d(x[0], xd, yd, nb);
+      }));
+}
+
+TEST(CorpusControlFlow, LoopConditionsThatAssign) {
+  // Domains on which both loops run a fixed number of times (3 and 4, then 2 and 4 iterations).
+  for (const auto& domain : Domains{{{0.85, 1.15}}, {{1.35, 1.9}}}) {
+    EXPECT_TRUE(tangent_agrees(
+        domain, 1, [](const auto* x, auto* y) { y[0] = loop_condition_assigns(x[0]); },
+        [](const double* x, const double* xd, double* y, double* yd, int nb) {
+          y[0] = ad::loop_condition_assigns::loop_condition_assigns_d(x[0], xd, yd, nb);
+        }));
+  }
+}
+
+TEST(CorpusControlFlow, ElseIfConditionThatAssigns) {
+  // The first branch, the else-if branch (x * x > 1) and neither of them.
+  for (const auto& domain : Domains{{{1.6, 2.0}}, {{1.1, 1.4}}, {{-0.9, 0.9}}}) {
+    EXPECT_TRUE(tangent_agrees(
+        domain, 1, [](const auto* x, auto* y) { y[0] = else_if_condition_assigns(x[0]); },
+        [](const double* x, const double* xd, double* y, double* yd, int nb) {
+          y[0] = ad::else_if_condition_assigns::else_if_condition_assigns_d(x[0], xd, yd, nb);
+        }));
+  }
+}
+
+TEST(CorpusControlFlow, PassiveCommaIncrementWithATemporary) {
+  EXPECT_TRUE(tangent_agrees(
+      kOne, 1, [](const auto* x, auto* y) { y[0] = for_header_comma_with_temporary(x[0]); },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[0] = ad::for_header_comma_with_temporary::for_header_comma_with_temporary_d(x[0], xd, yd, nb);
+      }));
+}
+
 }  // namespace

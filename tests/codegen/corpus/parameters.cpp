@@ -79,3 +79,24 @@ double element_of_output_read_back(double x, double y[3]) {
 void output_written_in_branch(double x, double& y) {
   if (x > 0.0) y = x * x;
 }
+
+// An output pointer without a declared size that the body reads (issue 24): the constant indices it uses tell
+// that three elements need their tangent cleared on entry; out[2] is read before it is written.
+void unsized_output_read_back(double x, double* out) {
+  out[0] = x * x;
+  out[1] = out[0] + x;
+  out[2] += out[1] * x;
+}
+
+// out is handed whole to a routine that reads out[1] (+=): the routine's size for its parameter, 3, is how
+// many elements of out need their tangent cleared, not the one element the body names itself.
+void add_to_three(double x, double o[3]) {
+  o[0] = x;
+  o[1] += x * x;
+  o[2] = 2.0 * x;
+}
+
+void unsized_output_through_call(double x, double* out) {
+  add_to_three(x, out);
+  out[0] += x;
+}

@@ -206,4 +206,32 @@ TEST(CorpusParameters, OutputWrittenOnOnlyOneBranch) {
   }
 }
 
+TEST(CorpusParameters, UnsizedOutputPointerReadByTheBody) {
+  // out[2] comes in with a passive value and is read before it is written: its tangent must start at zero,
+  // not at the NaN the harness puts in yd.
+  EXPECT_TRUE(tangent_agrees(
+      box(1), 3,
+      [](const auto* x, auto* y) {
+        y[2] = kIncoming;
+        unsized_output_read_back(x[0], y);
+      },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[2] = kIncoming;
+        ad::unsized_output_read_back::unsized_output_read_back_d(x[0], xd, y, yd, nb);
+      }));
+}
+
+TEST(CorpusParameters, UnsizedOutputPointerHandedToARoutineThatReadsIt) {
+  EXPECT_TRUE(tangent_agrees(
+      box(1), 3,
+      [](const auto* x, auto* y) {
+        y[1] = kIncoming;
+        unsized_output_through_call(x[0], y);
+      },
+      [](const double* x, const double* xd, double* y, double* yd, int nb) {
+        y[1] = kIncoming;
+        ad::unsized_output_through_call::unsized_output_through_call_d(x[0], xd, y, yd, nb);
+      }));
+}
+
 }  // namespace

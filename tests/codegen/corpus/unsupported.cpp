@@ -8,10 +8,12 @@ void reads_unsized_output(double x, double* y, int n) {
 
 double recursive(double x, int n) { return n == 0 ? x : x * recursive(x, n - 1); }
 
-double active_assignment_in_expression(double x) {
+// An assignment used as a value is written as a statement before the one that uses it; in a branch of ?:
+// it happens only on a condition, which such a statement cannot express.
+double active_assignment_in_conditional_branch(double x) {
   double s = 0.0;
-  double t = (s = x * x) + 1.0;
-  return t;
+  double t = x > 0.0 ? (s = x * x) : 1.0;
+  return t + s;
 }
 
 double unknown_function(double x);

@@ -99,8 +99,10 @@ TEST_F(Diagnostics, FileThatDoesNotCompileGivesClangsError) {
   expect_error("does_not_compile.cpp", "--function f --wrt x", "1:39", "use of undeclared identifier");
 }
 
-TEST_F(Diagnostics, SwitchIsRejected) {
-  expect_error("switch.cpp", "--function f --wrt x", "2:3", "switch is not supported by frontier-ad");
+TEST_F(Diagnostics, CaseLabelInsideANestedStatementIsRejected) {
+  // A switch is supported with its labels directly in its body; a label inside a nested block is not.
+  expect_error("switch.cpp", "--function f --wrt x", "5:9",
+               "a case label inside a nested statement of its switch is not supported by frontier-ad");
 }
 
 TEST_F(Diagnostics, MultiDimensionalArrayIsRejected) {

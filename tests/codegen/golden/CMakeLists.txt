@@ -3,7 +3,7 @@
 #   cmake --build <build> --target update_golden
 # and review the diff.
 set(golden_cases "square|--function square --wrt x" "polar|--function polar --wrt p"
-                 "scaled_norm|--function scaled_norm --wrt x")
+                 "scaled_norm|--function scaled_norm --wrt x" "header_and_switch|--function header_and_switch --wrt x")
 set(update_commands)
 foreach(case IN LISTS golden_cases)
   string(REPLACE "|" ";" parts "${case}")

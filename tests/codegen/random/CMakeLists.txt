@@ -2,7 +2,7 @@
 # transformer differentiates all of them in one run, and random_tangent_test checks every tangent against
 # finite differences of its original.
 set(FRONTIER_RANDOM_SEED 20240601 CACHE STRING "Seed of the random corpus of tests/codegen/random")
-set(FRONTIER_RANDOM_COUNT 500 CACHE STRING "Number of random functions in tests/codegen/random")
+set(FRONTIER_RANDOM_COUNT 2000 CACHE STRING "Number of random functions in tests/codegen/random")
 # Constructs to leave out while a known transformer bug makes them fail (see FINDINGS.md); empty by default, so
 # that the test keeps catching them: e.g. -DFRONTIER_RANDOM_AVOID=value-output-alias.
 set(FRONTIER_RANDOM_AVOID "" CACHE STRING "Constructs the random corpus leaves out (tests/codegen/random/FINDINGS.md)")

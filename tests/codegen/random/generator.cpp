@@ -1,6 +1,9 @@
 // Writes the random corpus of the differential test of frontier-ad (tests/codegen/random): random functions
 // rf_N(const double x[NX], double y[NY]) and the helpers they call, a probe copy that records kinks, and the
-// registry that ties each function to its generated tangent.
+// registry that ties each function to its generated tangent. The bodies mix the constructs the README lists
+// as supported (all but char variables): scalars and arrays, the operators and math functions, if/else,
+// for/while/do with break and continue, for loops that declare and update a real variable in their header,
+// switch on an int, assignments used as values, calls of helpers with every kind of parameter.
 //
 //   random_corpus_generator SEED COUNT PARTS OUTDIR [--avoid value-output-alias]
 //
@@ -9,6 +12,7 @@
 //
 // The output depends only on SEED and COUNT: random numbers are raw std::mt19937_64 outputs reduced by our
 // own arithmetic, since the std distributions differ between standard libraries.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -135,6 +139,9 @@ class Generator {
   void statements(Scope& s, int count, int nesting, int indent, Src& out);
   void statement(Scope& s, int nesting, int indent, Src& out);
   void assignment(Scope& s, int indent, Src& out);
+  void assignment_as_value(Scope& s, int indent, Src& out);
+  void active_header_loop(Scope& s, int nesting, int indent, Src& out);
+  void switch_statement(Scope& s, int nesting, int indent, Src& out);
   bool helper_call_statement(Scope& s, int indent, Src& out);
   void consume_locals(const Scope& inner, const Scope& outer, int indent, Src& out);
   static void line(int indent, const Src& text, Src& out) {
@@ -331,6 +338,85 @@ void Generator::assignment(Scope& s, int indent, Src& out) {
   }
 }
 
+// An assignment used as a value: `a = b = e`, or `a = (b = e) + f` with f not reading b (the order of that
+// read and the assignment would be unspecified in C++).
+void Generator::assignment_as_value(Scope& s, int indent, Src& out) {
+  if (s.assignable.size() < 2) return assignment(s, indent, out);
+  const std::string inner = rng_.pick(s.assignable);
+  std::string outer;
+  do {
+    outer = rng_.pick(s.assignable);
+  } while (outer == inner);
+  const Src value = expression(s, 1);
+  if (rng_.percent(40)) {
+    line(indent, same(outer + " = " + inner + " = ") + value + ";", out);
+    return;
+  }
+  Scope without = s;
+  without.readable.erase(std::remove(without.readable.begin(), without.readable.end(), inner),
+                         without.readable.end());
+  const Src rest = bounded(without, 1);
+  line(indent,
+       same(outer + (rng_.percent(50) ? " = (" : " += (") + inner + " = ") + value + ") * " + rest + ";",
+       out);
+}
+
+// A for loop whose header declares a real variable (`for (double u = e; k < n; ++k, u *= f)`), counted by an
+// int declared before it; the body may read and update the variable, and continue.
+void Generator::active_header_loop(Scope& s, int nesting, int indent, Src& out) {
+  const std::string k = fresh("k");
+  const std::string u = fresh("u");
+  const int bound = rng_.between(2, 4);
+  line(indent, same("int " + k + " = 0;"), out);
+  Src step = same("++" + k);
+  if (rng_.percent(70)) {
+    step = rng_.percent(50) ? step + same(", " + u + " *= 0.8 + 0.2 * ") + call("sin", {expression(s, 1)})
+                            : step + same(", " + u + " += ") + expression(s, 1);
+  }
+  line(indent,
+       "for (double " + u + " = " + expression(s, 0) + "; " + k + " < " + std::to_string(bound) + "; " +
+           step + ") {",
+       out);
+  Scope inner = s;
+  inner.loops.push_back({k, bound});
+  inner.readable.push_back(u);
+  inner.assignable.push_back(u);
+  statements(inner, rng_.between(1, 2), nesting + 1, indent + 1, out);
+  if (rng_.percent(30)) line(indent + 1, "if (" + condition(inner, 1) + ") continue;", out);
+  statements(inner, rng_.below(2), nesting + 1, indent + 1, out);
+  consume_locals(inner, s, indent + 1, out);
+  line(indent, same("}"), out);
+}
+
+// A switch on a passive int (a loop counter or a cast of a real value): two to four cases, each in its own
+// block, ending in break or falling through, and sometimes a default.
+void Generator::switch_statement(Scope& s, int nesting, int indent, Src& out) {
+  Src selector;
+  if (!s.loops.empty() && rng_.percent(60)) {
+    selector = same("(" + rng_.pick(s.loops).name + " + " + std::to_string(rng_.below(3)) + ") % 3");
+  } else if (!s.ints.empty()) {
+    selector = same(rng_.pick(s.ints));
+  } else {
+    const Src e = "1.5 + 1.4 * " + call("sin", {expression(s, 1)});
+    selector = Src{"static_cast<int>(" + e.plain + ")", "rprobe::kint(" + e.probe + ")"};
+  }
+  line(indent, "switch (" + selector + ") {", out);
+  const int cases = rng_.between(2, 4);
+  for (int c = 0; c < cases; ++c) {
+    const bool last = c + 1 == cases;
+    const bool is_default = last && rng_.percent(40);
+    line(indent + 1, same(is_default ? "default: {" : "case " + std::to_string(c) + ": {"), out);
+    Scope inner = s;
+    statements(inner, rng_.between(1, 2), nesting + 1, indent + 2, out);
+    consume_locals(inner, s, indent + 2, out);
+    const bool falls = !last && rng_.percent(30);
+    if (!falls) line(indent + 2, same("break;"), out);
+    line(indent + 1, same("}"), out);
+    if (falls) line(indent + 1, same("[[fallthrough]];"), out);
+  }
+  line(indent, same("}"), out);
+}
+
 // A call of a helper as a statement: its reference and array outputs go to distinct locals or outputs.
 bool Generator::helper_call_statement(Scope& s, int indent, Src& out) {
   if (helpers_.empty()) return false;
@@ -425,8 +511,11 @@ void Generator::statements(Scope& s, int count, int nesting, int indent, Src& ou
 }
 
 void Generator::statement(Scope& s, int nesting, int indent, Src& out) {
-  const int r = rng_.below(100);
+  const int r = rng_.below(112);
   const bool top = nesting == 0;
+  if (r >= 100 && r < 104 && nesting < 2) return active_header_loop(s, nesting, indent, out);
+  if (r >= 104 && r < 108 && nesting < 2) return switch_statement(s, nesting, indent, out);
+  if (r >= 108) return assignment_as_value(s, indent, out);
   if (r < 14) {  // a scalar local
     const std::string v = fresh("s");
     if (rng_.percent(10)) {

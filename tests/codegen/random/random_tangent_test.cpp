@@ -16,16 +16,19 @@
 namespace {
 
 // Finite differences. D(h) = (f(x + h s) - f(x - h s)) / 2h has error c2 h^2 + c4 h^4 + ...; the Richardson
-// value R = (4 D(h/2) - D(h)) / 3 cancels the h^2 term, leaving O(h^4) truncation (1e-12 relative for smooth
-// bounded functions at h = 1e-3) plus rounding of about eps |f| / h (2e-13 |f|).
+// value R(h) = (4 D(h/2) - D(h)) / 3 cancels the h^2 term, leaving O(h^4) truncation (1e-12 relative for
+// smooth bounded functions at h = 1e-3) plus rounding of about eps |f| / h (1e-12 |f| at h/4). The reference
+// is R(h/2), from D(h/2) and D(h/4).
 constexpr double kStep = 1e-3;
 // A tangent passes when |tangent - R| <= kTolerance * (1 + |R|): far above the error of R, far below any
 // wrong partial derivative.
 constexpr double kTolerance = 1e-6;
-// R is trusted only if it agrees with the plain central difference D(h/2) (whose error is about c2 h^2 / 4) to
-// this relative accuracy; otherwise the function is too curved at the point for this step, and another point is
-// drawn. A wrong tangent cannot hide behind this: it is only about R being well defined.
-constexpr double kTrust = 1e-4;
+// The reference is trusted only if R(h) agrees with it to this relative accuracy, well below kTolerance:
+// where they differ more, c4 h^4 is not small at the point (a function curved on the scale of the step), and
+// another point is drawn. bench/random-ad-corpus found two correct tangents of seed 20240603 (rf_718,
+// rf_1232) that R(h) missed by 7e-6 and 4e-5 while it agreed with D(h/2) to 1e-4, the earlier test. A wrong
+// tangent cannot hide behind this: it is only about the reference being well defined.
+constexpr double kTrust = 1e-8;
 // Test points keep at least this distance between every kink argument and its kink (kink_probe.hpp), and every
 // point of the stencil must take the same sides of the same kinks as the centre.
 constexpr double kKinkMargin = 1e-3;
@@ -113,7 +116,7 @@ TEST_P(RandomTangent, MatchesFiniteDifferences) {
     ASSERT_TRUE(centre.finite) << "non-finite output at x = " << vector_text(x);
     bool smooth = centre.kinks.margin >= kKinkMargin;
     for (std::size_t k = 0; k < nd && smooth; ++k) {
-      for (double t : {-kStep, -kStep / 2, kStep / 2, kStep}) {
+      for (double t : {-kStep, -kStep / 2, -kStep / 4, kStep / 4, kStep / 2, kStep}) {
         const ProbeResult p = probe(f, shifted(x, seeds[k], t));
         smooth = smooth && p.finite && p.kinks.signature == centre.kinks.signature;
       }
@@ -137,10 +140,15 @@ TEST_P(RandomTangent, MatchesFiniteDifferences) {
     for (std::size_t k = 0; k < nd; ++k) {
       const auto yp = evaluate(f, shifted(x, seeds[k], kStep)), ym = evaluate(f, shifted(x, seeds[k], -kStep));
       const auto yp2 = evaluate(f, shifted(x, seeds[k], kStep / 2)), ym2 = evaluate(f, shifted(x, seeds[k], -kStep / 2));
+      const auto yp4 = evaluate(f, shifted(x, seeds[k], kStep / 4)),
+                 ym4 = evaluate(f, shifted(x, seeds[k], -kStep / 4));
       for (std::size_t j = 0; j < ny; ++j) {
         const double d1 = (yp[j] - ym[j]) / (2 * kStep), d2 = (yp2[j] - ym2[j]) / kStep;
-        richardson[k][j] = (4 * d2 - d1) / 3;
-        trusted = trusted && std::fabs(richardson[k][j] - d2) <= kTrust * (1 + std::fabs(richardson[k][j]));
+        const double d4 = (yp4[j] - ym4[j]) / (kStep / 2);
+        const double coarse = (4 * d2 - d1) / 3;
+        richardson[k][j] = (4 * d4 - d2) / 3;
+        trusted =
+            trusted && std::fabs(richardson[k][j] - coarse) <= kTrust * (1 + std::fabs(richardson[k][j]));
       }
     }
     if (!trusted) {

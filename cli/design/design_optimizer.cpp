@@ -1,0 +1,167 @@
+// Design optimisation with NLopt's SLSQP: the area and its gradient at each design the optimiser asks for.
+#include "design/design_optimizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <nlopt.hpp>
+#include <stdexcept>
+
+#include "frontier/area_sensitivity.hpp"
+#include "frontier/workspace_boundary.hpp"
+#include "number_text.hpp"
+
+namespace frontier::design {
+
+namespace {
+
+// What the objective needs between the optimiser's calls.
+struct Problem {
+  const MechanismModel& mechanism;
+  const std::vector<Variable>& variables;
+  std::vector<std::size_t> indices;  // of the variables among the mechanism's parameters
+  Optimum& out;
+  std::string failure;  // the first design that could not be computed
+};
+
+std::size_t parameter_index(const MechanismModel& m, const std::string& name) {
+  const auto& ps = m.spec().parameters;
+  for (std::size_t k = 0; k < ps.size(); ++k)
+    if (ps[k].name == name) return k;
+  throw MechanismError("mechanism '" + m.name() + "' has no parameter '" + name + "'");
+}
+
+// The area at x and, when asked, its gradient in the variables. NLopt minimises, so both change sign.
+double negative_area(const std::vector<double>& x, std::vector<double>& gradient, void* data) {
+  Problem& p = *static_cast<Problem*>(data);
+  BoundaryRequest request;
+  for (std::size_t k = 0; k < x.size(); ++k) request.parameters[p.variables[k].name] = x[k];
+  const WorkspaceBoundary b = compute_boundary(p.mechanism, request);
+  ++p.out.iterations;
+  if (!b.planar || !b.failure.empty()) {
+    p.failure = "the design at the optimiser's evaluation " + std::to_string(p.out.iterations) +
+                " is incomplete: " + (b.failure.empty() ? std::string("no region") : b.failure);
+    throw nlopt::forced_stop();
+  }
+  p.out.history.push_back(Evaluation{x, b.planar->area});
+  const std::vector<double> d = area_sensitivities(p.mechanism, b);
+  if (!gradient.empty()) {
+    for (std::size_t k = 0; k < x.size(); ++k) gradient[k] = -d[p.indices[k]];
+  }
+  p.out.values = x;  // the last design computed: the optimum once the optimiser stops there
+  p.out.area = b.planar->area;
+  p.out.d_area = d;
+  return -b.planar->area;
+}
+
+// The budget's equality constraint: sum of the variables it names plus the fixed ones, minus the total.
+struct BudgetTerms {
+  std::vector<double> weights;  // 1 for a variable in the budget
+  double offset = 0;            // the fixed parameters' share, minus the total
+};
+
+double budget_residual(const std::vector<double>& x, std::vector<double>& gradient, void* data) {
+  const BudgetTerms& t = *static_cast<const BudgetTerms*>(data);
+  double sum = t.offset;
+  for (std::size_t k = 0; k < x.size(); ++k) sum += t.weights[k] * x[k];
+  if (!gradient.empty()) gradient = t.weights;
+  return sum;
+}
+
+BudgetTerms budget_terms(const MechanismModel& m, const std::vector<Variable>& variables,
+                         const Budget& budget) {
+  BudgetTerms t{std::vector<double>(variables.size(), 0.0), -budget.total};
+  const std::vector<double> defaults = m.parameters({});
+  for (const std::string& name : budget.names) {
+    const auto v =
+        std::find_if(variables.begin(), variables.end(), [&](const Variable& x) { return x.name == name; });
+    if (v != variables.end()) {
+      t.weights[static_cast<std::size_t>(v - variables.begin())] = 1.0;
+    } else {
+      t.offset += defaults[parameter_index(m, name)];
+    }
+  }
+  return t;
+}
+
+// The middle of the bounds, moved along the budget's variables onto the budget (within their bounds).
+std::vector<double> starting_point(const std::vector<Variable>& variables, const BudgetTerms* budget) {
+  std::vector<double> x;
+  for (const Variable& v : variables) x.push_back(0.5 * (v.lower + v.upper));
+  if (!budget) return x;
+  double sum = budget->offset, count = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) sum += budget->weights[k] * x[k], count += budget->weights[k];
+  for (std::size_t k = 0; k < x.size() && count > 0; ++k) {
+    if (budget->weights[k] > 0) x[k] = std::clamp(x[k] - sum / count, variables[k].lower, variables[k].upper);
+  }
+  return x;
+}
+
+}  // namespace
+
+Variable parse_variable(const std::string& text) {
+  const std::size_t eq = text.find('='), colon = text.find(':');
+  if (eq == std::string::npos || eq == 0 || colon == std::string::npos || colon < eq)
+    throw std::invalid_argument("--vary: '" + text + "' is not of the form P=LO:HI");
+  Variable v{text.substr(0, eq), cli::parse_finite(text.substr(eq + 1, colon - eq - 1), "--vary"),
+             cli::parse_finite(text.substr(colon + 1), "--vary")};
+  if (!(v.lower < v.upper)) throw std::invalid_argument("--vary " + v.name + ": LO must be below HI");
+  return v;
+}
+
+Budget parse_budget(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--sum: '" + text + "' is not P1+P2=S");
+  Budget b;
+  const std::string names = text.substr(0, eq);
+  for (std::size_t begin = 0, end; begin <= names.size(); begin = end + 1) {
+    end = std::min(names.find('+', begin), names.size());
+    if (end == begin) throw std::invalid_argument("--sum: an empty name in '" + text + "'");
+    b.names.push_back(names.substr(begin, end - begin));
+  }
+  b.total = cli::parse_finite(text.substr(eq + 1), "--sum");
+  return b;
+}
+
+Optimum maximise_area(const MechanismModel& mechanism, const std::vector<Variable>& variables,
+                      const std::optional<Budget>& budget, double x_tolerance, int max_evaluations) {
+  Optimum out;
+  Problem problem{mechanism, variables, {}, out, {}};
+  for (const Variable& v : variables) problem.indices.push_back(parameter_index(mechanism, v.name));
+  std::optional<BudgetTerms> terms;
+  if (budget) terms = budget_terms(mechanism, variables, *budget);
+
+  nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(variables.size()));
+  std::vector<double> lower, upper;
+  for (const Variable& v : variables) lower.push_back(v.lower), upper.push_back(v.upper);
+  opt.set_lower_bounds(lower);
+  opt.set_upper_bounds(upper);
+  opt.set_min_objective(negative_area, &problem);
+  if (terms) opt.add_equality_constraint(budget_residual, &*terms, 1e-12);
+  opt.set_xtol_rel(x_tolerance);
+  opt.set_maxeval(max_evaluations);
+  std::vector<double> x = starting_point(variables, terms ? &*terms : nullptr);
+  double value = 0;
+  try {
+    const nlopt::result r = opt.optimize(x, value);
+    // The optimiser's answer need not be the last point it evaluated (a line search may end past it).
+    if (x != out.values) {
+      std::vector<double> gradient;
+      negative_area(x, gradient, &problem);
+    }
+    out.status = r == nlopt::XTOL_REACHED   ? "the variables changed by less than the tolerance"
+                 : r == nlopt::FTOL_REACHED ? "the area changed by less than the tolerance"
+                 : r == nlopt::MAXEVAL_REACHED
+                     ? "stopped at the evaluation limit"
+                     : "converged (NLopt result " + std::to_string(static_cast<int>(r)) + ")";
+  } catch (const nlopt::forced_stop&) {
+    out.complete = false;
+    out.status = problem.failure;
+  } catch (const std::exception& e) {
+    out.complete = false;
+    out.status = std::string("the optimiser failed: ") + e.what();
+  }
+  return out;
+}
+
+}  // namespace frontier::design

@@ -1,0 +1,53 @@
+// Design optimisation: the parameters, within bounds and an optional budget on a sum of them, that give the
+// largest workspace area, with the exact gradient of the area (area_sensitivity.hpp) and NLopt's SLSQP.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "frontier/mechanism_model.hpp"
+
+namespace frontier::design {
+
+/// A parameter the optimiser may change, within [lower, upper].
+struct Variable {
+  std::string name;
+  double lower = 0, upper = 0;
+};
+/// "P=LO:HI". Throws std::invalid_argument with what is wrong.
+Variable parse_variable(const std::string& text);
+
+/// sum of the named parameters = total (the paper's "large workspace for its size").
+struct Budget {
+  std::vector<std::string> names;
+  double total = 0;
+};
+/// "P1+P2+...=S". Throws std::invalid_argument with what is wrong.
+Budget parse_budget(const std::string& text);
+
+/// One evaluation of the objective, in the order the optimiser asked for them.
+struct Evaluation {
+  std::vector<double> values;  // of the variables
+  double area = 0;
+};
+
+struct Optimum {
+  std::vector<double> values;  // of the variables, at the optimum
+  double area = 0;
+  std::vector<double> d_area;  // d area / d p for every parameter of the mechanism, at the optimum
+  int iterations = 0;          // evaluations of the area and its gradient
+  std::vector<Evaluation> history;
+  std::string status;    // why the optimiser stopped
+  bool complete = true;  // false when a design on the way could not be computed (then `status` says)
+};
+
+/// Maximises the planar workspace area of `mechanism` over `variables` (the others keep their defaults),
+/// subject to `budget` when given (its names must be variables or fixed parameters), from the middle of the
+/// bounds moved onto the budget. Stops when a step changes the variables by less than `x_tolerance`
+/// relative, or after `max_evaluations`.
+Optimum maximise_area(const MechanismModel& mechanism, const std::vector<Variable>& variables,
+                      const std::optional<Budget>& budget, double x_tolerance = 1e-8,
+                      int max_evaluations = 200);
+
+}  // namespace frontier::design

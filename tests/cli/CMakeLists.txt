@@ -1,0 +1,2 @@
+# The command line's output writers.
+frontier_add_test(svg_figure_test SOURCES svg_figure_test.cpp LIBRARIES frontier::output)
