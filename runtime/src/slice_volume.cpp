@@ -1,9 +1,12 @@
 // The volume of a solid from its slice areas, panel by panel (slice_volume.hpp).
 #include "frontier/slice_volume.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <vector>
 
 namespace frontier {
 
@@ -114,10 +117,86 @@ Cap cap_beyond(const std::function<double(double)>& p, double end, double direct
   return cap;
 }
 
+// The cubic through the four points (t[i], f[i]), at `at`.
+double cubic_at(const std::array<double, 4>& t, const std::array<double, 4>& f, double at) {
+  double sum = 0;
+  for (std::size_t j = 0; j < 4; ++j) {
+    double basis = 1;
+    for (std::size_t k = 0; k < 4; ++k)
+      if (k != j) basis *= (at - t[k]) / (t[j] - t[k]);
+    sum += f[j] * basis;
+  }
+  return sum;
+}
+
+// The values of A known on one side of a kink's bracket, in the panel's variable, nearest the bracket last.
+struct Side {
+  std::vector<double> t, f;
+  void add(double at, double value) { t.push_back(at), f.push_back(value); }
+  // The cubic through the four nearest, at `at`.
+  double extrapolate(double at) const {
+    std::array<double, 4> tt{}, ff{};
+    for (std::size_t k = 0; k < 4; ++k) tt[k] = t[t.size() - 1 - k], ff[k] = f[f.size() - 1 - k];
+    return cubic_at(tt, ff, at);
+  }
+};
+
+// How far apart the two sides of the gap between nodes j and j + 1 are: the smaller of the misses of the
+// cubic through the four nodes on one side at the first node on the other, each way. Where A is smooth both
+// are of the order of its fourth derivative; across a kink both are of the jump (in A, or in A' times the
+// gap), and in the gaps beside it one of the two cubics lies wholly on one side and misses by little.
+double gap_miss(const std::array<double, 15>& t, const std::array<double, 15>& f, std::size_t j) {
+  const std::array<double, 4> lt{t[j - 3], t[j - 2], t[j - 1], t[j]}, lf{f[j - 3], f[j - 2], f[j - 1], f[j]};
+  const std::array<double, 4> rt{t[j + 1], t[j + 2], t[j + 3], t[j + 4]},
+      rf{f[j + 1], f[j + 2], f[j + 3], f[j + 4]};
+  return std::min(std::abs(cubic_at(lt, lf, t[j + 1]) - f[j + 1]), std::abs(cubic_at(rt, rf, t[j]) - f[j]));
+}
+
+// A gap whose miss stands this many times above the median gap's holds a kink (the median: a panel may
+// hold several).
+constexpr double kKinkContrast = 10;
+
+// The bracket [z0, z1] of a kink of A inside `panel`, at most `width` wide, or nothing where the panel's
+// nodes show none (A smooth but not yet resolved, or a kink too near an end to be seen from both sides:
+// halving the panel brings it into view). The bracket is bisected in the panel's variable: the level in
+// the middle lies on the side of the kink whose cubic its area agrees with better.
+std::optional<std::array<double, 2>> find_kink(const std::function<double(double)>& area,
+                                               const VolumePanel& panel, double width) {
+  const Rule& r = rule();
+  const PanelMap map{panel.a, panel.b - panel.a, panel.at_a == PanelEnd::kRoot,
+                     panel.at_b == PanelEnd::kRoot};
+  auto z_at = [&](double t) { return map.a + map.h * map.phi(t); };
+  std::array<double, 15> t{}, f{};
+  for (std::size_t i = 0; i < 15; ++i) t[i] = 0.5 * (r.x[i] + 1), f[i] = area(z_at(t[i]));
+  std::vector<double> misses;
+  for (std::size_t j = 3; j + 4 < 15; ++j) misses.push_back(gap_miss(t, f, j));
+  const std::size_t best =
+      3 + static_cast<std::size_t>(std::max_element(misses.begin(), misses.end()) - misses.begin());
+  const double largest = misses[best - 3];
+  std::nth_element(misses.begin(), misses.begin() + misses.size() / 2, misses.end());
+  if (!(largest > kKinkContrast * misses[misses.size() / 2])) return std::nullopt;
+  Side left, right;
+  for (std::size_t i = 0; i <= best; ++i) left.add(t[i], f[i]);
+  for (std::size_t i = 14; i > best; --i) right.add(t[i], f[i]);
+  double lo = t[best], hi = t[best + 1];
+  while (z_at(hi) - z_at(lo) > width) {
+    const double m = 0.5 * (lo + hi);
+    if (!(m > lo && m < hi)) break;
+    const double value = area(z_at(m));
+    if (std::abs(value - left.extrapolate(m)) <= std::abs(value - right.extrapolate(m))) {
+      left.add(m, value), lo = m;
+    } else {
+      right.add(m, value), hi = m;
+    }
+  }
+  return std::array<double, 2>{z_at(lo), z_at(hi)};
+}
+
 }  // namespace
 
 PanelIntegral integrate_panel(const std::function<double(double)>& area, const VolumePanel& panel) {
   PanelIntegral out;
+  out.a = panel.a, out.b = panel.b;
   const Rule& r = rule();
   const PanelMap map{panel.a, panel.b - panel.a, panel.at_a == PanelEnd::kRoot,
                      panel.at_b == PanelEnd::kRoot};
@@ -157,7 +236,8 @@ PanelIntegral integrate_panel(const std::function<double(double)>& area, const V
 }
 
 SliceVolume integrate_slice_areas(const std::function<double(double)>& area,
-                                  const std::vector<VolumePanel>& panels, double tolerance, int max_splits) {
+                                  const std::vector<VolumePanel>& panels, double tolerance, int max_splits,
+                                  double kink_width) {
   SliceVolume out;
   auto counted = [&](double z) {
     ++out.evaluations;
@@ -177,8 +257,12 @@ SliceVolume integrate_slice_areas(const std::function<double(double)>& area,
       if (out.panels[k].error > out.panels[worst].error) worst = k;
     const VolumePanel whole = parts[worst];
     const double middle = 0.5 * (whole.a + whole.b);
-    const VolumePanel lower{whole.a, middle, whole.at_a, PanelEnd::kSmooth};
-    const VolumePanel upper{middle, whole.b, PanelEnd::kSmooth, whole.at_b};
+    std::array<double, 2> cut{middle, middle};
+    if (kink_width > 0) {
+      if (const auto kink = find_kink(counted, whole, kink_width)) cut = *kink;
+    }
+    const VolumePanel lower{whole.a, cut[0], whole.at_a, PanelEnd::kSmooth};
+    const VolumePanel upper{cut[1], whole.b, PanelEnd::kSmooth, whole.at_b};
     const auto at = static_cast<std::ptrdiff_t>(worst);
     parts[worst] = upper;
     parts.insert(parts.begin() + at, lower);

@@ -84,9 +84,10 @@ constexpr double kShortArc = 5e-3;
 constexpr double kShapeSize = 0.3;  // x scale: three times the smallest slice traced
 // A change of the slices' shape is bisected to this, times the extent: the gap between two panels.
 constexpr double kBreakTolerance = 1e-4;
-// The volume's target error, relative, and how many panels may be halved to meet it.
+// The volume's target error, relative, and how many panels may be split to meet it (30 slices or fewer each,
+// and some 10 more to bracket a kink).
 constexpr double kVolumeTolerance = 2.5e-7;
-constexpr int kVolumeSplits = 2;
+constexpr int kVolumeSplits = 8;
 
 using SliceShape = std::pair<int, int>;
 
@@ -222,10 +223,11 @@ void measure_volume(WorkspaceSurface& surface, const Computed& computed) {
     const double traced = s.too_small ? (b.planar ? b.planar->area : 0.0) : s.area;
     return std::isfinite(traced) ? traced : 0.0;
   };
-  // Adaptive halving where the estimate says more than a quarter of issue 18's 1e-6 (relative) is at stake,
-  // twice at most: 60 slices more.
+  // Adaptive splits where the estimate says more than a quarter of issue 18's 1e-6 (relative) is at stake:
+  // at a kink the panel's nodes show, bracketed as the shape's breakpoints are, else in the middle.
   const double target = kVolumeTolerance * std::abs(integrate_slice_areas(area, panels).volume);
-  const SliceVolume v = integrate_slice_areas(area, panels, target, kVolumeSplits);
+  const SliceVolume v =
+      integrate_slice_areas(area, panels, target, kVolumeSplits, kBreakTolerance * (hi - lo));
   surface.volume = v.volume;
   surface.volume_error = v.error;
   // Each extrapolated pole must lie where the slices beyond the end say the solid ends.

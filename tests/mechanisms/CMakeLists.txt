@@ -16,3 +16,4 @@ frontier_add_test(fivebar_test SOURCES fivebar_test.cpp LIBRARIES frontier::mech
 frontier_add_test(orthoglide_test SOURCES orthoglide_test.cpp LIBRARIES frontier::mechanisms)
 frontier_add_test(area_sensitivity_test SOURCES area_sensitivity_test.cpp LIBRARIES frontier::mechanisms)
 frontier_add_test(ball_test SOURCES ball_test.cpp LIBRARIES frontier::mechanisms)
+frontier_add_test(revolution_test SOURCES revolution_test.cpp LIBRARIES frontier::mechanisms)

@@ -61,6 +61,35 @@ TEST(SliceVolume, InteriorKinkSplitAtItOrBracketedIsIntegratedToItsBracket) {
   EXPECT_GT(across.error, 1e-6);
 }
 
+// Kinks that no slice's shape shows (a solid of revolution whose limits meet in level circles: each slice
+// the same circles, only the rate at which their radii change jumps): A(z) = 3 + |z - c1| + |z - c2| / 2,
+// both kinks inside one panel and off its nodes. Halving alone converges like the trapezoid there; the
+// kink search brackets each and integrates the smooth parts between.
+TEST(SliceVolume, KinksInsideAPanelAreFoundAndBracketed) {
+  const double c1 = -0.41, c2 = 0.5317;
+  auto area = [&](double z) { return 3 + std::abs(z - c1) + 0.5 * std::abs(z - c2); };
+  auto primitive = [](double z, double c) { return 0.5 * (z - c) * std::abs(z - c); };
+  const double exact =
+      6 + primitive(1, c1) - primitive(-1, c1) + 0.5 * (primitive(1, c2) - primitive(-1, c2));
+  const double width = 1e-4;
+  const auto halved = integrate_slice_areas(area, {{-1, 1}}, 1e-10, 8);
+  EXPECT_GT(std::abs(halved.volume - exact), 1e-8);
+  const auto found = integrate_slice_areas(area, {{-1, 1}}, 1e-10, 8, width);
+  EXPECT_NEAR(found.volume, exact, 1e-9);
+  EXPECT_LE(std::abs(found.volume - exact), found.error + kRounding);
+  // Each kink lies in a gap between two panels, no wider than asked.
+  for (const double c : {c1, c2}) {
+    bool bracketed = false;
+    for (std::size_t k = 0; k + 1 < found.panels.size(); ++k) {
+      const double lo = found.panels[k].b, hi = found.panels[k + 1].a;
+      bracketed = bracketed || (lo < c && c < hi && hi - lo < 2 * width);
+    }
+    EXPECT_TRUE(bracketed) << "kink at " << c;
+  }
+  // Fewer evaluations than halving spent for a worse answer.
+  EXPECT_LT(found.evaluations, halved.evaluations);
+}
+
 // The lower half of the unit sphere, its slices computable only down to z = -0.99: the cap below is the
 // continued area's integral to its root, the pole at z = -1.
 TEST(SliceVolume, CapBeyondTheLastSliceExtrapolatedToThePole) {

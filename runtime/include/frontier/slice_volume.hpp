@@ -2,7 +2,8 @@
 // the areas themselves. A(z) is only piecewise smooth: where a slice's loops change in number, or an arc of
 // its boundary appears or vanishes (another active condition takes over), A or one of its derivatives
 // jumps, and a rule of high order across such a point converges no faster than the trapezoid. So the extent
-// is cut into panels at those points (the caller finds them: they are properties of the slices, not of A),
+// is cut into panels at those points (the caller finds those the slices' shapes show; a crease of the surface
+// that lies in a level plane shows in no slice, and is found from A itself when a panel is split),
 // and each panel is integrated by the 15-point Gauss-Kronrod rule, whose embedded 7-point Gauss rule gives
 // the error estimate |K15 - G7| (an overestimate where A is smooth: K15 is then far better than G7).
 //
@@ -38,8 +39,9 @@ struct VolumePanel {
 };
 
 struct PanelIntegral {
-  double value = 0;  // over [a, b] by K15, plus the caps
-  double error = 0;  // |K15 - G7| plus the caps' estimates
+  double a = 0, b = 0;  // the panel's ends
+  double value = 0;     // over [a, b] by K15, plus the caps
+  double error = 0;     // |K15 - G7| plus the caps' estimates
   // For an extrapolated end: where the continued A vanishes (NaN if it does not, within one panel width
   // beyond; the cap is then 0 and its error the end slice's area times the panel's width), and the cap.
   double pole_a = 0, pole_b = 0, cap_a = 0, cap_b = 0;
@@ -56,12 +58,16 @@ struct SliceVolume {
 };
 
 /// Consecutive panels (panels[k].b <= panels[k + 1].a), and the gaps between them by the trapezoid. While
-/// the panels' error estimates add up to more than `tolerance`, the panel with the largest is halved (at
-/// most `max_splits` times, 30 evaluations each): where A is smooth that shrinks |K15 - G7| by far, and
+/// the panels' error estimates add up to more than `tolerance`, the panel with the largest is split (at
+/// most `max_splits` times, 30 evaluations each): where A is smooth halving shrinks |K15 - G7| by far, and
 /// where one slice's area is off (a slice traced wrongly, though complete), its node is no longer one.
-/// `panels` in the result are the final ones.
+/// With `kink_width` > 0 the split is first sought at a kink of A that the panel's nodes show (a jump of A
+/// or A' that no slice's shape reveals, as where a crease of the surface lies in a level plane): the gap
+/// between two nodes where cubics through the nodes on either side disagree by far the most is bisected
+/// (an evaluation a step) down to `kink_width`, and becomes a gap between the two parts. `panels` in the
+/// result are the final ones.
 SliceVolume integrate_slice_areas(const std::function<double(double)>& area,
                                   const std::vector<VolumePanel>& panels, double tolerance = 0,
-                                  int max_splits = 0);
+                                  int max_splits = 0, double kink_width = 0);
 
 }  // namespace frontier

@@ -63,7 +63,9 @@ struct WorkspaceSurface {
 /// panels (slice_volume.hpp). An end capped for small slices is extrapolated to its pole (the pole is
 /// checked against the slices beyond: it must lie past the last one with curves and before the first empty
 /// one, else the old bound is added to the error and noted); another end is integrated with the square-root
-/// substitution. Where the estimate exceeds 2.5e-7 of the volume, the worst panel is halved, twice at most.
+/// substitution. Where the estimate exceeds 2.5e-7 of the volume, the worst panel is split, eight times at
+/// most: at a kink of the areas its nodes show (bracketed to 1e-4 of the extent, like a breakpoint), else in
+/// the middle.
 /// A slice at a node that does not complete is a failure.
 WorkspaceSurface compute_surface(
     const MechanismModel& mechanism, const BoundaryRequest& request, int count,
