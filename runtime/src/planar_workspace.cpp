@@ -446,6 +446,32 @@ struct PieceData {
   PlaneBox box;
 };
 
+// Whether the test points of a piece that lie on another (`on`, from the piece's begin to its end) are
+// those nearest one of its ends, the begin if `from_begin`: on up to some point, and off beyond it.
+bool on_only_near_end(const std::vector<bool>& on, bool from_begin) {
+  const auto off = [&](std::size_t i) { return !on[from_begin ? i : on.size() - 1 - i]; };
+  for (std::size_t i = 0; i + 1 < on.size(); ++i)
+    if (off(i) && !off(i + 1)) return false;
+  return true;
+}
+
+// Whether piece p leaves piece q (or q leaves p) from an end they share, with so close a contact there that
+// test points near it lie on both (two singular curves that osculate where they meet, the distance
+// between them growing like a high power of the distance from the vertex): two curves, not one traced
+// twice, and both rightly kept. p_on_q and q_on_p are the test points of each on the other.
+bool departs_from_shared_end(const PieceData& p, const PieceData& q, const std::vector<bool>& p_on_q,
+                             const std::vector<bool>& q_on_p, double join) {
+  for (const bool p_begin : {true, false}) {
+    for (const bool q_begin : {true, false}) {
+      const Vec& a = p_begin ? p.points.front() : p.points.back();
+      const Vec& b = q_begin ? q.points.front() : q.points.back();
+      if ((a - b).norm() <= join && on_only_near_end(p_on_q, p_begin) && on_only_near_end(q_on_p, q_begin))
+        return true;
+    }
+  }
+  return false;
+}
+
 PieceData make_piece(const Track& track, double t0, double t1) {
   PieceData piece;
   piece.track = track.index;
@@ -968,14 +994,17 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
     const Track& track = tracks[P.track];
     for (double dv : track.dev) deviation[k] = std::max(deviation[k], dv);
   }
-  auto near_count = [&](int p, int q) {
-    int near = 0;
+  auto on_piece = [&](int p, int q) {  // which test points of piece p lie on piece q
+    std::vector<bool> on;
     for (const Vec& x : test_points[p]) {
       const double d =
           closest_on_piece(tracks[pieces[q].track], pieces[q], x, 2 * deviation[q] + overlap).second;
-      if (d <= overlap) ++near;
+      on.push_back(d <= overlap);
     }
-    return near;
+    return on;
+  };
+  auto count = [](const std::vector<bool>& on) {
+    return static_cast<int>(std::count(on.begin(), on.end(), true));
   };
   std::vector<bool> flipped(n_pieces, false);                  // a duplicate that runs against its original
   std::map<std::pair<int, int>, std::vector<int>> duplicated;  // curve pair -> duplicate pieces
@@ -987,9 +1016,11 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
       PlaneBox qb = Q.box;
       qb.inflate(overlap);
       if (!qb.overlaps(P.box)) continue;
-      const int p_on_q = near_count(k, j);
+      const std::vector<bool> p_mask = on_piece(k, j);
+      const int p_on_q = count(p_mask);
       if (p_on_q == 0) continue;
-      const int q_on_p = near_count(j, k);
+      const std::vector<bool> q_mask = on_piece(j, k);
+      const int q_on_p = count(q_mask);
       if (p_on_q == kOverlapPoints && q_on_p == kOverlapPoints) {
         out.pieces[k].duplicate_of = j;
         const double tm = 0.5 * (P.t0 + P.t1);
@@ -1000,7 +1031,7 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
       }
       // Pieces not much larger than the tolerance lie within it of everything near them (a corner): no news.
       const bool tiny = std::min(P.box.extent(), Q.box.extent()) <= 10 * overlap;
-      if (!tiny && (p_on_q >= 2 || q_on_p >= 2)) {
+      if (!tiny && (p_on_q >= 2 || q_on_p >= 2) && !departs_from_shared_end(P, Q, p_mask, q_mask, join)) {
         out.notes.push_back("piece " + std::to_string(k) + " of " + tracks[P.track].name() +
                             " partly overlaps piece " + std::to_string(j) + " of " + tracks[Q.track].name() +
                             " (" + std::to_string(std::max(p_on_q, q_on_p)) + " of " +

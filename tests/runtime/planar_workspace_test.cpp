@@ -236,6 +236,25 @@ TEST(PlanarWorkspace, ABarrierLeavingTheBoundaryTangentiallyIsTestedCloserThanIt
   EXPECT_NEAR(w.area, M_PI, kArea);
 }
 
+TEST(PlanarWorkspace, TwoBarriersThatOsculateWhereTheyMeetAreTwoCurvesNotAPartialOverlap) {
+  // Inside the unit disk the segment y = 0 and the curve y = k t^8 (t = x + 1/2) leave (-1/2, 0) together:
+  // their distance grows like t^8, so the test points of the first half of each lie within the overlap
+  // tolerance of the other and those of the second half do not. That is two curves meeting with contact of
+  // high order at a vertex they share, as singular curves of the RRR arm do, not an arc traced twice.
+  constexpr double k = 5e-5;
+  PlanarCurve bent;
+  bent.id = 2;
+  bent.length = 1;
+  bent.point = [=](double t) { return Vec(t - 0.5, k * std::pow(t, 8)); };
+  bent.derivative = [=](double t) { return Vec(1, 8 * k * std::pow(t, 7)); };
+  const PlanarWorkspace w =
+      analyse_planar_workspace({circle({0, 0}, 1, 0), segment({-0.5, 0}, {0.5, 0}, 1), bent},
+                               [](const Vec& p) { return p.norm() < 1; });
+  EXPECT_FALSE(has_note(w, "partly overlaps")) << all_notes(w);
+  EXPECT_EQ(count(w, PieceKind::kInterior), 2);
+  EXPECT_NEAR(w.area, M_PI, kArea);
+}
+
 TEST(PlanarWorkspace, ADanglingOuterPieceIsLeftOutAndTheLoopStillCloses) {
   // A segment from (1, 0) to (1/2, 0) with an unreachable sliver just above it that no curve bounds (an
   // incomplete boundary, or a misclassified piece): it is outer, and at (1, 0) it is the loop's first choice

@@ -32,7 +32,8 @@
 //  piece's
 //     (the same arc traced twice, by one branch or by two) is kept in the list with `duplicate_of` and its
 //     classification, but enters no loop, so it is counted once. A piece that only partly overlaps another is
-//     noted.
+//     noted, unless the stretch they share lies at a vertex of both (a curve that leaves another there with
+//     contact of high order: two curves, rightly both kept).
 //  6. Classification: reachability at `classification_points` points spread along the piece's length in the
 //     plane, offset by +-`side_offset` along the unit normal; the offset shrinks to a quarter of the distance
 //     to the nearest other curve and a tenth of the distance to the piece's ends, so that a test point never
