@@ -3,12 +3,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# frontier_add_test(NAME SOURCES a.cpp ... [LIBRARIES lib ...])
+# frontier_add_test(NAME SOURCES a.cpp ... [LIBRARIES lib ...] [COST seconds])
+# COST: how long the executable's tests take, roughly, in seconds of the sanitizer build; CTest starts the
+# dearest first, so that the few long ones run beside the many short ones instead of after them.
 function(frontier_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "COST" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main frontier::compile_options ${ARG_LIBRARIES})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(NOT ARG_COST)
+    set(ARG_COST 0)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES COST ${ARG_COST})
 endfunction()
 
 add_subdirectory(support)
