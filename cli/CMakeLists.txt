@@ -12,7 +12,7 @@ target_link_libraries(frontier_output PUBLIC frontier::runtime nlohmann_json::nl
                                       PRIVATE frontier::compile_options)
 
 find_package(NLopt REQUIRED)
-add_executable(frontier main.cpp design/design_sweep.cpp design/design_optimizer.cpp)
+add_executable(frontier main.cpp design/design_measure.cpp design/design_sweep.cpp design/design_optimizer.cpp)
 target_link_libraries(frontier PRIVATE frontier::output frontier::mechanisms CLI11::CLI11 frontier::compile_options)
 # Debian's NLopt packages install the C library's target and the C++ build's; nlopt.hpp works with either.
 if(TARGET NLopt::nlopt_cxx)

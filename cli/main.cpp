@@ -44,6 +44,7 @@
 #include "frontier/area_sensitivity.hpp"
 #include "frontier/mechanism_model.hpp"
 #include "frontier/surface_mesh.hpp"
+#include "frontier/volume_sensitivity.hpp"
 #include "frontier/workspace_boundary.hpp"
 #include "frontier/workspace_surface.hpp"
 #include "number_text.hpp"
@@ -108,7 +109,8 @@ struct CommonArgs {
   std::string out;
   int seeds = 24;
   bool quiet = false;
-  bool sensitivities = false;  // boundary and slices: d area / d p of every parameter
+  bool sensitivities =
+      false;  // boundary and slices: d area / d p of every parameter; surface: d volume / d p
 };
 
 // The mechanism and the parameter overrides, checked before anything runs, and the output folder, checked
@@ -491,7 +493,11 @@ int run_surface(const CommonArgs& args, int count, bool parallel) {
                       {"loops", placement.summaries[i].loops},
                       {"area", placement.summaries[i].area}});
   }
-  const std::vector<std::string>& notes = surface.notes;
+  frontier::VolumeSensitivities d_volume;
+  if (args.sensitivities && !parallel && !surface.quadrature.panels.empty())
+    d_volume = frontier::volume_sensitivities(mechanism, surface);
+  std::vector<std::string> notes = surface.notes;
+  notes.insert(notes.end(), d_volume.notes.begin(), d_volume.notes.end());
   nlohmann::json doc = {{"frontier", "0.1.0"},
                         {"mechanism", mechanism.name()},
                         {"system", parallel ? "parallel" : "serial"},
@@ -518,6 +524,16 @@ int run_surface(const CommonArgs& args, int count, bool parallel) {
     doc["mesh_volume"] = surface.mesh_volume;
     doc["outer"] = mesh;
     doc["interior"] = {{"vertices", interior.vertices.size()}, {"triangles", interior.triangles.size()}};
+  }
+  if (!d_volume.d_volume.empty()) {
+    nlohmann::json values = nlohmann::json::object(), errors = nlohmann::json::object();
+    for (std::size_t k = 0; k < d_volume.d_volume.size(); ++k) {
+      values[mechanism.spec().parameters[k].name] = d_volume.d_volume[k];
+      errors[mechanism.spec().parameters[k].name] = d_volume.error[k];
+    }
+    doc["volume_sensitivities"] = values;
+    doc["volume_sensitivity_errors"] = errors;
+    doc["seconds_sensitivities"] = d_volume.seconds;
   }
   if (!failures.empty()) doc["failures"] = failures;
   frontier::SvgView view;
@@ -552,6 +568,10 @@ int run_surface(const CommonArgs& args, int count, bool parallel) {
                "volume", surface.volume, surface.volume_error, surface.breakpoints.size(),
                surface.volume_slices, surface.seconds_volume);
     fmt::print("{:<22} {:.6f}\n", "mesh volume", surface.mesh_volume);
+    for (std::size_t k = 0; k < d_volume.d_volume.size(); ++k) {
+      fmt::print("{:<22} {:.9g} +- {:.1e}\n", "d volume / d " + mechanism.spec().parameters[k].name,
+                 d_volume.d_volume[k], d_volume.error[k]);
+    }
   }
   fmt::print("{:<22} {:.1f} ms\n", "wall time", 1e3 * seconds);
   fmt::print("{:<22} {}\n", "written to", p->dir.string());
@@ -571,16 +591,30 @@ void add_common_options(CLI::App* command, CommonArgs& args) {
   command->add_flag("--quiet,-q", args.quiet, "No progress on stderr");
 }
 
+// A design study measures a planar workspace's area or a spatial one's volume: anything else is refused.
+int design_problem(const frontier::MechanismModel& mechanism, const std::string& name) {
+  const bool planar = mechanism.dimension(frontier::Singularity::kSerial) == 1;
+  const bool spatial =
+      mechanism.sizes().outputs == 3 && mechanism.dimension(frontier::Singularity::kSerial) == 2;
+  if (planar || spatial) return kOk;
+  print_error(
+      fmt::format("'{}' has {} outputs and {} joints: design studies take planar workspaces (areas) "
+                  "and spatial ones (volumes)",
+                  name, mechanism.sizes().outputs, mechanism.sizes().inputs));
+  return kUsage;
+}
+
 struct SweepArgs {
   std::string name;
   std::vector<std::string> params;
-  int jobs = 0;  // 0: every core
+  int levels = 12;  // spatial mechanisms: the surface's z levels for each volume
+  int jobs = 0;     // 0: every core
   std::string shard = "1/1";
   std::string out;
   bool quiet = false;
 };
 
-// frontier sweep: the grid of designs, every design a planar boundary with its area and sensitivities.
+// frontier sweep: the grid of designs, every design's area (planar) or volume (spatial) and its gradient.
 int run_sweep(const SweepArgs& args) {
   const frontier::MechanismModel* mechanism = nullptr;
   std::vector<frontier::design::Axis> axes;
@@ -601,11 +635,8 @@ int run_sweep(const SweepArgs& args) {
     print_error(std::string(e.what()) + "; run 'frontier sweep --help' for the usage");
     return kUsage;
   }
-  if (mechanism->dimension(frontier::Singularity::kSerial) != 1) {
-    print_error(fmt::format("'{}' has {} outputs: sweeps take planar mechanisms (areas) for now", args.name,
-                            mechanism->sizes().outputs));
-    return kUsage;
-  }
+  if (const int problem = design_problem(*mechanism, args.name)) return problem;
+  const frontier::design::Measure measure = frontier::design::measure_of(*mechanism);
   const fs::path dir = args.out.empty() ? fs::path("out") / (args.name + "-sweep") : fs::path(args.out);
   try {
     frontier::output::check_output_directory(dir);
@@ -616,10 +647,10 @@ int run_sweep(const SweepArgs& args) {
   const int jobs =
       args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const std::vector<frontier::design::Design> designs =
-      frontier::design::run_sweep(*mechanism, axes, shard, jobs);
+      frontier::design::run_sweep(*mechanism, axes, shard, jobs, measure, {args.levels});
   std::vector<std::pair<fs::path, std::string>> files = {
-      {dir / "sweep.csv", frontier::design::sweep_csv(*mechanism, axes, designs, shard.index == 0)}};
-  const std::string svg = frontier::design::sweep_svg(args.name, axes, designs);
+      {dir / "sweep.csv", frontier::design::sweep_csv(*mechanism, axes, designs, measure, shard.index == 0)}};
+  const std::string svg = frontier::design::sweep_svg(args.name, axes, designs, measure);
   if (!svg.empty()) files.emplace_back(dir / "sweep.svg", svg);
   if (!write_all(dir, files)) return kOutput;
   int ok = 0;
@@ -638,13 +669,14 @@ int run_sweep(const SweepArgs& args) {
 
 struct OptimizeArgs {
   std::string name;
-  std::string maximize = "area";
+  std::string maximize;  // area or volume; empty: the mechanism's
+  int levels = 12;       // spatial mechanisms: the surface's z levels for each volume
   std::vector<std::string> vary;
   std::string sum;
   std::string out;
 };
 
-// frontier optimize: the design of largest area within bounds and a budget, into optimize.json.
+// frontier optimize: the design of largest area or volume within bounds and a budget, into optimize.json.
 int run_optimize(const OptimizeArgs& args) {
   const frontier::MechanismModel* mechanism = nullptr;
   std::vector<frontier::design::Variable> variables;
@@ -668,9 +700,12 @@ int run_optimize(const OptimizeArgs& args) {
     print_error(std::string(e.what()) + "; run 'frontier optimize --help' for the usage");
     return kUsage;
   }
-  if (mechanism->dimension(frontier::Singularity::kSerial) != 1) {
-    print_error(fmt::format("'{}' has {} outputs: optimize maximises planar areas for now", args.name,
-                            mechanism->sizes().outputs));
+  if (const int problem = design_problem(*mechanism, args.name)) return problem;
+  const frontier::design::Measure measure = frontier::design::measure_of(*mechanism);
+  if (!args.maximize.empty() && args.maximize != frontier::design::to_string(measure)) {
+    print_error(fmt::format(
+        "'{}' has {} outputs: its workspace has {}, not {}", args.name, mechanism->sizes().outputs,
+        measure == frontier::design::Measure::kArea ? "an area" : "a volume", args.maximize));
     return kUsage;
   }
   const fs::path dir = args.out.empty() ? fs::path("out") / (args.name + "-optimize") : fs::path(args.out);
@@ -680,23 +715,25 @@ int run_optimize(const OptimizeArgs& args) {
     print_error(e.what());
     return kOutput;
   }
-  const frontier::design::Optimum best = frontier::design::maximise_area(*mechanism, variables, budget);
+  const frontier::design::Optimum best =
+      frontier::design::maximise(*mechanism, measure, variables, budget, {args.levels});
+  const std::string what = frontier::design::to_string(measure);
   nlohmann::json doc;
   doc["frontier"] = "0.1.0";
   doc["mechanism"] = args.name;
-  doc["maximize"] = "area";
+  doc["maximize"] = what;
   nlohmann::json parameters = nlohmann::json::object(), sensitivities = nlohmann::json::object(),
                  history = nlohmann::json::array();
   for (std::size_t k = 0; k < best.values.size(); ++k) parameters[variables[k].name] = best.values[k];
-  for (std::size_t k = 0; k < best.d_area.size(); ++k)
-    sensitivities[mechanism->spec().parameters[k].name] = best.d_area[k];
+  for (std::size_t k = 0; k < best.gradient.size(); ++k)
+    sensitivities[mechanism->spec().parameters[k].name] = best.gradient[k];
   for (const auto& e : best.history) {
     nlohmann::json at = nlohmann::json::object();
     for (std::size_t k = 0; k < e.values.size(); ++k) at[variables[k].name] = e.values[k];
-    history.push_back({{"parameters", at}, {"area", e.area}});
+    history.push_back({{"parameters", at}, {what, e.value}});
   }
   doc["parameters"] = parameters;
-  doc["area"] = best.area;
+  doc[what] = best.value;
   doc["sensitivities"] = sensitivities;
   doc["iterations"] = best.iterations;
   doc["history"] = history;
@@ -707,7 +744,7 @@ int run_optimize(const OptimizeArgs& args) {
   fmt::print("{:<22} {}\n", "mechanism", args.name);
   for (std::size_t k = 0; k < best.values.size(); ++k)
     fmt::print("{:<22} {:.9g}\n", variables[k].name, best.values[k]);
-  fmt::print("{:<22} {:.9f}\n", "workspace area", best.area);
+  fmt::print("{:<22} {:.9f}\n", "workspace " + what, best.value);
   fmt::print("{:<22} {} ({})\n", "iterations", best.iterations, best.status);
   fmt::print("{:<22} {:.1f} ms\n", "wall time", 1e3 * seconds_since(job_start));
   fmt::print("{:<22} {}\n", "written to", dir.string());
@@ -720,7 +757,10 @@ int run_optimize(const OptimizeArgs& args) {
 
 void add_optimize_options(CLI::App* command, OptimizeArgs& args) {
   command->add_option("name", args.name, "The mechanism (see frontier list)")->required();
-  command->add_option("--maximize", args.maximize, "What to maximise")->check(CLI::IsMember({"area"}));
+  command->add_option("--maximize", args.maximize, "What to maximise: area (planar) or volume (spatial)")
+      ->check(CLI::IsMember({"area", "volume"}));
+  command->add_option("--levels", args.levels, "Spatial mechanisms: z levels of each design's surface")
+      ->check(CLI::Range(3, 2000));
   command->add_option("--vary", args.vary, "A parameter and its bounds: P=LO:HI (repeatable)")->required();
   command->add_option("--sum", args.sum, "A budget on a sum of parameters: P1+P2+...=S");
   command->add_option("--out", args.out, "Output folder (default: out/NAME-optimize)");
@@ -730,6 +770,8 @@ void add_sweep_options(CLI::App* command, SweepArgs& args) {
   command->add_option("name", args.name, "The mechanism (see frontier list)")->required();
   command->add_option("--param", args.params, "P=LO:HI:N (N values, both ends included) or P=V (repeatable)")
       ->required();
+  command->add_option("--levels", args.levels, "Spatial mechanisms: z levels of each design's surface")
+      ->check(CLI::Range(3, 2000));
   command->add_option("--jobs", args.jobs, "Designs computed at once (default: every core)")
       ->check(CLI::Range(1, 1024));
   command->add_option("--shard", args.shard, "Compute the I-th of K interleaved parts of the grid: I/K");
@@ -778,15 +820,19 @@ int main(int argc, char** argv) {
   int surface_levels = 50;
   std::string surface_kind = "serial";
   SweepArgs sweep_args;
-  add_sweep_options(app.add_subcommand("sweep", "Areas and their sensitivities over a grid of designs"),
-                    sweep_args);
+  add_sweep_options(
+      app.add_subcommand("sweep", "Areas or volumes and their sensitivities over a grid of designs"),
+      sweep_args);
   OptimizeArgs optimize_args;
   add_optimize_options(
-      app.add_subcommand("optimize", "The design of largest area within bounds and a budget"), optimize_args);
+      app.add_subcommand("optimize", "The design of largest area or volume within bounds and a budget"),
+      optimize_args);
   CLI::App* surface = app.add_subcommand(
       "surface",
       "The boundary surface of a spatial workspace (or its parallel singularities), from z slices");
   add_common_options(surface, args);
+  surface->add_flag("--sensitivities", args.sensitivities,
+                    "Also d volume / d p of every parameter, from the slices' d area / d p");
   surface->add_option("--levels", surface_levels, "Number of z slices, placed where the surface needs them")
       ->check(CLI::Range(3, 2000));
   surface

@@ -15,6 +15,7 @@ add_library(frontier_runtime STATIC
   src/workspace_boundary.cpp
   src/workspace_surface.cpp
   src/area_sensitivity.cpp
+  src/volume_sensitivity.cpp
   src/slice_volume.cpp)
 add_library(frontier::runtime ALIAS frontier_runtime)
 target_include_directories(frontier_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,4 +1,5 @@
-// Design optimisation with NLopt's SLSQP: the area and its gradient at each design the optimiser asks for.
+// Design optimisation with NLopt's SLSQP: the area or the volume and its gradient at each design the
+// optimiser asks for.
 #include "design/design_optimizer.hpp"
 
 #include <algorithm>
@@ -7,8 +8,6 @@
 #include <nlopt.hpp>
 #include <stdexcept>
 
-#include "frontier/area_sensitivity.hpp"
-#include "frontier/workspace_boundary.hpp"
 #include "number_text.hpp"
 
 namespace frontier::design {
@@ -18,6 +17,8 @@ namespace {
 // What the objective needs between the optimiser's calls.
 struct Problem {
   const MechanismModel& mechanism;
+  Measure measure;
+  const MeasureOptions& options;
   const std::vector<Variable>& variables;
   std::vector<std::size_t> indices;  // of the variables among the mechanism's parameters
   Optimum& out;
@@ -31,27 +32,26 @@ std::size_t parameter_index(const MechanismModel& m, const std::string& name) {
   throw MechanismError("mechanism '" + m.name() + "' has no parameter '" + name + "'");
 }
 
-// The area at x and, when asked, its gradient in the variables. NLopt minimises, so both change sign.
-double negative_area(const std::vector<double>& x, std::vector<double>& gradient, void* data) {
+// The measure at x and, when asked, its gradient in the variables. NLopt minimises, so both change sign.
+double negative_measure(const std::vector<double>& x, std::vector<double>& gradient, void* data) {
   Problem& p = *static_cast<Problem*>(data);
-  BoundaryRequest request;
-  for (std::size_t k = 0; k < x.size(); ++k) request.parameters[p.variables[k].name] = x[k];
-  const WorkspaceBoundary b = compute_boundary(p.mechanism, request);
+  std::map<std::string, double> parameters;
+  for (std::size_t k = 0; k < x.size(); ++k) parameters[p.variables[k].name] = x[k];
+  const Measured m = measure_design(p.mechanism, parameters, p.measure, p.options);
   ++p.out.iterations;
-  if (!b.planar || !b.failure.empty()) {
-    p.failure = "the design at the optimiser's evaluation " + std::to_string(p.out.iterations) +
-                " is incomplete: " + (b.failure.empty() ? std::string("no region") : b.failure);
+  if (m.status != "ok") {
+    p.failure = "the design at the optimiser's evaluation " + std::to_string(p.out.iterations) + " is " +
+                m.status + ": " + m.message;
     throw nlopt::forced_stop();
   }
-  p.out.history.push_back(Evaluation{x, b.planar->area});
-  const std::vector<double> d = area_sensitivities(p.mechanism, b);
+  p.out.history.push_back(Evaluation{x, m.value});
   if (!gradient.empty()) {
-    for (std::size_t k = 0; k < x.size(); ++k) gradient[k] = -d[p.indices[k]];
+    for (std::size_t k = 0; k < x.size(); ++k) gradient[k] = -m.gradient[p.indices[k]];
   }
   p.out.values = x;  // the last design computed: the optimum once the optimiser stops there
-  p.out.area = b.planar->area;
-  p.out.d_area = d;
-  return -b.planar->area;
+  p.out.value = m.value;
+  p.out.gradient = m.gradient;
+  return -m.value;
 }
 
 // The budget's equality constraint: sum of the variables it names plus the fixed ones, minus the total.
@@ -60,12 +60,16 @@ struct BudgetTerms {
   double offset = 0;            // the fixed parameters' share, minus the total
 };
 
-double budget_residual(const std::vector<double>& x, std::vector<double>& gradient, void* data) {
-  const BudgetTerms& t = *static_cast<const BudgetTerms*>(data);
+double budget_excess(const BudgetTerms& t, const std::vector<double>& x) {
   double sum = t.offset;
   for (std::size_t k = 0; k < x.size(); ++k) sum += t.weights[k] * x[k];
-  if (!gradient.empty()) gradient = t.weights;
   return sum;
+}
+
+double budget_residual(const std::vector<double>& x, std::vector<double>& gradient, void* data) {
+  const BudgetTerms& t = *static_cast<const BudgetTerms*>(data);
+  if (!gradient.empty()) gradient = t.weights;
+  return budget_excess(t, x);
 }
 
 BudgetTerms budget_terms(const MechanismModel& m, const std::vector<Variable>& variables,
@@ -97,6 +101,31 @@ std::vector<double> starting_point(const std::vector<Variable>& variables, const
   return x;
 }
 
+// The evaluation of largest value whose variables keep the budget (to rounding), or `fallback`.
+std::vector<double> best_feasible(const std::vector<Evaluation>& history, const BudgetTerms* budget,
+                                  const std::vector<double>& fallback) {
+  const Evaluation* best = nullptr;
+  for (const Evaluation& e : history) {
+    if (budget && std::abs(budget_excess(*budget, e.values)) > 1e-9 * std::max(1.0, std::abs(budget->offset)))
+      continue;
+    if (!best || e.value > best->value) best = &e;
+  }
+  return best ? best->values : fallback;
+}
+
+std::string stop_reason(nlopt::result r, Measure measure) {
+  switch (r) {
+    case nlopt::XTOL_REACHED:
+      return "the variables changed by less than the tolerance";
+    case nlopt::FTOL_REACHED:
+      return "the " + to_string(measure) + " changed by less than the tolerance";
+    case nlopt::MAXEVAL_REACHED:
+      return "stopped at the evaluation limit";
+    default:
+      return "converged (NLopt result " + std::to_string(static_cast<int>(r)) + ")";
+  }
+}
+
 }  // namespace
 
 Variable parse_variable(const std::string& text) {
@@ -123,10 +152,11 @@ Budget parse_budget(const std::string& text) {
   return b;
 }
 
-Optimum maximise_area(const MechanismModel& mechanism, const std::vector<Variable>& variables,
-                      const std::optional<Budget>& budget, double x_tolerance, int max_evaluations) {
+Optimum maximise(const MechanismModel& mechanism, Measure measure, const std::vector<Variable>& variables,
+                 const std::optional<Budget>& budget, const MeasureOptions& options, double x_tolerance,
+                 int max_evaluations) {
   Optimum out;
-  Problem problem{mechanism, variables, {}, out, {}};
+  Problem problem{mechanism, measure, options, variables, {}, out, {}};
   for (const Variable& v : variables) problem.indices.push_back(parameter_index(mechanism, v.name));
   std::optional<BudgetTerms> terms;
   if (budget) terms = budget_terms(mechanism, variables, *budget);
@@ -136,30 +166,39 @@ Optimum maximise_area(const MechanismModel& mechanism, const std::vector<Variabl
   for (const Variable& v : variables) lower.push_back(v.lower), upper.push_back(v.upper);
   opt.set_lower_bounds(lower);
   opt.set_upper_bounds(upper);
-  opt.set_min_objective(negative_area, &problem);
+  opt.set_min_objective(negative_measure, &problem);
   if (terms) opt.add_equality_constraint(budget_residual, &*terms, 1e-12);
   opt.set_xtol_rel(x_tolerance);
   opt.set_maxeval(max_evaluations);
   std::vector<double> x = starting_point(variables, terms ? &*terms : nullptr);
   double value = 0;
+  std::string stopped;
   try {
-    const nlopt::result r = opt.optimize(x, value);
-    // The optimiser's answer need not be the last point it evaluated (a line search may end past it).
-    if (x != out.values) {
-      std::vector<double> gradient;
-      negative_area(x, gradient, &problem);
-    }
-    out.status = r == nlopt::XTOL_REACHED   ? "the variables changed by less than the tolerance"
-                 : r == nlopt::FTOL_REACHED ? "the area changed by less than the tolerance"
-                 : r == nlopt::MAXEVAL_REACHED
-                     ? "stopped at the evaluation limit"
-                     : "converged (NLopt result " + std::to_string(static_cast<int>(r)) + ")";
+    stopped = stop_reason(opt.optimize(x, value), measure);
+  } catch (const nlopt::roundoff_limited&) {
+    // SLSQP stops so where no step is left to take (at a vertex of the bounds and the budget, say), and
+    // hands back a point that need not be the best it evaluated: the best that keeps the budget is taken.
+    x = best_feasible(out.history, terms ? &*terms : nullptr, x);
+    stopped = "roundoff errors limited further progress (the best design evaluated is kept)";
   } catch (const nlopt::forced_stop&) {
     out.complete = false;
     out.status = problem.failure;
+    return out;
   } catch (const std::exception& e) {
     out.complete = false;
     out.status = std::string("the optimiser failed: ") + e.what();
+    return out;
+  }
+  out.status = stopped;
+  // The optimiser's answer need not be the last point it evaluated (a line search may end past it).
+  if (x != out.values) {
+    try {
+      std::vector<double> gradient;
+      negative_measure(x, gradient, &problem);
+    } catch (const nlopt::forced_stop&) {
+      out.complete = false;
+      out.status = problem.failure;
+    }
   }
   return out;
 }

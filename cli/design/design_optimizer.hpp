@@ -1,11 +1,13 @@
 // Design optimisation: the parameters, within bounds and an optional budget on a sum of them, that give the
-// largest workspace area, with the exact gradient of the area (area_sensitivity.hpp) and NLopt's SLSQP.
+// largest workspace area or volume, with its gradient from the boundary (design_measure.hpp) and NLopt's
+// SLSQP.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "design/design_measure.hpp"
 #include "frontier/mechanism_model.hpp"
 
 namespace frontier::design {
@@ -29,25 +31,25 @@ Budget parse_budget(const std::string& text);
 /// One evaluation of the objective, in the order the optimiser asked for them.
 struct Evaluation {
   std::vector<double> values;  // of the variables
-  double area = 0;
+  double value = 0;            // the area or the volume
 };
 
 struct Optimum {
-  std::vector<double> values;  // of the variables, at the optimum
-  double area = 0;
-  std::vector<double> d_area;  // d area / d p for every parameter of the mechanism, at the optimum
-  int iterations = 0;          // evaluations of the area and its gradient
+  std::vector<double> values;    // of the variables, at the optimum
+  double value = 0;              // the area or the volume there
+  std::vector<double> gradient;  // d value / d p for every parameter of the mechanism, at the optimum
+  int iterations = 0;            // evaluations of the area and its gradient
   std::vector<Evaluation> history;
   std::string status;    // why the optimiser stopped
   bool complete = true;  // false when a design on the way could not be computed (then `status` says)
 };
 
-/// Maximises the planar workspace area of `mechanism` over `variables` (the others keep their defaults),
-/// subject to `budget` when given (its names must be variables or fixed parameters), from the middle of the
-/// bounds moved onto the budget. Stops when a step changes the variables by less than `x_tolerance`
-/// relative, or after `max_evaluations`.
-Optimum maximise_area(const MechanismModel& mechanism, const std::vector<Variable>& variables,
-                      const std::optional<Budget>& budget, double x_tolerance = 1e-8,
-                      int max_evaluations = 200);
+/// Maximises `measure` of `mechanism` (the planar workspace's area, or the spatial workspace's volume) over
+/// `variables` (the others keep their defaults), subject to `budget` when given (its names must be
+/// variables or fixed parameters), from the middle of the bounds moved onto the budget. Stops when a step
+/// changes the variables by less than `x_tolerance` relative, or after `max_evaluations`.
+Optimum maximise(const MechanismModel& mechanism, Measure measure, const std::vector<Variable>& variables,
+                 const std::optional<Budget>& budget, const MeasureOptions& options = {},
+                 double x_tolerance = 1e-8, int max_evaluations = 200);
 
 }  // namespace frontier::design

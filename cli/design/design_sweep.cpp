@@ -8,11 +8,10 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <thread>
 
-#include "frontier/area_sensitivity.hpp"
-#include "frontier/workspace_boundary.hpp"
 #include "number_text.hpp"
 #include "output/svg_figure.hpp"
 
@@ -39,32 +38,19 @@ std::vector<double> design_values(const std::vector<Axis>& axes, std::size_t id)
   return values;
 }
 
-Design compute_design(const MechanismModel& mechanism, const std::vector<Axis>& axes, std::size_t id) {
+Design compute_design(const MechanismModel& mechanism, const std::vector<Axis>& axes, std::size_t id,
+                      Measure measure, const MeasureOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   Design d;
   d.id = id;
   d.values = design_values(axes, id);
-  d.area = std::numeric_limits<double>::quiet_NaN();
-  d.d_area.assign(mechanism.spec().parameters.size(), std::numeric_limits<double>::quiet_NaN());
-  BoundaryRequest request;
-  for (std::size_t k = 0; k < axes.size(); ++k) request.parameters[axes[k].name] = d.values[k];
-  try {
-    const WorkspaceBoundary b = compute_boundary(mechanism, request);
-    if (b.planar) {
-      d.area = b.planar->area;
-      d.d_area = area_sensitivities(mechanism, b);
-    }
-    if (!b.failure.empty()) {
-      d.status = "incomplete";
-      d.message = b.failure.substr(0, b.failure.find('\n'));
-    } else if (!b.planar) {
-      d.status = "incomplete";
-      d.message = "no region was found";
-    }
-  } catch (const std::exception& e) {
-    d.status = "error";
-    d.message = e.what();
-  }
+  std::map<std::string, double> parameters;
+  for (std::size_t k = 0; k < axes.size(); ++k) parameters[axes[k].name] = d.values[k];
+  Measured m = measure_design(mechanism, parameters, measure, options);
+  d.value = m.value;
+  d.gradient = std::move(m.gradient);
+  d.status = std::move(m.status);
+  d.message = std::move(m.message);
   d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return d;
 }
@@ -78,7 +64,7 @@ std::string csv_field(const std::string& text) {
 
 std::string number(double x) { return std::isfinite(x) ? fmt::format("{:.17g}", x) : ""; }
 
-// The figure's plot area on the page, and the ranges it shows: the first varying axis across, the area
+// The figure's plot area on the page, and the ranges it shows: the first varying axis across, the measure
 // (or the second varying axis) up.
 constexpr double kLeft = 80, kTop = 50, kWidth = 560, kHeight = 400;
 struct Frame {
@@ -91,39 +77,40 @@ Frame frame_of(const Axis& across, const std::vector<Design>& designs) {
   Frame f{across.values.front(), across.values.back(), std::numeric_limits<double>::infinity(),
           -std::numeric_limits<double>::infinity()};
   for (const Design& d : designs)
-    if (std::isfinite(d.area)) f.a0 = std::min(f.a0, d.area), f.a1 = std::max(f.a1, d.area);
+    if (std::isfinite(d.value)) f.a0 = std::min(f.a0, d.value), f.a1 = std::max(f.a1, d.value);
   if (!(f.a1 > f.a0)) f.a0 = (std::isfinite(f.a0) ? f.a0 : 0) - 0.5, f.a1 = f.a0 + 1;
   return f;
 }
 
-// The area against the one varying axis: a line through the designs, designs that are not ok in red.
-std::string line_plot(const Frame& f, std::size_t ax, const std::vector<Design>& designs) {
+// The measure against the one varying axis: a line through the designs, designs that are not ok in red.
+std::string line_plot(const Frame& f, std::size_t ax, const std::vector<Design>& designs,
+                      const std::string& measure) {
   std::string points, marks;
   for (const Design& d : designs) {
-    if (!std::isfinite(d.area)) continue;
-    points += fmt::format("{:.2f},{:.2f} ", f.X(d.values[ax]), f.Y(d.area));
+    if (!std::isfinite(d.value)) continue;
+    points += fmt::format("{:.2f},{:.2f} ", f.X(d.values[ax]), f.Y(d.value));
     marks += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3\" fill=\"{}\"/>\n", f.X(d.values[ax]),
-                         f.Y(d.area), d.status == "ok" ? "#1f4e9c" : "#b5312b");
+                         f.Y(d.value), d.status == "ok" ? "#1f4e9c" : "#b5312b");
   }
   return fmt::format("<polyline fill=\"none\" stroke=\"#1f4e9c\" points=\"{}\"/>\n{}", points, marks) +
          fmt::format("<text x=\"{:.0f}\" y=\"{:.0f}\" text-anchor=\"end\">{:.6g}</text>\n", kLeft - 6,
                      kTop + 4, f.a1) +
          fmt::format("<text x=\"{:.0f}\" y=\"{:.0f}\" text-anchor=\"end\">{:.6g}</text>\n", kLeft - 6,
                      kTop + kHeight, f.a0) +
-         fmt::format("<text x=\"20\" y=\"{:.0f}\">area</text>\n", kTop + kHeight / 2);
+         fmt::format("<text x=\"20\" y=\"{:.0f}\">{}</text>\n", kTop + kHeight / 2, measure);
 }
 
-// The area over two varying axes: a cell per design, from blue (smallest) to orange (largest), grey where
+// The measure over two varying axes: a cell per design, from blue (smallest) to orange (largest), grey where
 // there is none.
 std::string colour_map(const Frame& f, std::size_t ax, std::size_t across, const Axis& up, std::size_t ay,
-                       const std::vector<Design>& designs) {
+                       const std::vector<Design>& designs, const std::string& measure) {
   const double y0 = up.values.front(), y1 = up.values.back();
   const double cw = kWidth / static_cast<double>(across),
                ch = kHeight / static_cast<double>(up.values.size());
   std::string body;
   for (const Design& d : designs) {
     const double fx = (d.values[ax] - f.x0) / (f.x1 - f.x0), fy = (d.values[ay] - y0) / (y1 - y0);
-    const double t = std::isfinite(d.area) ? (d.area - f.a0) / (f.a1 - f.a0) : -1;
+    const double t = std::isfinite(d.value) ? (d.value - f.a0) / (f.a1 - f.a0) : -1;
     const std::string fill =
         t < 0 ? "#bbbbbb"
               : fmt::format("rgb({},{},{})", static_cast<int>(30 + 200 * t), static_cast<int>(80 + 100 * t),
@@ -134,8 +121,8 @@ std::string colour_map(const Frame& f, std::size_t ax, std::size_t across, const
   return body +
          fmt::format("<text x=\"20\" y=\"{:.0f}\">{} from {:.6g} to {:.6g}</text>\n", kTop + kHeight / 2,
                      output::xml_escape(up.name), y0, y1) +
-         fmt::format("<text x=\"{:.0f}\" y=\"{:.0f}\">area from {:.6g} (blue) to {:.6g} (orange)</text>\n",
-                     kLeft, kTop + kHeight + 40, f.a0, f.a1);
+         fmt::format("<text x=\"{:.0f}\" y=\"{:.0f}\">{} from {:.6g} (blue) to {:.6g} (orange)</text>\n",
+                     kLeft, kTop + kHeight + 40, measure, f.a0, f.a1);
 }
 
 }  // namespace
@@ -171,7 +158,7 @@ Shard parse_shard(const std::string& text) {
 }
 
 std::vector<Design> run_sweep(const MechanismModel& mechanism, const std::vector<Axis>& axes, Shard shard,
-                              int jobs) {
+                              int jobs, Measure measure, const MeasureOptions& options) {
   std::size_t total = 1;
   for (const Axis& a : axes) total *= a.values.size();
   std::vector<std::size_t> ids;
@@ -181,7 +168,8 @@ std::vector<Design> run_sweep(const MechanismModel& mechanism, const std::vector
   std::vector<Design> designs(ids.size());
   std::atomic<std::size_t> next{0};
   auto work = [&] {
-    for (std::size_t k; (k = next++) < ids.size();) designs[k] = compute_design(mechanism, axes, ids[k]);
+    for (std::size_t k; (k = next++) < ids.size();)
+      designs[k] = compute_design(mechanism, axes, ids[k], measure, options);
   };
   const int threads = std::clamp(jobs, 1, static_cast<int>(std::max<std::size_t>(ids.size(), 1)));
   std::vector<std::thread> pool;
@@ -192,37 +180,38 @@ std::vector<Design> run_sweep(const MechanismModel& mechanism, const std::vector
 }
 
 std::string sweep_csv(const MechanismModel& mechanism, const std::vector<Axis>& axes,
-                      const std::vector<Design>& designs, bool header) {
+                      const std::vector<Design>& designs, Measure measure, bool header) {
   std::string out;
   if (header) {
     for (const Axis& a : axes) out += a.name + ",";
-    out += "area";
-    for (const Parameter& p : mechanism.spec().parameters) out += ",d_area_d_" + p.name;
+    out += to_string(measure);
+    for (const Parameter& p : mechanism.spec().parameters) out += ",d_" + to_string(measure) + "_d_" + p.name;
     out += ",status,seconds,message\n";
   }
   for (const Design& d : designs) {
     for (double v : d.values) out += number(v) + ",";
-    out += number(d.area);
-    for (double x : d.d_area) out += "," + number(x);
+    out += number(d.value);
+    for (double x : d.gradient) out += "," + number(x);
     out += fmt::format(",{},{:.4f},{}\n", d.status, d.seconds, csv_field(d.message));
   }
   return out;
 }
 
 std::string sweep_svg(const std::string& mechanism, const std::vector<Axis>& axes,
-                      const std::vector<Design>& designs) {
+                      const std::vector<Design>& designs, Measure measure) {
   std::vector<std::size_t> varying;
   for (std::size_t k = 0; k < axes.size(); ++k)
     if (axes[k].values.size() > 1) varying.push_back(k);
   if (varying.empty() || designs.empty()) return "";
   const Frame f = frame_of(axes[varying[0]], designs);
-  std::string body = varying.size() == 1 ? line_plot(f, varying[0], designs)
+  const std::string what = to_string(measure);
+  std::string body = varying.size() == 1 ? line_plot(f, varying[0], designs, what)
                                          : colour_map(f, varying[0], axes[varying[0]].values.size(),
-                                                      axes[varying[1]], varying[1], designs);
+                                                      axes[varying[1]], varying[1], designs, what);
   body += fmt::format(
       "<text x=\"{:.0f}\" y=\"{:.0f}\" text-anchor=\"middle\">{} from {:.6g} to {:.6g}</text>\n",
       kLeft + kWidth / 2, kTop + kHeight + 22, output::xml_escape(axes[varying[0]].name), f.x0, f.x1);
-  const std::string title = fmt::format("{}: workspace area over {} designs", mechanism, designs.size());
+  const std::string title = fmt::format("{}: workspace {} over {} designs", mechanism, what, designs.size());
   return fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" "
       "font-family=\"sans-serif\" "

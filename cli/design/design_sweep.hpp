@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "design/design_measure.hpp"
 #include "frontier/mechanism_model.hpp"
 
 namespace frontier::design {
@@ -28,28 +29,31 @@ Shard parse_shard(const std::string& text);
 
 /// The result of one design.
 struct Design {
-  std::size_t id = 0;          // in the full grid, first axis fastest
-  std::vector<double> values;  // of the axes, in order
-  double area = 0;             // NaN when there is none
-  std::vector<double> d_area;  // d area / d p for every parameter of the mechanism
-  std::string status = "ok";   // ok, incomplete (the figure is partial), error
-  std::string message;         // why, when not ok
+  std::size_t id = 0;            // in the full grid, first axis fastest
+  std::vector<double> values;    // of the axes, in order
+  double value = 0;              // the area or the volume; NaN when there is none
+  std::vector<double> gradient;  // d value / d p for every parameter of the mechanism
+  std::string status = "ok";     // ok, incomplete (the figure is partial), error
+  std::string message;           // why, when not ok
   double seconds = 0;
 };
 
 /// Computes the designs of `shard` of the grid `axes` (parameters not named keep their defaults) on `jobs`
-/// threads; the result is in design order whatever `jobs` is. Each design is a planar boundary with its
-/// area sensitivities; a design that fails is a row with its status and message, never a lost sweep.
+/// threads; the result is in design order whatever `jobs` is. Each design is its `measure` with its
+/// gradient (measure_design); a design that fails is a row with its status and message, never a lost
+/// sweep.
 std::vector<Design> run_sweep(const MechanismModel& mechanism, const std::vector<Axis>& axes, Shard shard,
-                              int jobs);
+                              int jobs, Measure measure = Measure::kArea, const MeasureOptions& options = {});
 
-/// sweep.csv: one column per axis, area, one d_area_d_P column per parameter, status, seconds, message.
+/// sweep.csv: one column per axis, the measure (area or volume), one d_M_d_P column per parameter, status,
+/// seconds, message.
 std::string sweep_csv(const MechanismModel& mechanism, const std::vector<Axis>& axes,
-                      const std::vector<Design>& designs, bool header = true);
+                      const std::vector<Design>& designs, Measure measure = Measure::kArea,
+                      bool header = true);
 
-/// sweep.svg: the area against the one axis with several values, or a colour map over the first two
+/// sweep.svg: the measure against the one axis with several values, or a colour map over the first two
 /// such axes; empty when no axis varies.
 std::string sweep_svg(const std::string& mechanism, const std::vector<Axis>& axes,
-                      const std::vector<Design>& designs);
+                      const std::vector<Design>& designs, Measure measure = Measure::kArea);
 
 }  // namespace frontier::design

@@ -81,6 +81,15 @@ double interpolant(const std::array<double, 15>& z, const std::array<double, 15>
   return sum;
 }
 
+// The integral of p, a polynomial of degree 14 at most, between a and b: K15 (exact to degree 22).
+double polynomial_integral(const std::function<double(double)>& p, double a, double b) {
+  const Rule& r = rule();
+  const double lo = std::min(a, b), half = 0.5 * std::abs(b - a);
+  double sum = 0;
+  for (std::size_t i = 0; i < 15; ++i) sum += half * r.kronrod[i] * p(lo + half * (r.x[i] + 1));
+  return sum;
+}
+
 struct Cap {
   double pole = std::numeric_limits<double>::quiet_NaN();
   double value = 0;
@@ -110,10 +119,7 @@ Cap cap_beyond(const std::function<double(double)>& p, double end, double direct
     (p(m) > 0 ? inside : outside) = m;
   }
   cap.pole = inside;
-  // p is a polynomial of degree 14 at most: K15 (exact to degree 22) integrates it exactly.
-  const Rule& r = rule();
-  const double lo = std::min(end, cap.pole), half = 0.5 * std::abs(cap.pole - end);
-  for (std::size_t i = 0; i < 15; ++i) cap.value += half * r.kronrod[i] * p(lo + half * (r.x[i] + 1));
+  cap.value = polynomial_integral(p, end, cap.pole);
   return cap;
 }
 
@@ -196,7 +202,7 @@ std::optional<std::array<double, 2>> find_kink(const std::function<double(double
 
 PanelIntegral integrate_panel(const std::function<double(double)>& area, const VolumePanel& panel) {
   PanelIntegral out;
-  out.a = panel.a, out.b = panel.b;
+  out.panel = panel;
   const Rule& r = rule();
   const PanelMap map{panel.a, panel.b - panel.a, panel.at_a == PanelEnd::kRoot,
                      panel.at_b == PanelEnd::kRoot};
@@ -277,6 +283,47 @@ SliceVolume integrate_slice_areas(const std::function<double(double)>& area,
     const double width = parts[k + 1].a - parts[k].b;
     const double lo = counted(parts[k].b), hi = counted(parts[k + 1].a);
     out.volume += 0.5 * width * (lo + hi);
+    out.error += 0.5 * width * std::abs(hi - lo);
+  }
+  return out;
+}
+
+Integral integrate_like(const std::function<double(double)>& g, const SliceVolume& volume) {
+  const Rule& r = rule();
+  Integral out;
+  for (std::size_t k = 0; k < volume.panels.size(); ++k) {
+    const PanelIntegral& integral = volume.panels[k];
+    const VolumePanel& panel = integral.panel;
+    const PanelMap map{panel.a, panel.b - panel.a, panel.at_a == PanelEnd::kRoot,
+                       panel.at_b == PanelEnd::kRoot};
+    std::array<double, 15> z{}, f{};
+    double kronrod = 0, gauss = 0;
+    for (std::size_t i = 0; i < 15; ++i) {
+      const double t = 0.5 * (r.x[i] + 1);
+      z[i] = map.a + map.h * map.phi(t);
+      f[i] = g(z[i]);
+      kronrod += r.kronrod[i] * 0.5 * map.h * map.dphi(t) * f[i];
+      gauss += r.gauss[i] * 0.5 * map.h * map.dphi(t) * f[i];
+    }
+    out.value += kronrod;
+    out.error += std::abs(kronrod - gauss);
+    // The caps out to the area's poles, on g's interpolants through the same nodes.
+    const std::array<double, 15> all = r.kronrod;
+    auto cap = [&](double end, double pole) {
+      if (!std::isfinite(pole)) return;
+      const double fine =
+          polynomial_integral([&](double at) { return interpolant(z, f, all, at); }, end, pole);
+      const double coarse =
+          polynomial_integral([&](double at) { return interpolant(z, f, r.gauss, at); }, end, pole);
+      out.value += fine;
+      out.error += std::abs(fine - coarse);
+    };
+    if (panel.at_a == PanelEnd::kExtrapolate) cap(panel.a, integral.pole_a);
+    if (panel.at_b == PanelEnd::kExtrapolate) cap(panel.b, integral.pole_b);
+    if (k + 1 == volume.panels.size() || !(volume.panels[k + 1].panel.a > panel.b)) continue;
+    const double width = volume.panels[k + 1].panel.a - panel.b;
+    const double lo = g(panel.b), hi = g(volume.panels[k + 1].panel.a);
+    out.value += 0.5 * width * (lo + hi);
     out.error += 0.5 * width * std::abs(hi - lo);
   }
   return out;

@@ -84,6 +84,9 @@ constexpr double kShortArc = 5e-3;
 constexpr double kShapeSize = 0.3;  // x scale: three times the smallest slice traced
 // A change of the slices' shape is bisected to this, times the extent: the gap between two panels.
 constexpr double kBreakTolerance = 1e-4;
+// A kink the areas show is bisected further (a slice a step): where A' jumps, the derivatives of A in the
+// design jump too, and the trapezoid over the gap is off by up to half the jump times its width.
+constexpr double kKinkTolerance = 1e-6;
 // The volume's target error, relative, and how many panels may be split to meet it (30 slices or fewer each,
 // and some 10 more to bracket a kink).
 constexpr double kVolumeTolerance = 2.5e-7;
@@ -175,6 +178,28 @@ std::vector<std::array<double, 2>> shape_breakpoints(const WorkspaceSurface& sur
   return brackets;
 }
 
+// Where the solid's rim lies beyond an end that is not capped. The extent's last slice with curves is up to
+// its bisection's tolerance short of the rim, and A there is still about the square root of that times its
+// size: the volume hardly notices, but the integral of dA/dp, which grows like the inverse square root of
+// the distance to the rim, misses the square root of the gap. A vanishes like the square root of the
+// distance at a rim (and linearly at a corner), so the root of A^2 on the secant through the end's slice and
+// the nearest completed slice inside is the rim (at a corner, a point between the end and the corner),
+// kept short of the nearest empty slice beyond.
+double rim_beyond(const WorkspaceSurface& surface, const Computed& computed, double end, double direction,
+                  double empty) {
+  const double a_end = computed(end).area;
+  double inner = end;
+  for (const auto& entry : surface.slices) {
+    const double d = (end - entry.first) * direction;
+    const SliceSummary& s = computed(entry.first);
+    if (d > 0 && s.ok && !s.too_small && (inner == end || d < (end - inner) * direction)) inner = entry.first;
+  }
+  const double a_inner = computed(inner).area;
+  if (inner == end || !(a_inner > a_end) || !(a_end > 0)) return end;
+  const double reach = std::abs(end - inner) * a_end * a_end / (a_inner * a_inner - a_end * a_end);
+  return end + direction * std::min(reach, std::abs(empty - end));
+}
+
 // The volume of the surface's solid by integrating its slice areas (compute_surface's last step).
 void measure_volume(WorkspaceSurface& surface, const Computed& computed) {
   const std::vector<double>& levels = surface.placement.levels;
@@ -203,13 +228,14 @@ void measure_volume(WorkspaceSurface& surface, const Computed& computed) {
   };
   const Beyond below = beyond(lo, -1), above = beyond(hi, +1);
   std::vector<VolumePanel> panels;
-  double a = lo;
+  double a = below.capped ? lo : rim_beyond(surface, computed, lo, -1, below.empty);
   PanelEnd at_a = below.capped ? PanelEnd::kExtrapolate : PanelEnd::kRoot;
   for (const auto& bracket : surface.breakpoints) {
     panels.push_back({a, bracket[0], at_a, PanelEnd::kSmooth});
     a = bracket[1], at_a = PanelEnd::kSmooth;
   }
-  panels.push_back({a, hi, at_a, above.capped ? PanelEnd::kExtrapolate : PanelEnd::kRoot});
+  const double top = above.capped ? hi : rim_beyond(surface, computed, hi, +1, above.empty);
+  panels.push_back({a, top, at_a, above.capped ? PanelEnd::kExtrapolate : PanelEnd::kRoot});
   std::set<double> reported;  // nodes whose slice failed, each listed once
   auto area = [&](double z) {
     const SliceSummary& s = computed(z);
@@ -227,9 +253,10 @@ void measure_volume(WorkspaceSurface& surface, const Computed& computed) {
   // at a kink the panel's nodes show, bracketed as the shape's breakpoints are, else in the middle.
   const double target = kVolumeTolerance * std::abs(integrate_slice_areas(area, panels).volume);
   const SliceVolume v =
-      integrate_slice_areas(area, panels, target, kVolumeSplits, kBreakTolerance * (hi - lo));
+      integrate_slice_areas(area, panels, target, kVolumeSplits, kKinkTolerance * (hi - lo));
   surface.volume = v.volume;
   surface.volume_error = v.error;
+  surface.quadrature = v;
   // Each extrapolated pole must lie where the slices beyond the end say the solid ends.
   auto check_pole = [&](double pole, double end, const Beyond& b, double direction) {
     const bool inside = (pole - b.traced) * direction >= 0 && (b.empty - pole) * direction >= 0;

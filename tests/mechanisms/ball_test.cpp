@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "frontier/volume_sensitivity.hpp"
 #include "frontier/workspace_surface.hpp"
 
 namespace {
@@ -33,6 +34,11 @@ TEST(BallSurface, VolumeIsFourThirdsPiLCubedWithBothCapsExtrapolatedToThePoles) 
   // The mesh is inside the ball: its chords and strips cut off volume.
   EXPECT_TRUE(s.check.closed_manifold());
   EXPECT_LT(s.mesh_volume, s.volume);
+  // dV/dl = 4 pi l^2: dA/dl = 2 pi l on every slice, the caps' share extrapolated out to the poles too.
+  const frontier::VolumeSensitivities d = frontier::volume_sensitivities(ball, s);
+  ASSERT_EQ(d.d_volume.size(), 1u);
+  EXPECT_NEAR(d.d_volume[0], 4 * M_PI * l * l, kVolumeTolerance * 4 * M_PI * l * l);
+  EXPECT_LE(std::abs(d.d_volume[0] - 4 * M_PI * l * l), d.error[0] + kAreaError);
 }
 
 }  // namespace

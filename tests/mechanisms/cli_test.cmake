@@ -412,6 +412,16 @@ else()
   fail("surface orthoglide --kind parallel: exit ${parallel_surface_status}\n${parallel_surface_output}")
 endif()
 
+# The volume's sensitivities, printed and written beside the volume: the torus's dV/da = 2 pi^2 b^2 =
+# 11.103304951 (a = 2, b = 0.75), to 1e-6.
+expect(surface_sensitivities 0 "d volume / d a +11\\.10330[0-9]*" surface torus --levels 3 --sensitivities --quiet
+       --out ${WORK}/surface_sensitivities)
+read_output(json ${WORK}/surface_sensitivities/surface.json)
+if(json)
+  json_get(d_volume "surface torus --sensitivities" "${json}" volume_sensitivities a)
+  expect_near("surface torus: d volume / d a" "${d_volume}" 11103304951225 11103305)
+endif()
+
 # Sweeps: the same table whatever the number of jobs (the seconds column aside), and the shards of a grid
 # together are the whole grid, the header in the first shard only.
 function(sweep_rows file out)
@@ -455,6 +465,23 @@ if(NOT optimize_doc MATCHES "\"history\": \\[" OR NOT optimize_doc MATCHES "\"se
   fail("optimize rr: optimize.json has no history or sensitivities")
 endif()
 expect_refused(optimize_bad_bounds 2 "LO must be below HI" optimize rr --vary l1=2:1)
+
+# Spatial mechanisms are swept and optimised by their volume. The torus's volume 2 pi^2 a b^2 at a = 2 and
+# b = 0.5, 0.75: 9.8696044011, 22.2066099025; its gradient column d_volume_d_b = 4 pi^2 a b.
+expect(sweep_volume 0 "designs +2 \\(shard 1/1\\), 2 complete" sweep torus --param b=0.5:0.75:2 --levels 3
+       --out ${WORK}/sweep_volume)
+read_output(sweep_volume_csv ${WORK}/sweep_volume/sweep.csv)
+if(NOT sweep_volume_csv MATCHES "^b,volume,d_volume_d_a,d_volume_d_b,status"
+   OR NOT sweep_volume_csv MATCHES "\n0\\.5,9\\.86960(3|4)[0-9]*,[0-9.]+,39\\.47841[0-9]*,ok"
+   OR NOT sweep_volume_csv MATCHES "\n0\\.75,22\\.206609(8|9)[0-9]*,[0-9.]+,59\\.21762[0-9]*,ok")
+  fail("sweep torus: sweep.csv is not the torus's volumes and gradients:\n${sweep_volume_csv}")
+endif()
+# Largest torus with a + b = 2.5, b <= 1 <= a: 2 pi^2 a b^2 grows with b along the budget up to b = 2S/3, so
+# the optimum is the corner b = 1, a = 1.5, volume 3 pi^2 = 29.6088132.
+expect(optimize_volume 0 "a +1\\.(5|4999999)[0-9]*\nb +(1|0\\.9999999[0-9]*)\nworkspace volume +29\\.60881[0-9]*"
+       optimize torus --maximize volume --vary a=1:3 --vary b=0.2:1 --sum a+b=2.5 --levels 3
+       --out ${WORK}/optimize_volume)
+expect_refused(optimize_area_of_a_solid 2 "has a volume, not area" optimize torus --maximize area --vary a=1:3)
 
 if(NOT failures STREQUAL "")
   message(FATAL_ERROR "${failures}")

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
+#include "frontier/volume_sensitivity.hpp"
 #include "frontier/workspace_surface.hpp"
 
 namespace {
@@ -29,11 +31,27 @@ void expect_volume(const frontier::WorkspaceSurface& s, double exact) {
   EXPECT_TRUE(s.check.closed_manifold());
 }
 
-TEST(TorusSurface, VolumeIsTwoPiSquaredABSquaredThoughItsSlicesThinOutToTheRims) {
+// The volume's sensitivities to 1e-6 relative (the design loop's gradient), the error within the
+// estimate given beside them; each slice's dA/dp is good to about 1e-9.
+void expect_sensitivities(const frontier::VolumeSensitivities& d, const std::vector<double>& exact) {
+  ASSERT_EQ(d.d_volume.size(), exact.size());
+  for (std::size_t k = 0; k < exact.size(); ++k) {
+    EXPECT_NEAR(d.d_volume[k], exact[k], kVolumeTolerance * std::abs(exact[k])) << "parameter " << k;
+    EXPECT_LE(std::abs(d.d_volume[k] - exact[k]), d.error[k] + 1e-9 * std::abs(exact[k]))
+        << "parameter " << k;
+  }
+  EXPECT_TRUE(d.notes.empty());
+}
+
+TEST(TorusSurface, VolumeAndItsSensitivitiesAreThoseOfTwoPiSquaredABSquared) {
   const frontier::MechanismModel& torus = frontier::find_mechanism("torus");
   const double a = parameter(torus, "a"), b = parameter(torus, "b");
   const frontier::WorkspaceSurface s = frontier::compute_surface(torus, frontier::BoundaryRequest{}, 12);
   expect_volume(s, 2 * M_PI * M_PI * a * b * b);
+  // dV/da = 2 pi^2 b^2 and dV/db = 4 pi^2 a b, from the slices' dA/dp, which grows like the inverse
+  // square root of the distance to the rims.
+  expect_sensitivities(frontier::volume_sensitivities(torus, s),
+                       {2 * M_PI * M_PI * b * b, 4 * M_PI * M_PI * a * b});
   // Every level's slice is the annulus between the radii a -+ sqrt(b^2 - z^2).
   for (const double z : s.placement.levels) {
     const frontier::WorkspaceBoundary& slice = s.slices.at(z);
@@ -54,12 +72,20 @@ double elbow_volume(double l1, double l2, double s0, double s1, double e0, doubl
   return 2 * M_PI * l1 * l2 * (first + l2 * second);
 }
 
-TEST(ElbowSurface, VolumeIsTwoPiTimesThePlanarRegionsFirstMoment) {
+TEST(ElbowSurface, VolumeAndItsSensitivitiesAreTwoPiTimesThePlanarRegionsFirstMoment) {
   const frontier::MechanismModel& elbow = frontier::find_mechanism("elbow");
   const double l1 = parameter(elbow, "l1"), l2 = parameter(elbow, "l2");
   const auto& joints = elbow.spec().joints;
   const frontier::WorkspaceSurface s = frontier::compute_surface(elbow, frontier::BoundaryRequest{}, 12);
   expect_volume(s, elbow_volume(l1, l2, joints[1].lower, joints[1].upper, joints[2].lower, joints[2].upper));
+  // Against central differences of the closed form: dA/dp jumps where A' does, at the level circles.
+  auto volume = [&](double a, double b) {
+    return elbow_volume(a, b, joints[1].lower, joints[1].upper, joints[2].lower, joints[2].upper);
+  };
+  const double h = 1e-5;
+  expect_sensitivities(frontier::volume_sensitivities(elbow, s),
+                       {(volume(l1 + h, l2) - volume(l1 - h, l2)) / (2 * h),
+                        (volume(l1, l2 + h) - volume(l1, l2 - h)) / (2 * h)});
 }
 
 }  // namespace

@@ -81,7 +81,7 @@ TEST(SliceVolume, KinksInsideAPanelAreFoundAndBracketed) {
   for (const double c : {c1, c2}) {
     bool bracketed = false;
     for (std::size_t k = 0; k + 1 < found.panels.size(); ++k) {
-      const double lo = found.panels[k].b, hi = found.panels[k + 1].a;
+      const double lo = found.panels[k].panel.b, hi = found.panels[k + 1].panel.a;
       bracketed = bracketed || (lo < c && c < hi && hi - lo < 2 * width);
     }
     EXPECT_TRUE(bracketed) << "kink at " << c;

@@ -39,9 +39,9 @@ struct VolumePanel {
 };
 
 struct PanelIntegral {
-  double a = 0, b = 0;  // the panel's ends
-  double value = 0;     // over [a, b] by K15, plus the caps
-  double error = 0;     // |K15 - G7| plus the caps' estimates
+  VolumePanel panel;
+  double value = 0;  // over [a, b] by K15, plus the caps
+  double error = 0;  // |K15 - G7| plus the caps' estimates
   // For an extrapolated end: where the continued A vanishes (NaN if it does not, within one panel width
   // beyond; the cap is then 0 and its error the end slice's area times the panel's width), and the cap.
   double pole_a = 0, pole_b = 0, cap_a = 0, cap_b = 0;
@@ -69,5 +69,17 @@ struct SliceVolume {
 SliceVolume integrate_slice_areas(const std::function<double(double)>& area,
                                   const std::vector<VolumePanel>& panels, double tolerance = 0,
                                   int max_splits = 0, double kink_width = 0);
+
+/// A value and an estimate of its error.
+struct Integral {
+  double value = 0, error = 0;
+};
+
+/// The integral over z of another function of the slices, g (a derivative of their areas, say), by the rule
+/// that gave `volume`: its final panels, their nodes and substitutions, the caps out to the poles found for
+/// the areas (on g's interpolant through the same nodes) and the trapezoid over the gaps. g is evaluated
+/// at those levels only, so that it needs no slices that `volume` did not compute. The error estimate is
+/// |K15 - G7| per panel, plus the caps' and the gaps' as for the areas.
+Integral integrate_like(const std::function<double(double)>& g, const SliceVolume& volume);
 
 }  // namespace frontier

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "frontier/slice_volume.hpp"
 #include "frontier/surface_mesh.hpp"
 #include "frontier/workspace_boundary.hpp"
 
@@ -33,6 +34,7 @@ struct WorkspaceSurface {
   // estimate; the brackets [z0, z1] of the breakpoints, where the slices' loops or corners change in
   // number; the slices computed for it beyond the placement's.
   double volume = 0, volume_error = 0;
+  SliceVolume quadrature;  // the rule behind `volume`: its final panels (integrate_like)
   std::vector<std::array<double, 2>> breakpoints;
   int volume_slices = 0;
   double seconds_volume = 0;          // of those slices and the integration, within `seconds`
