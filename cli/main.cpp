@@ -43,6 +43,7 @@
 #include "design/design_sweep.hpp"
 #include "frontier/area_sensitivity.hpp"
 #include "frontier/mechanism_model.hpp"
+#include "frontier/parallel_for.hpp"
 #include "frontier/surface_mesh.hpp"
 #include "frontier/volume_sensitivity.hpp"
 #include "frontier/workspace_boundary.hpp"
@@ -109,8 +110,9 @@ struct CommonArgs {
   std::string out;
   int seeds = 24;
   bool quiet = false;
-  bool sensitivities =
-      false;  // boundary and slices: d area / d p of every parameter; surface: d volume / d p
+  int jobs = 0;  // slices computed at once; 0: every core
+  // boundary and slices: d area / d p of every parameter; surface: d volume / d p
+  bool sensitivities = false;
 };
 
 // The mechanism and the parameter overrides, checked before anything runs, and the output folder, checked
@@ -265,35 +267,52 @@ struct Traced {
   std::vector<std::string> notes, failures;
 };
 
-// Traces `kind` on every slice of `slices` (none: the system itself), printing one line a slice.
+// `kind` traced on every plane (an empty plane: the system itself), the planes on every core (--jobs): each
+// slice is independent and deterministic, so the results are the same whatever the number of threads.
+struct Slice {
+  frontier::WorkspaceBoundary boundary;
+  double seconds = 0;
+};
+std::vector<Slice> compute_slices(const CommonArgs& args, const Prepared& p, frontier::Singularity kind,
+                                  const std::vector<std::optional<frontier::SlicePlane>>& planes) {
+  std::vector<Slice> out(planes.size());
+  frontier::parallel_for(planes.size(), args.jobs > 0 ? args.jobs : frontier::available_cores(),
+                         [&](std::size_t i) {
+                           const auto t0 = std::chrono::steady_clock::now();
+                           frontier::BoundaryRequest request = request_for(args, p);
+                           request.kind = kind;
+                           request.slice = planes[i];
+                           request.progress = nullptr;
+                           out[i].boundary = frontier::compute_boundary(*p.mechanism, request);
+                           if (kind == frontier::Singularity::kSerial)
+                             add_sensitivities(args, *p.mechanism, out[i].boundary);
+                           out[i].seconds = seconds_since(t0);
+                         });
+  return out;
+}
+
+// Traces `kind` on every slice of `slices` (none: the system itself), printing one line a slice, in order.
 std::optional<Traced> trace(const CommonArgs& args, const Prepared& p, frontier::Singularity kind,
                             const std::vector<frontier::SlicePlane>& slices, int& code) {
+  std::vector<std::optional<frontier::SlicePlane>> planes(slices.begin(), slices.end());
+  if (planes.empty()) planes.emplace_back();
+  std::vector<Slice> computed;
+  try {
+    computed = compute_slices(args, p, kind, planes);
+  } catch (const frontier::MechanismError& e) {
+    print_error(e.what());
+    code = kMechanism;
+    return std::nullopt;
+  }
   Traced out;
-  const std::vector<std::optional<frontier::SlicePlane>> planes = [&] {
-    std::vector<std::optional<frontier::SlicePlane>> v(slices.begin(), slices.end());
-    if (v.empty()) v.emplace_back();
-    return v;
-  }();
-  for (const auto& plane : planes) {
-    frontier::BoundaryRequest request = request_for(args, p);
-    request.kind = kind;
-    request.slice = plane;
-    request.progress = nullptr;
-    const auto t0 = std::chrono::steady_clock::now();
-    frontier::WorkspaceBoundary b;
-    try {
-      b = frontier::compute_boundary(*p.mechanism, request);
-    } catch (const frontier::MechanismError& e) {
-      print_error(e.what());
-      code = kMechanism;
-      return std::nullopt;
-    }
-    if (kind == frontier::Singularity::kSerial) add_sensitivities(args, *p.mechanism, b);
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    const std::optional<frontier::SlicePlane>& plane = planes[i];
+    const frontier::WorkspaceBoundary& b = computed[i].boundary;
     const std::string label = plane ? plane->label() : std::string(frontier::to_string(kind));
     if (!args.quiet) {
       fmt::print(stderr, "  {:<16} {:>3} branches {:>3} points {:>5} patches  max |R| {:.1e}{}  {:.1f} ms\n",
                  label, b.graph.branches.size(), distinct_points(b), b.patches, b.max_residual,
-                 b.planar ? fmt::format("  area {:.6f}", b.planar->area) : "", 1e3 * seconds_since(t0));
+                 b.planar ? fmt::format("  area {:.6f}", b.planar->area) : "", 1e3 * computed[i].seconds);
     }
     out.docs.push_back(frontier::output::boundary_json(*p.mechanism, b));
     const std::string rows = frontier::output::branches_csv(*p.mechanism, b);
@@ -301,10 +320,10 @@ std::optional<Traced> trace(const CommonArgs& args, const Prepared& p, frontier:
     if (out.csv.empty()) out.csv = "system,slice,level," + rows.substr(0, header_end);
     const std::string prefix = fmt::format("{},{},{:.17g},", frontier::to_string(kind),
                                            plane ? plane->family : "none", plane ? plane->level : 0.0);
-    for (std::size_t i = header_end; i < rows.size();) {
-      const std::size_t next = rows.find('\n', i) + 1;
-      out.csv += prefix + rows.substr(i, next - i);
-      i = next;
+    for (std::size_t r = header_end; r < rows.size();) {
+      const std::size_t next = rows.find('\n', r) + 1;
+      out.csv += prefix + rows.substr(r, next - r);
+      r = next;
     }
     for (const std::string& n : b.notes) out.notes.push_back(label + ": " + n);
     if (!b.failure.empty()) out.failures.push_back(label + ": " + b.failure);
@@ -476,7 +495,8 @@ int run_surface(const CommonArgs& args, int count, bool parallel) {
                    b.planar ? b.planar->loops.size() : 0, b.planar ? b.planar->area : 0.0, state);
       }
     };
-    surface = frontier::compute_surface(mechanism, request, count, progress);
+    surface = frontier::compute_surface(mechanism, request, count, progress, 1e-6,
+                                        args.jobs > 0 ? args.jobs : frontier::available_cores());
   } catch (const frontier::MechanismError& e) {
     print_error(e.what());
     return kMechanism;
@@ -810,10 +830,14 @@ int main(int argc, char** argv) {
   add_common_options(slices, args);
   slices->add_flag("--sensitivities", args.sensitivities, kSensitivitiesHelp);
   add_slice_options(slices, slice_args);
+  slices->add_option("--jobs", args.jobs, "Slices computed at once (default: every core)")
+      ->check(CLI::Range(1, 1024));
   CLI::App* singularities =
       app.add_subcommand("singularities", "Serial and parallel singularities (R_v or R_u singular)");
   add_common_options(singularities, args);
   add_slice_options(singularities, slice_args);
+  singularities->add_option("--jobs", args.jobs, "Slices computed at once (default: every core)")
+      ->check(CLI::Range(1, 1024));
   singularities->add_option("--kind", kind, "serial, parallel or both")
       ->check(CLI::IsMember({"serial", "parallel", "both"}));
 
@@ -831,6 +855,8 @@ int main(int argc, char** argv) {
       "surface",
       "The boundary surface of a spatial workspace (or its parallel singularities), from z slices");
   add_common_options(surface, args);
+  surface->add_option("--jobs", args.jobs, "The volume's slices computed at once (default: every core)")
+      ->check(CLI::Range(1, 1024));
   surface->add_flag("--sensitivities", args.sensitivities,
                     "Also d volume / d p of every parameter, from the slices' d area / d p");
   surface->add_option("--levels", surface_levels, "Number of z slices, placed where the surface needs them")

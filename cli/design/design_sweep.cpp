@@ -4,14 +4,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <stdexcept>
-#include <thread>
 
+#include "frontier/parallel_for.hpp"
 #include "number_text.hpp"
 #include "output/svg_figure.hpp"
 
@@ -166,16 +165,9 @@ std::vector<Design> run_sweep(const MechanismModel& mechanism, const std::vector
        id += static_cast<std::size_t>(shard.count))
     ids.push_back(id);
   std::vector<Design> designs(ids.size());
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t k; (k = next++) < ids.size();)
-      designs[k] = compute_design(mechanism, axes, ids[k], measure, options);
-  };
-  const int threads = std::clamp(jobs, 1, static_cast<int>(std::max<std::size_t>(ids.size(), 1)));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  parallel_for(ids.size(), jobs, [&](std::size_t k) {
+    designs[k] = compute_design(mechanism, axes, ids[k], measure, options);
+  });
   return designs;
 }
 

@@ -198,19 +198,43 @@ std::optional<std::array<double, 2>> find_kink(const std::function<double(double
   return std::array<double, 2>{z_at(lo), z_at(hi)};
 }
 
+// The levels where integrate_panel evaluates the area of `panel`.
+std::vector<double> panel_nodes(const VolumePanel& panel) {
+  const Rule& r = rule();
+  const PanelMap map{panel.a, panel.b - panel.a, panel.at_a == PanelEnd::kRoot,
+                     panel.at_b == PanelEnd::kRoot};
+  std::vector<double> z;
+  for (std::size_t i = 0; i < 15; ++i) z.push_back(map.a + map.h * map.phi(0.5 * (r.x[i] + 1)));
+  return z;
+}
+
+// Tells `prefetch` (when there is one) of the nodes of all `panels` at once.
+void prefetch_panels(const Prefetch& prefetch, const std::vector<VolumePanel>& panels) {
+  if (!prefetch) return;
+  std::vector<double> levels;
+  for (const VolumePanel& panel : panels) {
+    const std::vector<double> z = panel_nodes(panel);
+    levels.insert(levels.end(), z.begin(), z.end());
+  }
+  prefetch(levels);
+}
+
 }  // namespace
 
-PanelIntegral integrate_panel(const std::function<double(double)>& area, const VolumePanel& panel) {
+PanelIntegral integrate_panel(const std::function<double(double)>& area, const VolumePanel& panel,
+                              const Prefetch& prefetch) {
   PanelIntegral out;
   out.panel = panel;
   const Rule& r = rule();
   const PanelMap map{panel.a, panel.b - panel.a, panel.at_a == PanelEnd::kRoot,
                      panel.at_b == PanelEnd::kRoot};
   std::array<double, 15> z{}, f{};
+  const std::vector<double> nodes = panel_nodes(panel);
+  std::copy(nodes.begin(), nodes.end(), z.begin());
+  if (prefetch) prefetch(nodes);
   double kronrod = 0, gauss = 0;
   for (std::size_t i = 0; i < 15; ++i) {
     const double t = 0.5 * (r.x[i] + 1);
-    z[i] = map.a + map.h * map.phi(t);
     f[i] = area(z[i]);
     out.nodes.push_back(z[i]);
     const double g = 0.5 * map.h * map.dphi(t) * f[i];
@@ -243,14 +267,15 @@ PanelIntegral integrate_panel(const std::function<double(double)>& area, const V
 
 SliceVolume integrate_slice_areas(const std::function<double(double)>& area,
                                   const std::vector<VolumePanel>& panels, double tolerance, int max_splits,
-                                  double kink_width) {
+                                  double kink_width, const Prefetch& prefetch) {
   SliceVolume out;
   auto counted = [&](double z) {
     ++out.evaluations;
     return area(z);
   };
   std::vector<VolumePanel> parts = panels;
-  for (const VolumePanel& panel : parts) out.panels.push_back(integrate_panel(counted, panel));
+  prefetch_panels(prefetch, parts);
+  for (const VolumePanel& panel : parts) out.panels.push_back(integrate_panel(counted, panel, prefetch));
   // Adaptive: the panel with the largest estimate halved, while the total is above the tolerance.
   auto total_error = [&] {
     double e = 0;
@@ -272,8 +297,9 @@ SliceVolume integrate_slice_areas(const std::function<double(double)>& area,
     const auto at = static_cast<std::ptrdiff_t>(worst);
     parts[worst] = upper;
     parts.insert(parts.begin() + at, lower);
-    out.panels[worst] = integrate_panel(counted, upper);
-    out.panels.insert(out.panels.begin() + at, integrate_panel(counted, lower));
+    prefetch_panels(prefetch, {lower, upper});
+    out.panels[worst] = integrate_panel(counted, upper, prefetch);
+    out.panels.insert(out.panels.begin() + at, integrate_panel(counted, lower, prefetch));
   }
   for (std::size_t k = 0; k < parts.size(); ++k) {
     out.volume += out.panels[k].value;

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "frontier/parallel_for.hpp"
 #include "frontier/slice_volume.hpp"
 
 namespace frontier {
@@ -201,7 +202,7 @@ double rim_beyond(const WorkspaceSurface& surface, const Computed& computed, dou
 }
 
 // The volume of the surface's solid by integrating its slice areas (compute_surface's last step).
-void measure_volume(WorkspaceSurface& surface, const Computed& computed) {
+void measure_volume(WorkspaceSurface& surface, const Computed& computed, const Prefetch& prefetch) {
   const std::vector<double>& levels = surface.placement.levels;
   if (levels.size() < 2) return;
   const std::size_t before = surface.slices.size();
@@ -251,9 +252,10 @@ void measure_volume(WorkspaceSurface& surface, const Computed& computed) {
   };
   // Adaptive splits where the estimate says more than a quarter of issue 18's 1e-6 (relative) is at stake:
   // at a kink the panel's nodes show, bracketed as the shape's breakpoints are, else in the middle.
-  const double target = kVolumeTolerance * std::abs(integrate_slice_areas(area, panels).volume);
+  const double target =
+      kVolumeTolerance * std::abs(integrate_slice_areas(area, panels, 0, 0, 0, prefetch).volume);
   const SliceVolume v =
-      integrate_slice_areas(area, panels, target, kVolumeSplits, kKinkTolerance * (hi - lo));
+      integrate_slice_areas(area, panels, target, kVolumeSplits, kKinkTolerance * (hi - lo), prefetch);
   surface.volume = v.volume;
   surface.volume_error = v.error;
   surface.quadrature = v;
@@ -329,7 +331,7 @@ SliceContours slice_contours(const WorkspaceBoundary& slice) {
 WorkspaceSurface compute_surface(
     const MechanismModel& mechanism, const BoundaryRequest& request, int count,
     const std::function<void(const WorkspaceBoundary&, const SliceSummary&)>& progress,
-    double extent_tolerance) {
+    double extent_tolerance, int jobs) {
   if (mechanism.sizes().outputs != 3) {
     throw MechanismError("a boundary surface needs three outputs; '" + mechanism.name() + "' has " +
                          std::to_string(mechanism.sizes().outputs));
@@ -341,10 +343,16 @@ WorkspaceSurface compute_surface(
   std::map<double, SliceSummary> summaries;  // of every slice computed
   std::map<double, std::string> failures;    // of every slice computed that did not complete
   double smallest = 0;                       // kSmallestSliceInProbes, in the slices' length
-  auto slice_at = [&](double level) {
+  auto trace_level = [&](double level, bool alone) {
     BoundaryRequest r = request;
     r.slice = z_slice(level, mechanism.spec().outputs);
-    WorkspaceBoundary& b = surface.slices[level] = compute_boundary(mechanism, r);
+    if (!alone) r.progress = nullptr;  // a person's lines from several threads at once would interleave
+    return compute_boundary(mechanism, r);
+  };
+  // A slice traced (by trace_level, on whichever thread) is taken into the surface here, one at a time.
+  auto record = [&](double level, WorkspaceBoundary&& traced) {
+    WorkspaceBoundary& b = surface.slices[level] = std::move(traced);
+    const std::optional<SlicePlane>& plane = b.slice;
     SliceSummary& summary = summaries[level];
     summary.size = slice_size(b);
     smallest = kSmallestSliceInProbes * GraphOptions{}.perturbation_radius * b.scale;
@@ -355,7 +363,7 @@ WorkspaceSurface compute_surface(
       return summary;
     }
     summary.ok = b.failure.empty();
-    if (!summary.ok) failures[level] = r.slice->label() + ": " + b.failure;
+    if (!summary.ok) failures[level] = plane->label() + ": " + b.failure;
     if (!boundary) {
       // A singularity surface has no loops: a slice that has curves counts as one, their length as its
       // perimeter (for the placement's extent and curvature).
@@ -368,7 +376,7 @@ WorkspaceSurface compute_surface(
       for (const RegionLoop& loop : b.planar->loops) {
         if (is_sliver(b, loop)) {
           surface.notes.push_back(fmt::format("{}: a loop of area {:.2e} is taken for a sliver and left out",
-                                              r.slice->label(), loop.signed_area));
+                                              plane->label(), loop.signed_area));
           continue;
         }
         ++summary.loops;
@@ -379,6 +387,18 @@ WorkspaceSurface compute_surface(
     }
     if (progress) progress(b, summary);
     return summary;
+  };
+  auto slice_at = [&](double level) { return record(level, trace_level(level, true)); };
+  // The levels not computed yet among `levels`, traced on `jobs` threads and recorded in their order: the
+  // same slices, summaries, notes and progress as one at a time.
+  auto prefetch = [&](const std::vector<double>& levels) {
+    std::vector<double> todo;
+    for (const double z : levels)
+      if (!summaries.count(z) && std::find(todo.begin(), todo.end(), z) == todo.end()) todo.push_back(z);
+    if (todo.size() < 2 || jobs < 2) return;
+    std::vector<WorkspaceBoundary> traced(todo.size());
+    parallel_for(todo.size(), jobs, [&](std::size_t i) { traced[i] = trace_level(todo[i], false); });
+    for (std::size_t i = 0; i < todo.size(); ++i) record(todo[i], std::move(traced[i]));
   };
   const OutputRange range = sampled_output_range(mechanism, mechanism.parameters(request.parameters));
   // The sampled extent is from inside; the placement widens it until the end slices are empty.
@@ -455,10 +475,13 @@ WorkspaceSurface compute_surface(
   surface.interior = loft_open(stack);
   if (!boundary) surface.check = check_mesh(surface.interior);
   if (boundary) {
-    measure_volume(surface, [&](double level) -> const SliceSummary& {
-      if (!summaries.count(level)) slice_at(level);
-      return summaries.at(level);
-    });
+    measure_volume(
+        surface,
+        [&](double level) -> const SliceSummary& {
+          if (!summaries.count(level)) slice_at(level);
+          return summaries.at(level);
+        },
+        prefetch);
   }
   surface.notes.insert(surface.notes.end(), surface.placement.notes.begin(), surface.placement.notes.end());
   surface.notes.insert(surface.notes.end(), surface.outer.notes.begin(), surface.outer.notes.end());

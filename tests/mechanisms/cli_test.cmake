@@ -422,6 +422,15 @@ if(json)
   expect_near("surface torus: d volume / d a" "${d_volume}" 11103304951225 11103305)
 endif()
 
+# Slices are computed on every core and reported in order: the same table whatever the number of jobs.
+expect(slices_one_job 0 "slices +2" slices orthoglide --z 0.8,0.9 --jobs 1 --quiet --out ${WORK}/slices_jobs1)
+expect(slices_two_jobs 0 "slices +2" slices orthoglide --z 0.8,0.9 --jobs 2 --quiet --out ${WORK}/slices_jobs2)
+read_output(slices_jobs1 ${WORK}/slices_jobs1/slices.csv)
+read_output(slices_jobs2 ${WORK}/slices_jobs2/slices.csv)
+if(NOT slices_jobs1 STREQUAL slices_jobs2 OR slices_jobs1 STREQUAL "")
+  fail("slices --jobs 1 and --jobs 2 wrote different slices.csv")
+endif()
+
 # Sweeps: the same table whatever the number of jobs (the seconds column aside), and the shards of a grid
 # together are the whole grid, the header in the first shard only.
 function(sweep_rows file out)

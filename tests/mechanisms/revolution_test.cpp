@@ -61,6 +61,24 @@ TEST(TorusSurface, VolumeAndItsSensitivitiesAreThoseOfTwoPiSquaredABSquared) {
   }
 }
 
+// The volume's slices of a panel are traced on several threads and taken in in their order: the surface is
+// the same to the bit whatever the number of threads.
+TEST(TorusSurface, IsTheSameOnTwoThreadsAsOnOne) {
+  const frontier::MechanismModel& torus = frontier::find_mechanism("torus");
+  const frontier::WorkspaceSurface one = frontier::compute_surface(torus, frontier::BoundaryRequest{}, 6);
+  const frontier::WorkspaceSurface two =
+      frontier::compute_surface(torus, frontier::BoundaryRequest{}, 6, nullptr, 1e-6, 2);
+  EXPECT_EQ(one.volume, two.volume);
+  EXPECT_EQ(one.volume_error, two.volume_error);
+  EXPECT_EQ(one.notes, two.notes);
+  ASSERT_EQ(one.slices.size(), two.slices.size());
+  for (auto a = one.slices.begin(), b = two.slices.begin(); a != one.slices.end(); ++a, ++b) {
+    EXPECT_EQ(a->first, b->first);
+    EXPECT_EQ(a->second.patches, b->second.patches) << "z = " << a->first;
+  }
+  EXPECT_EQ(one.outer.vertices, two.outer.vertices);
+}
+
 // The arm's planar region is the image of the joint box under (shoulder, elbow) -> (r, h), one to one for
 // an elbow in (0, pi) (|P| fixes the elbow, then the direction the shoulder), with Jacobian l1 l2 sin(elbow):
 // its first moment about the axis is the integral of r l1 l2 sin(elbow) over the box, in closed form.

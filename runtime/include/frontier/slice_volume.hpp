@@ -48,8 +48,13 @@ struct PanelIntegral {
   std::vector<double> nodes;  // the levels where A was evaluated
 };
 
+/// Told the levels a panel is about to ask `area` for, all at once, before it asks: a caller whose areas are
+/// dear may compute them together (on every core), then answer each call from what it has.
+using Prefetch = std::function<void(const std::vector<double>& levels)>;
+
 /// `area` must be finite at the 15 Kronrod nodes of the panel (under the substitution of a kRoot end).
-PanelIntegral integrate_panel(const std::function<double(double)>& area, const VolumePanel& panel);
+PanelIntegral integrate_panel(const std::function<double(double)>& area, const VolumePanel& panel,
+                              const Prefetch& prefetch = nullptr);
 
 struct SliceVolume {
   double volume = 0, error = 0;
@@ -65,10 +70,11 @@ struct SliceVolume {
 /// or A' that no slice's shape reveals, as where a crease of the surface lies in a level plane): the gap
 /// between two nodes where cubics through the nodes on either side disagree by far the most is bisected
 /// (an evaluation a step) down to `kink_width`, and becomes a gap between the two parts. `panels` in the
-/// result are the final ones.
+/// result are the final ones. `prefetch` hears of each panel's nodes before they are evaluated.
 SliceVolume integrate_slice_areas(const std::function<double(double)>& area,
                                   const std::vector<VolumePanel>& panels, double tolerance = 0,
-                                  int max_splits = 0, double kink_width = 0);
+                                  int max_splits = 0, double kink_width = 0,
+                                  const Prefetch& prefetch = nullptr);
 
 /// A value and an estimate of its error.
 struct Integral {

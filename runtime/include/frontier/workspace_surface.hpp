@@ -68,10 +68,11 @@ struct WorkspaceSurface {
 /// substitution. Where the estimate exceeds 2.5e-7 of the volume, the worst panel is split, eight times at
 /// most: at a kink of the areas its nodes show (bracketed to 1e-4 of the extent, like a breakpoint), else in
 /// the middle.
-/// A slice at a node that does not complete is a failure.
+/// A slice at a node that does not complete is a failure. The nodes of a panel are traced together on `jobs`
+/// threads (request.progress is then not called for them); the result is the same whatever `jobs` is.
 WorkspaceSurface compute_surface(
     const MechanismModel& mechanism, const BoundaryRequest& request, int count,
     const std::function<void(const WorkspaceBoundary&, const SliceSummary&)>& progress = nullptr,
-    double extent_tolerance = 1e-6);
+    double extent_tolerance = 1e-6, int jobs = 1);
 
 }  // namespace frontier
