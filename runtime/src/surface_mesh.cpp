@@ -975,7 +975,8 @@ std::string surface_svg(const SurfaceMesh& outer, const SurfaceMesh& interior, c
 }
 
 LevelPlacement place_levels_report(const std::function<SliceSummary(double level)>& slice_at, double lo,
-                                   double hi, int count, const LevelOptions& options) {
+                                   double hi, int count, const LevelOptions& options,
+                                   const std::function<void(const std::vector<double>&)>& prefetch) {
   LevelPlacement result;
   result.lo = lo;
   result.hi = hi;
@@ -1009,6 +1010,7 @@ LevelPlacement place_levels_report(const std::function<SliceSummary(double level
     const int probes = std::max(count, 3);
     std::vector<double> z(static_cast<size_t>(probes));
     for (int k = 0; k < probes; ++k) z[static_cast<size_t>(k)] = lo + (hi - lo) * k / (probes - 1);
+    if (prefetch) prefetch(z);
     int first = -1, last = -1;
     for (int k = 0; k < probes; ++k)
       if (nonempty(at(z[static_cast<size_t>(k)]))) {
@@ -1067,6 +1069,11 @@ LevelPlacement place_levels_report(const std::function<SliceSummary(double level
     // 2. The coarse set.
     const int n0 = std::min(count, std::max(3, (count + 1) / 2));
     const double spacing = extent / (n0 - 1);
+    if (prefetch) {
+      std::vector<double> coarse;
+      for (int k = 0; k < n0; ++k) coarse.push_back(k == 0 ? a : k == n0 - 1 ? b : a + spacing * k);
+      prefetch(coarse);
+    }
     for (int k = 0; k < n0; ++k) {
       chosen.insert(k == 0 ? a : k == n0 - 1 ? b : near(a + spacing * k, spacing));
     }

@@ -395,7 +395,7 @@ WorkspaceSurface compute_surface(
     std::vector<double> todo;
     for (const double z : levels)
       if (!summaries.count(z) && std::find(todo.begin(), todo.end(), z) == todo.end()) todo.push_back(z);
-    if (todo.size() < 2 || jobs < 2) return;
+    // Recorded in the same order whatever `jobs` is, one thread included: the notes and progress too.
     std::vector<WorkspaceBoundary> traced(todo.size());
     parallel_for(todo.size(), jobs, [&](std::size_t i) { traced[i] = trace_level(todo[i], false); });
     for (std::size_t i = 0; i < todo.size(); ++i) record(todo[i], std::move(traced[i]));
@@ -405,8 +405,12 @@ WorkspaceSurface compute_surface(
   const double margin = 0.05 * (range.upper[2] - range.lower[2]);
   LevelOptions options;
   options.extent_tolerance = extent_tolerance;
-  surface.placement =
-      place_levels_report(slice_at, range.lower[2] - margin, range.upper[2] + margin, count, options);
+  auto summary_at = [&](double level) {
+    const auto it = summaries.find(level);
+    return it != summaries.end() ? it->second : slice_at(level);
+  };
+  surface.placement = place_levels_report(summary_at, range.lower[2] - margin, range.upper[2] + margin, count,
+                                          options, prefetch);
   // Every slice that did not complete is a failure of the surface (an end, a bisection or a level may be
   // wrong by it), but for a level the placement moved off, or a point it tried instead: that slice is in no
   // level and decided nothing.

@@ -181,9 +181,11 @@ struct LevelPlacement {
 /// points a quarter and a half of the way to its neighbours are tried, nearest first, and the first whose
 /// slice completes is taken instead (`moved`, noted). Where none does, and at the ends and in the
 /// bisections, slices that are not ok are kept when they have loops (noted), else left out (then fewer than
-/// `count` may come back).
+/// `count` may come back). `prefetch`, when given, hears of the levels of the probe in 1 and of the coarse
+/// set in 2 before they are asked for, so that a caller may compute them together.
 LevelPlacement place_levels_report(const std::function<SliceSummary(double level)>& slice_at, double lo,
-                                   double hi, int count, const LevelOptions& options = {});
+                                   double hi, int count, const LevelOptions& options = {},
+                                   const std::function<void(const std::vector<double>&)>& prefetch = nullptr);
 std::vector<double> place_levels(const std::function<SliceSummary(double level)>& slice_at, double lo,
                                  double hi, int count, const LevelOptions& options = {});
 
