@@ -10,6 +10,7 @@ add_library(frontier::output ALIAS frontier_output)
 target_include_directories(frontier_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(frontier_output PUBLIC frontier::runtime nlohmann_json::nlohmann_json fmt::fmt
                                       PRIVATE frontier::compile_options)
+target_compile_definitions(frontier_output PUBLIC FRONTIER_VERSION="${PROJECT_VERSION}")
 
 find_package(NLopt REQUIRED)
 add_executable(frontier main.cpp design/design_measure.cpp design/design_sweep.cpp design/design_optimizer.cpp)

@@ -44,6 +44,7 @@
 #include "frontier/area_sensitivity.hpp"
 #include "frontier/mechanism_model.hpp"
 #include "frontier/parallel_for.hpp"
+#include "frontier/seconds_since.hpp"
 #include "frontier/surface_mesh.hpp"
 #include "frontier/volume_sensitivity.hpp"
 #include "frontier/workspace_boundary.hpp"
@@ -52,8 +53,11 @@
 #include "output/atomic_file.hpp"
 #include "output/boundary_json.hpp"
 #include "output/boundary_svg.hpp"
+#include "version.hpp"
 
 namespace {
+
+using frontier::seconds_since;
 
 namespace fs = std::filesystem;
 
@@ -157,10 +161,6 @@ frontier::BoundaryRequest request_for(const CommonArgs& args, const Prepared& p)
   request.sample_seeds = args.seeds;
   if (!args.quiet) request.progress = [](const std::string& line) { print_message("  ", line); };
   return request;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 // When main() began: the summaries' wall time is the whole job, reading the command line and writing the
@@ -382,7 +382,7 @@ int run_slices(const CommonArgs& args, const SliceArgs& slice_args) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::optional<Traced> t = trace(args, *p, frontier::Singularity::kSerial, planes, code);
   if (!t) return code;
-  nlohmann::json doc = {{"frontier", "0.1.0"}, {"slices", t->docs}};
+  nlohmann::json doc = {{"frontier", frontier::cli::kVersion}, {"slices", t->docs}};
   std::vector<nlohmann::json> z_docs, phi_docs;
   for (const nlohmann::json& d : t->docs) (d["slice"]["family"] == "phi" ? phi_docs : z_docs).push_back(d);
   std::vector<std::pair<fs::path, std::string>> files = {{p->dir / "slices.json", doc.dump(1) + "\n"},
@@ -432,7 +432,7 @@ int run_singularities(const CommonArgs& args, const SliceArgs& slice_args, const
   }
   if (code != kOk) return code;
   Traced all;
-  nlohmann::json doc = {{"frontier", "0.1.0"}};
+  nlohmann::json doc = {{"frontier", frontier::cli::kVersion}};
   std::vector<nlohmann::json> firsts(2);
   const auto t0 = std::chrono::steady_clock::now();
   for (frontier::Singularity k : kinds) {
@@ -518,7 +518,7 @@ int run_surface(const CommonArgs& args, int count, bool parallel) {
     d_volume = frontier::volume_sensitivities(mechanism, surface);
   std::vector<std::string> notes = surface.notes;
   notes.insert(notes.end(), d_volume.notes.begin(), d_volume.notes.end());
-  nlohmann::json doc = {{"frontier", "0.1.0"},
+  nlohmann::json doc = {{"frontier", frontier::cli::kVersion},
                         {"mechanism", mechanism.name()},
                         {"system", parallel ? "parallel" : "serial"},
                         {"levels", levels},
@@ -739,7 +739,7 @@ int run_optimize(const OptimizeArgs& args) {
       frontier::design::maximise(*mechanism, measure, variables, budget, {args.levels});
   const std::string what = frontier::design::to_string(measure);
   nlohmann::json doc;
-  doc["frontier"] = "0.1.0";
+  doc["frontier"] = frontier::cli::kVersion;
   doc["mechanism"] = args.name;
   doc["maximize"] = what;
   nlohmann::json parameters = nlohmann::json::object(), sensitivities = nlohmann::json::object(),
@@ -814,7 +814,7 @@ int main(int argc, char** argv) {
   job_start = std::chrono::steady_clock::now();
   CLI::App app{"Frontier: workspace boundaries of mechanisms by higher-order continuation"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "frontier 0.1.0");
+  app.set_version_flag("--version", std::string("frontier ") + frontier::cli::kVersion);
 
   app.add_subcommand("list", "List the mechanisms compiled into this program");
 

@@ -18,7 +18,7 @@ add_library(frontier_ad_lib STATIC
   lib/transformer.cpp)
 target_include_directories(frontier_ad_lib PUBLIC lib)
 target_include_directories(frontier_ad_lib SYSTEM PUBLIC ${LLVM_INCLUDE_DIRS} ${CLANG_INCLUDE_DIRS})
-target_compile_definitions(frontier_ad_lib PUBLIC ${LLVM_DEFINITIONS_LIST})
+target_compile_definitions(frontier_ad_lib PUBLIC ${LLVM_DEFINITIONS_LIST} FRONTIER_VERSION="${PROJECT_VERSION}")
 # LLVM is built without RTTI; classes derived from its classes must be too.
 target_compile_options(frontier_ad_lib PUBLIC -fno-rtti)
 target_link_libraries(frontier_ad_lib PUBLIC clang-cpp LLVM PRIVATE frontier::compile_options)

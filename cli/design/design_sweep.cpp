@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "frontier/parallel_for.hpp"
+#include "frontier/seconds_since.hpp"
 #include "number_text.hpp"
 #include "output/svg_figure.hpp"
 
@@ -50,7 +51,7 @@ Design compute_design(const MechanismModel& mechanism, const std::vector<Axis>& 
   d.gradient = std::move(m.gradient);
   d.status = std::move(m.status);
   d.message = std::move(m.message);
-  d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  d.seconds = seconds_since(t0);
   return d;
 }
 

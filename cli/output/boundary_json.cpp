@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "version.hpp"
+
 namespace frontier::output {
 
 namespace {
@@ -61,7 +63,7 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
   const MechanismSpec& spec = mechanism.spec();
   const BranchGraph& graph = boundary.graph;
   json doc;
-  doc["frontier"] = "0.1.0";
+  doc["frontier"] = cli::kVersion;
   json joints = json::array();
   for (const Joint& j : spec.joints) {
     joints.push_back(

@@ -16,7 +16,7 @@
 
 namespace frontier::ad {
 
-inline constexpr const char* kVersion = "0.1.0";
+inline constexpr const char* kVersion = FRONTIER_VERSION;  // the project's, from CMake
 
 struct TransformRequest {
   std::string input_path;              // the file to read, also the name shown in the banner

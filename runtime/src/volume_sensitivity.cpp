@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "frontier/area_sensitivity.hpp"
+#include "frontier/seconds_since.hpp"
 
 namespace frontier {
 
@@ -35,7 +36,7 @@ VolumeSensitivities volume_sensitivities(const MechanismModel& mechanism, const 
     out.d_volume.push_back(i.value);
     out.error.push_back(i.error);
   }
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.seconds = seconds_since(t0);
   return out;
 }
 

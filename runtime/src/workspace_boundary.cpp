@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "frontier/inverse_kinematics.hpp"
+#include "frontier/seconds_since.hpp"
 
 namespace frontier {
 
@@ -198,10 +199,6 @@ double largest_residual(const Residual& residual, const BranchGraph& graph) {
   }
   for (const GraphNode& n : graph.nodes) worst = std::max(worst, residual(n.U).lpNorm<Eigen::Infinity>());
   return worst;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 // A slice on which no start was found. The sampled configurations say what was searched: where some lie

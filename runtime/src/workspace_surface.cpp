@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "frontier/parallel_for.hpp"
+#include "frontier/seconds_since.hpp"
 #include "frontier/slice_volume.hpp"
 
 namespace frontier {
@@ -273,7 +274,7 @@ void measure_volume(WorkspaceSurface& surface, const Computed& computed, const P
   if (below.capped) check_pole(v.panels.front().pole_a, lo, below, -1);
   if (above.capped) check_pole(v.panels.back().pole_b, hi, above, +1);
   surface.volume_slices = static_cast<int>(surface.slices.size() - before);
-  surface.seconds_volume = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  surface.seconds_volume = seconds_since(t0);
 }
 
 }  // namespace
@@ -490,7 +491,7 @@ WorkspaceSurface compute_surface(
   surface.notes.insert(surface.notes.end(), surface.placement.notes.begin(), surface.placement.notes.end());
   surface.notes.insert(surface.notes.end(), surface.outer.notes.begin(), surface.outer.notes.end());
   surface.notes.insert(surface.notes.end(), surface.interior.notes.begin(), surface.interior.notes.end());
-  surface.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  surface.seconds = seconds_since(t0);
   return surface;
 }
 
