@@ -179,7 +179,7 @@ void degenerate_tangents(const Residual& residual, const Eigen::VectorXd& Ub, co
     }
   }
   // Each start costs up to 50 small QR solves: with matrices of a bounded size on the stack the 400 starts
-  // allocate nothing (they were a third of the time of an Orthoglide slice, where the roots form a curve).
+  // allocate nothing (they were a third of the time of a slice where the roots form a curve).
   SphereRoots roots =
       m <= kSmallSphere ? sphere_roots<kSmallSphere>(A, Phi) : sphere_roots<Eigen::Dynamic>(A, Phi);
   // Singular roots that all lie along one direction are a double root (two branches tangent there), an
@@ -321,8 +321,8 @@ Eigen::VectorXd locate_bifurcation(const Residual& residual, const CurvePiece& c
   const Eigen::VectorXd bracketed = point(0.5 * (lo + hi));
   Eigen::VectorXd refined = refine_bifurcation(residual, bracketed);
   // Next to a point where more null directions meet, the extended system is nearly singular as well, and
-  // its Gauss-Newton may settle on a least-squares point off R = 0 (|R| 8e-7 beside an Orthoglide node of
-  // co-rank 5): such a point is no point of the curve, and the bracketed one is kept.
+  // its Gauss-Newton may settle on a least-squares point off R = 0 (beside a node of high co-rank): such a
+  // point is no point of the curve, and the bracketed one is kept.
   const double on_curve = std::max(tolerance, residual(bracketed).lpNorm<Eigen::Infinity>());
   if (!(residual(refined).lpNorm<Eigen::Infinity>() <= on_curve)) return bracketed;
   return refined;

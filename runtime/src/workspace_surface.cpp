@@ -78,9 +78,10 @@ double to_polyline(const Eigen::Vector3d& q, const std::vector<Eigen::Vector3d>&
 // scale) are left out, and their neighbours compared across them: the traces that run past a joint limit
 // and back leave spikes of about 1e-3 on the loops (the joint box's margin). The joint configurations along
 // an arc say nothing reliable here: where several legs sit at limits, one arc is traced by several
-// assemblies, each with other joints at limits and another xi. An arc born tangent to its neighbour (the
-// Orthoglide's cylinders above z = 0, at an angle of about z) is seen once its corner exceeds the angle, a
-// little beyond the breakpoint: an error of about the jump in A'' times that distance cubed, 1e-7 for 5e-3.
+// assemblies, each with other joints at limits and another xi. An arc born tangent to its neighbour (at an
+// angle that grows like the distance from the level where it is born) is seen once its corner exceeds the
+// angle, a little beyond the breakpoint: an error of about the jump in A'' times that distance cubed, 1e-7
+// for 5e-3.
 constexpr double kCornerAngle = 5e-3;
 constexpr double kShortArc = 5e-3;
 constexpr double kShapeSize = 0.3;  // x scale: three times the smallest slice traced

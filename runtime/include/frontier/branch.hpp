@@ -54,7 +54,7 @@ struct BranchOptions {
   // the patch, then refined by Gauss-Newton on the extended system of its co-rank (refine_singular_point,
   // to |R| <= 1e-12 times the scale); a refined point, or a minimum that reaches `corank_zero`, is
   // reported as a crossing of co-rank >= 2. Off by default: four SVDs of J per patch and a minimisation at
-  // each candidate (on the RRR graph two SVDs per patch made explore() 4x slower).
+  // each candidate (two SVDs per patch made explore() 4x slower on a planar arm's graph).
   bool detect_corank = false;
   double corank_candidate = 0.25;
   double corank_zero = 1e-9;

@@ -10,7 +10,7 @@
 // Q carries it, and N/Q stays accurate beyond the series' radius of validity.
 //
 // The published construction orthogonalises U_K against all of U_1..U_{K-1} (finite-element systems, where
-// n >> K). Here n is small (2 for a planar curve, 7 for the RRR boundary system) and K - 1 > n coefficients
+// n >> K). Here n is small (2 for a planar curve, 7 for a 3R arm's system) and K - 1 > n coefficients
 // are linearly dependent: the lower coefficients are taken from the top (U_{K-1}, U_{K-2}, ...) by
 // Gram-Schmidt, each kept only if it adds a direction (so at most n of them), and the construction stops
 // once U_K is in their span. The degree of Q is the largest lag kept; lags that add nothing have c_i = 0

@@ -8,45 +8,42 @@
 // keeps the reachable side on its left, so outer loops are counter-clockwise (positive area) and holes
 // clockwise (negative area); the workspace area is the sum.
 //
-// The steps, and the special cases each one handles (tests in planar_workspace_test.cpp):
-//  1. Sampling: a polyline per curve, uniform in s and bisected where it deviates from the curve by more than
-//     `flatness`. A curve whose image is (nearly) a single point, e.g. a branch that stays at one output
-//     point while only other unknowns move, is skipped with a note.
-//  2. Folds: where the curve's plane velocity reverses, it turns back on itself (a branch whose joint reaches
-//  a
-//     limit while another sweeps traces the same arc twice); the fold is located to rounding (the plane speed
-//     vanishes linearly there), made a polyline vertex, and the curve is cut there.
-//  3. Crossings: candidate segment pairs from a uniform grid over the segments' boxes, each refined by Newton
-//  on
-//     point_a(s_a) = point_b(s_b) to `crossing_tolerance`, for every pair of curves and for a curve with
-//     itself. Where one curve passes from one side of the other to the other side (a crossing, at any angle)
-//     both are cut. Tangential contacts, where a curve touches another and stays on its side, and stretches
-//     where curves overlap are noted, not cut: classification does not change there. Contacts at a fold are
-//     the fold itself.
-//  4. Ends and vertices: an end of an open curve that lies on another curve cuts that curve (a T-junction).
-//  Ends
-//     that meet ends (corners) are not crossings: the loops join them. Then every vertex (end, fold, cut)
-//     cuts every curve that passes through it, which aligns the pieces of curves that overlap along a stretch
-//     (a branch that traces its arc one and a half times from a seed in the middle of it).
-//  5. Pieces: each curve between consecutive cuts. A piece whose plane image coincides with an earlier
-//  piece's
-//     (the same arc traced twice, by one branch or by two) is kept in the list with `duplicate_of` and its
-//     classification, but enters no loop, so it is counted once. A piece that only partly overlaps another is
-//     noted, unless the stretch they share lies at a vertex of both (a curve that leaves another there with
-//     contact of high order: two curves, rightly both kept).
-//  6. Classification: reachability at `classification_points` points spread along the piece's length in the
-//     plane, offset by +-`side_offset` along the unit normal; the offset shrinks to a quarter of the distance
-//     to the nearest other curve and a tenth of the distance to the piece's ends, so that a test point never
-//     lands beyond a curve that leaves this one tangentially or meets it at an end. The majority decides and
-//     disagreements are noted. Reachable on exactly one side: outer. Both: interior barrier. Neither: a piece
-//     of zero thickness, noted and treated as interior.
-//  7. Loops: outer pieces oriented with the reachable side on the left and chained end to end; at a vertex
-//  with
-//     several ways on, the first outgoing piece clockwise from the reverse of the incoming direction (the
-//     next edge of the face on the left), directions compared at the same small distance from the vertex so
-//     that tangent pieces are told apart by their curvature. A dead end (a dangling, misclassified piece) is
-//     left out and the chain tried again; a gap below the side offset is bridged by a straight segment
-//     (noted); pieces that still do not chain are noted and left out of the area.
+// The steps, and the special cases each one handles (the stages are in runtime/src/planar/, a file a step;
+// the tests in planar_workspace_test.cpp):
+//  1. Sampling (sampling.cpp, track.cpp): a polyline per curve, uniform in s and bisected where it deviates
+//     from the curve by more than `flatness`. A curve whose image is (nearly) a single point, e.g. a branch
+//     that stays at one output point while only other unknowns move, is skipped with a note.
+//  2. Folds (track.cpp): where the curve's plane velocity reverses, it turns back on itself (a branch whose
+//     joint reaches a limit while another sweeps traces the same arc twice); the fold is located to rounding
+//     (the plane speed vanishes linearly there), made a polyline vertex, and the curve is cut there.
+//  3. Crossings (crossings.cpp): candidate segment pairs from a uniform grid over the segments' boxes, each
+//     refined by Newton on point_a(s_a) = point_b(s_b) to `crossing_tolerance`, for every pair of curves and
+//     for a curve with itself. Where one curve passes from one side of the other to the other side (a
+//     crossing, at any angle) both are cut. Tangential contacts, where a curve touches another and stays on
+//     its side, and stretches where curves overlap are noted, not cut: classification does not change there.
+//     Contacts at a fold are the fold itself.
+//  4. Ends and vertices (crossings.cpp): an end of an open curve that lies on another curve cuts that curve
+//     (a T-junction). Ends that meet ends (corners) are not crossings: the loops join them. Then every vertex
+//     (end, fold, cut) cuts every curve that passes through it, which aligns the pieces of curves that
+//     overlap along a stretch (a branch that traces its arc one and a half times from a seed in the middle of
+//     it).
+//  5. Pieces (pieces.cpp): each curve between consecutive cuts. A piece whose plane image coincides with an
+//     earlier piece's (the same arc traced twice, by one branch or by two) is kept in the list with
+//     `duplicate_of` and its classification, but enters no loop, so it is counted once. A piece that only
+//     partly overlaps another is noted, unless the stretch they share lies at a vertex of both (a curve that
+//     leaves another there with contact of high order: two curves, rightly both kept).
+//  6. Classification (classification.cpp): reachability at `classification_points` points spread along the
+//     piece's length in the plane, offset by +-`side_offset` along the unit normal; the offset shrinks to a
+//     quarter of the distance to the nearest other curve and a tenth of the distance to the piece's ends, so
+//     that a test point never lands beyond a curve that leaves this one tangentially or meets it at an end.
+//     The majority decides and disagreements are noted. Reachable on exactly one side: outer. Both: interior
+//     barrier. Neither: a piece of zero thickness, noted and treated as interior.
+//  7. Loops (loops.cpp): outer pieces oriented with the reachable side on the left and chained end to end; at
+//     a vertex with several ways on, the first outgoing piece clockwise from the reverse of the incoming
+//     direction (the next edge of the face on the left), directions compared at the same small distance from
+//     the vertex so that tangent pieces are told apart by their curvature. A dead end (a dangling,
+//     misclassified piece) is left out and the chain tried again; a gap below the side offset is bridged by a
+//     straight segment (noted); pieces that still do not chain are noted and left out of the area.
 //
 // Tolerances with a length are relative to the scale: the larger side of the bounding box of all curves.
 #pragma once

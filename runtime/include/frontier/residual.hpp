@@ -113,8 +113,8 @@ class Residual {
   /// B spans its range at U0, so that this system is regular there and its curve through U0 is the curve of
   /// R on which W^T U stays put and the folds' derivatives vanish (branch_graph.cpp). B is fixed: along a
   /// long curve the stack's range turns, and where B no longer spans it the system is singular although
-  /// the curve is not, and its solutions drift off R = 0 (a quarter turn round the circles of the
-  /// Orthoglide's sphere where legs sit at their limits); the graph cuts such a branch back and goes on
+  /// the curve is not, and its solutions drift off R = 0 (about a quarter turn round a circle where legs
+  /// sit at their limits); the graph cuts such a branch back and goes on
   /// from its end on a system pinned afresh. A B that followed the range along the branch would avoid it.
   Residual pinned(const Eigen::MatrixXd& W, const Eigen::VectorXd& U0, const Eigen::MatrixXd& B,
                   const std::vector<Fold>& folds = {}) const {
