@@ -331,10 +331,11 @@ if(json)
   endif()
 endif()
 
-# The boundary surface from the fewest levels allowed, 3: even so the extent, bisected to 1e-6 at both ends,
-# takes some 45 slices (~40 s here). Some of them are incomplete today, hence the status rule above.
-run(surface surface orthoglide --levels 3 --quiet --out ${WORK}/surface)
-expect_files("surface orthoglide" ${WORK}/surface surface.json surface.ply surface.obj surface.svg
+# The boundary surface from the fewest levels allowed, 3, of the elbow (a few seconds; the Orthoglide's, whose
+# extent is bisected to 1e-6 at both poles, takes ten times as long and is orthoglide_test's). Whatever its
+# status, the document says it, hence the status rule above.
+run(surface surface elbow --levels 3 --quiet --out ${WORK}/surface)
+expect_files("surface elbow" ${WORK}/surface surface.json surface.ply surface.obj surface.svg
              interior.ply interior.obj)
 if(EXISTS ${WORK}/surface/surface.json AND EXISTS ${WORK}/surface/surface.ply)
   file(READ ${WORK}/surface/surface.json json)
@@ -388,7 +389,7 @@ if(EXISTS ${WORK}/surface/surface.json AND EXISTS ${WORK}/surface/surface.ply)
     fail("${message}")
   endif()
 else()
-  fail("surface orthoglide: exit ${surface_status}\n${surface_output}")
+  fail("surface elbow: exit ${surface_status}\n${surface_output}")
 endif()
 
 # The parallel-singularity surface: open sheets in parallel.ply and parallel.obj, no outer boundary files,
