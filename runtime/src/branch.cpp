@@ -549,197 +549,256 @@ class CorankMonitor {
   std::size_t reported_patch_ = static_cast<std::size_t>(-1);
 };
 
+// The state of one branch being traced: the branch so far, where its next patch starts, what its closure is
+// measured against, and the patch in hand.
+struct Tracer {
+  Tracer(const Residual& system, const BranchOptions& given, const Eigen::VectorXd& U0,
+         const Eigen::VectorXd& tangent)
+      : residual(system),
+        options(given),
+        eps(given.anm.tolerance * given.anm.scale),
+        closure(given.closure_distance * given.anm.scale),
+        jump(given.jump_radius * given.anm.scale),
+        step(given.anm.first_order_step * given.anm.scale),
+        U(U0),
+        t(tangent.normalized()),
+        corank(system, given) {}
+
+  // What limit_gap computed at the end holds while the patch keeps the range it checked.
+  bool end_known() const { return end_of_patch.a_max == p.a_max && end_of_patch.J.size() > 0; }
+
+  // The branch ends here, for this reason.
+  void end(BranchEnd how, std::string why) {
+    branch.end = how;
+    branch.message = std::move(why);
+  }
+
+  const Residual& residual;
+  const BranchOptions& options;
+  const double eps, closure, jump;
+  double step;  // of the first-order method, which adapts it
+  Branch branch;
+  Eigen::VectorXd U, t;  // where the next patch starts, and its direction
+  // A branch that leaves a node closes when it comes back to the node itself.
+  Eigen::VectorXd start_point, start_identity;
+  CorankMonitor corank;
+  // The patch in hand, its end as limit_gap corrected it, and the branch's first direction.
+  Patch p;
+  CorrectedEnd end_of_patch;
+  Eigen::VectorXd start_tangent;
+};
+
+constexpr const char* kAlreadyTraced =
+    "reached a bifurcation point from which this direction is already traced";
+
+// The next patch from (U, t), and its end corrected where the gap is limited; false (the branch failed)
+// where the series could not be computed.
+bool compute_next_patch(Tracer& tr) {
+  const BranchOptions& options = tr.options;
+  try {
+    tr.p = options.anm.order == 1 ? first_order_step(tr.residual, tr.U, tr.t, options.anm, tr.step)
+                                  : compute_patch(tr.residual, tr.U, tr.t, options.anm);
+  } catch (const std::exception& e) {
+    tr.end(BranchEnd::kFailed, e.what());
+    return false;
+  }
+  tr.end_of_patch = CorrectedEnd{};
+  if (tr.p.kind == Patch::Kind::kSeries && options.max_gap > 0)
+    tr.end_of_patch = limit_gap(tr.residual, tr.p, options.max_gap * options.anm.scale, tr.eps);
+  tr.start_tangent = tr.branch.patches.empty() ? tr.p.tangent() : tr.branch.patches.front().tangent();
+  return true;
+}
+
+// A determinant sign change between two patch starts that no jump explains: the previous patch crossed a
+// bifurcation point without seeing it. It is located on that patch (before the box test, which may end the
+// branch with this patch). True when the branch ends there.
+bool ends_at_unseen_point(Tracer& tr) {
+  Branch& branch = tr.branch;
+  if (branch.patches.empty()) return false;
+  const Patch& last = branch.patches.back();
+  if (last.kind == Patch::Kind::kBridge || sign_of(last.determinant) == sign_of(tr.p.determinant))
+    return false;
+  Crossing c = crossing_on(tr.residual, branch, last, 0.0, last.a_max, tr.eps, tr.options);
+  branch.crossings.push_back(c);
+  if (tr.options.on_crossing && !tr.options.on_crossing(c)) {
+    tr.end(BranchEnd::kReachedTraced, kAlreadyTraced);
+    return true;
+  }
+  return false;
+}
+
+// Leaving the box: the patch cut at the crossing, and the branch ends there. Each component of a patch stays
+// within its reach of the start: when those intervals are inside the box, so is the patch, and the scan is
+// not needed.
+bool leaves_box(Tracer& tr) {
+  const BranchOptions& options = tr.options;
+  Patch& p = tr.p;
+  if (!options.box || provably_inside(*options.box, p)) return false;
+  constexpr int kScan = 32;
+  double inside = 0.0;
+  bool left = false;
+  for (int j = 1; j <= kScan && !left; ++j) {
+    const double a = p.a_max * j / kScan;
+    if (!options.box->contains(p.at(a))) {
+      p.a_max = bisect([&](double x) { return options.box->contains(p.at(x)) ? -1.0 : 1.0; }, inside, a);
+      left = true;
+    } else {
+      inside = a;
+    }
+  }
+  if (!left) return false;
+  Branch& branch = tr.branch;
+  // A bifurcation point between the patch start and the box: no next patch will reveal it by its
+  // determinant, so compare with the determinant at the exit itself.
+  const double det_exit = bordered_determinant(tr.residual, p.end(), p.derivative(p.a_max));
+  const bool crossed = p.kind != Patch::Kind::kBridge && sign_of(det_exit) != sign_of(p.determinant);
+  branch.append(std::move(p));
+  if (crossed) {
+    Crossing c = crossing_on(tr.residual, branch, branch.patches.back(), 0.0, branch.patches.back().a_max,
+                             tr.eps, options);
+    branch.crossings.push_back(c);
+    if (options.on_crossing) options.on_crossing(c);
+  }
+  if (const std::optional<Crossing> c = tr.corank.after_append(branch)) {
+    branch.crossings.push_back(*c);
+    if (options.on_crossing) options.on_crossing(*c);
+  }
+  tr.end(BranchEnd::kLeftBox, "left the bounding box");
+  return true;
+}
+
+enum class Step { kNone, kTaken, kEnded };
+
+// The patch cut where `over` leaves it, and the branch gone on past the bridge over the point; kEnded when
+// the branch ends at the crossing located on the bridge.
+Step take_step(Tracer& tr, StepOver over) {
+  Branch& branch = tr.branch;
+  tr.p.a_max = over.a_cut;
+  branch.append(std::move(tr.p));
+  branch.append(std::move(over.bridge));
+  Crossing c = crossing_on(tr.residual, branch, branch.patches.back(), 0.0, branch.patches.back().a_max,
+                           tr.eps, tr.options);
+  branch.crossings.push_back(c);
+  tr.U = std::move(over.Q);
+  tr.t = std::move(over.tQ);
+  if (tr.options.on_crossing && !tr.options.on_crossing(c)) {
+    tr.end(BranchEnd::kReachedTraced, kAlreadyTraced);
+    return Step::kEnded;
+  }
+  return Step::kTaken;
+}
+
+// A bifurcation point ahead, seen by the series' geometric ratio: stepped over.
+Step step_over_point_ahead(Tracer& tr) {
+  const std::optional<double> alpha = geometric_series_ratio(tr.p);
+  if (!alpha || !(*alpha > 0) || !(*alpha <= tr.p.a_max + tr.jump)) return Step::kNone;
+  std::optional<StepOver> over =
+      step_over_point(tr.residual, tr.p, *alpha, std::min(tr.jump, 0.5 * *alpha), tr.eps);
+  return over ? take_step(tr, *std::move(over)) : Step::kNone;
+}
+
+// Closure: the patch passes back through the start point, in the start direction (not on the first patch,
+// which starts at the start point); the patch is cut there and the branch is closed. The start is looked for
+// only when it can be within the patch's reach of its first point. With periodic unknowns (a joint that
+// turns freely), it is looked for in the period of the patch: U and U + k period are the same point.
+bool closes(Tracer& tr, int n) {
+  const BranchOptions& options = tr.options;
+  Patch& p = tr.p;
+  Eigen::VectorXd start = tr.start_point;
+  for (Eigen::Index i = 0; i < options.periods.size() && i < start.size(); ++i) {
+    const double T = options.periods[i];
+    if (T > 0) start[i] += T * std::round((p.start()[i] - start[i]) / T);
+  }
+  if (n == 0 || !(tr.branch.length() > 10 * tr.closure) ||
+      !((p.start() - start).norm() <= p.reach() + std::max(tr.closure, 1e-2 * p.a_max * p.a_max)))
+    return false;
+  const double best_a = p.closest_parameter(start, 0.0, p.a_max, 64);
+  double best_d = (p.at(best_a) - start).norm();
+  if (options.identity)
+    best_d = std::min(best_d, (options.identity(p.at(best_a)) - tr.start_identity).norm());
+  // A first-order step is a cubic between two points of the curve, off it by O(h^4) in between: it passes the
+  // start point within that distance, not within the series' tolerance.
+  const double reach =
+      p.kind == Patch::Kind::kStep ? std::max(tr.closure, 1e-2 * p.a_max * p.a_max) : tr.closure;
+  if (!(best_d <= reach && p.derivative(best_a).dot(tr.start_tangent) > 0)) return false;
+  p.a_max = best_a;
+  tr.branch.append(std::move(p));
+  tr.end(BranchEnd::kClosed, "closed on itself");
+  return true;
+}
+
+// A patch that ends exactly on a singular point (a straight branch: its series is exact, and its range,
+// unbounded, is cut at a = 1, which may fall on the point): no patch can start there. The patch is cut short
+// of the point and bridged over it like a point seen ahead; where that fails the branch fails there.
+Step step_over_end_point(Tracer& tr) {
+  Patch& p = tr.p;
+  if (p.kind != Patch::Kind::kSeries ||
+      tangent_at(tr.end_known() ? tr.end_of_patch.J : tr.residual.jacobian(p.end()), p.derivative(p.a_max)))
+    return Step::kNone;
+  if (std::optional<StepOver> over =
+          step_over_point(tr.residual, p, p.a_max, std::min(tr.jump, 0.5 * p.a_max), tr.eps))
+    return take_step(tr, *std::move(over));
+  tr.branch.append(std::move(p));
+  tr.end(BranchEnd::kFailed, "a patch ends on a singular point that could not be stepped over");
+  return Step::kEnded;
+}
+
+// The patch joins the branch whole, and the next one starts at its end, corrected onto the curve; false when
+// the branch ends (at a point of high co-rank traced already, or an end that could not be corrected).
+bool append_whole_patch(Tracer& tr) {
+  Branch& branch = tr.branch;
+  const bool corrected = tr.end_known();
+  tr.U = corrected ? tr.end_of_patch.U : tr.p.end();
+  tr.t = tr.p.derivative(tr.p.a_max).normalized();
+  const bool on_curve = corrected && tr.end_of_patch.corrected;
+  branch.append(std::move(tr.p));
+  if (const std::optional<Crossing> c = tr.corank.after_append(branch)) {
+    branch.crossings.push_back(*c);
+    if (tr.options.on_crossing && !tr.options.on_crossing(*c)) {
+      tr.end(BranchEnd::kReachedTraced, "reached a point of co-rank " + std::to_string(c->corank) +
+                                            " from which this direction is already traced");
+      return false;
+    }
+  }
+  // The next patch starts on the curve to rounding: the error of this one is not carried on (limit_gap has
+  // usually made this correction already, from the same point along the same tangent).
+  if (!(corrected ? on_curve : correct(tr.residual, tr.U, tr.t, tr.eps))) {
+    tr.end(BranchEnd::kFailed, "the end point of a patch could not be corrected onto the curve");
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 Branch trace_branch(const Residual& residual, const Eigen::VectorXd& U0, const Eigen::VectorXd& tangent,
                     const BranchOptions& options, const Patch* lead_in) {
-  Branch branch;
-  if (lead_in) branch.append(*lead_in);
-  const double eps = options.anm.tolerance * options.anm.scale;
-  Eigen::VectorXd U = U0;
-  Eigen::VectorXd t = tangent.normalized();
-  if (!correct(residual, U, t, eps)) {
-    branch.message = "the start point does not solve the equations (Newton from it did not converge)";
-    return branch;
+  Tracer tr(residual, options, U0, tangent);
+  if (lead_in) tr.branch.append(*lead_in);
+  if (!correct(residual, tr.U, tr.t, tr.eps)) {
+    tr.branch.message = "the start point does not solve the equations (Newton from it did not converge)";
+    return std::move(tr.branch);
   }
-  // A branch that leaves a node closes when it comes back to the node itself.
-  const Eigen::VectorXd start_point = lead_in ? Eigen::VectorXd(lead_in->start()) : U;
-  const Eigen::VectorXd start_identity = options.identity ? options.identity(start_point) : Eigen::VectorXd();
-  const double closure = options.closure_distance * options.anm.scale;
-  double step = options.anm.first_order_step * options.anm.scale;  // first-order method only
-  CorankMonitor corank(residual, options);
+  tr.start_point = lead_in ? Eigen::VectorXd(lead_in->start()) : tr.U;
+  tr.start_identity = options.identity ? options.identity(tr.start_point) : Eigen::VectorXd();
   for (int n = 0;; ++n) {
     if (n == options.max_patches) {
-      branch.end = BranchEnd::kPatchLimit;
-      branch.message = "stopped after " + std::to_string(n) + " patches";
-      return branch;
+      tr.end(BranchEnd::kPatchLimit, "stopped after " + std::to_string(n) + " patches");
+      break;
     }
-    Patch p;
-    try {
-      p = options.anm.order == 1 ? first_order_step(residual, U, t, options.anm, step)
-                                 : compute_patch(residual, U, t, options.anm);
-    } catch (const std::exception& e) {
-      branch.end = BranchEnd::kFailed;
-      branch.message = e.what();
-      return branch;
+    if (!compute_next_patch(tr) || ends_at_unseen_point(tr) || leaves_box(tr)) break;
+    if (const Step s = step_over_point_ahead(tr); s != Step::kNone) {
+      if (s == Step::kEnded) break;
+      continue;
     }
-    CorrectedEnd end_of_patch;
-    if (p.kind == Patch::Kind::kSeries && options.max_gap > 0)
-      end_of_patch = limit_gap(residual, p, options.max_gap * options.anm.scale, eps);
-    // What limit_gap computed at the end holds while the patch keeps the range it checked.
-    auto end_known = [&] { return end_of_patch.a_max == p.a_max && end_of_patch.J.size() > 0; };
-    Eigen::VectorXd start_tangent = branch.patches.empty() ? p.tangent() : branch.patches.front().tangent();
-
-    // Leaving the box: cut at the crossing.
-    // A determinant sign change between two patch starts that no jump explains: the previous patch crossed
-    // a bifurcation point without seeing it. Locate it on that patch (before the box test below, which may
-    // end the branch with this patch).
-    if (!branch.patches.empty()) {
-      const Patch& last = branch.patches.back();
-      if (last.kind != Patch::Kind::kBridge && sign_of(last.determinant) != sign_of(p.determinant)) {
-        Crossing c = crossing_on(residual, branch, last, 0.0, last.a_max, eps, options);
-        branch.crossings.push_back(c);
-        if (options.on_crossing && !options.on_crossing(c)) {
-          branch.end = BranchEnd::kReachedTraced;
-          branch.message = "reached a bifurcation point from which this direction is already traced";
-          return branch;
-        }
-      }
+    if (closes(tr, n)) break;
+    if (const Step s = step_over_end_point(tr); s != Step::kNone) {
+      if (s == Step::kEnded) break;
+      continue;
     }
-
-    // Each component of the patch stays within its reach of the start: when those intervals are inside the
-    // box, so is the patch, and the scan below is not needed.
-    if (options.box && !provably_inside(*options.box, p)) {
-      constexpr int kScan = 32;
-      double inside = 0.0;
-      bool left = false;
-      for (int j = 1; j <= kScan && !left; ++j) {
-        const double a = p.a_max * j / kScan;
-        if (!options.box->contains(p.at(a))) {
-          p.a_max = bisect([&](double x) { return options.box->contains(p.at(x)) ? -1.0 : 1.0; }, inside, a);
-          left = true;
-        } else {
-          inside = a;
-        }
-      }
-      if (left) {
-        // A bifurcation point between the patch start and the box: no next patch will reveal it by its
-        // determinant, so compare with the determinant at the exit itself.
-        const double det_exit = bordered_determinant(residual, p.end(), p.derivative(p.a_max));
-        const bool crossed = p.kind != Patch::Kind::kBridge && sign_of(det_exit) != sign_of(p.determinant);
-        branch.append(std::move(p));
-        if (crossed) {
-          Crossing c = crossing_on(residual, branch, branch.patches.back(), 0.0, branch.patches.back().a_max,
-                                   eps, options);
-          branch.crossings.push_back(c);
-          if (options.on_crossing) options.on_crossing(c);
-        }
-        if (const std::optional<Crossing> c = corank.after_append(branch)) {
-          branch.crossings.push_back(*c);
-          if (options.on_crossing) options.on_crossing(*c);
-        }
-        branch.end = BranchEnd::kLeftBox;
-        branch.message = "left the bounding box";
-        return branch;
-      }
-    }
-
-    const double jump = options.jump_radius * options.anm.scale;
-    // Cuts p where `step` leaves it and goes on past the bridge; false when the branch ends at the
-    // crossing located on the bridge.
-    auto take_step = [&](StepOver over) {
-      p.a_max = over.a_cut;
-      branch.append(std::move(p));
-      branch.append(std::move(over.bridge));
-      Crossing c = crossing_on(residual, branch, branch.patches.back(), 0.0, branch.patches.back().a_max, eps,
-                               options);
-      branch.crossings.push_back(c);
-      U = std::move(over.Q);
-      t = std::move(over.tQ);
-      if (options.on_crossing && !options.on_crossing(c)) {
-        branch.end = BranchEnd::kReachedTraced;
-        branch.message = "reached a bifurcation point from which this direction is already traced";
-        return false;
-      }
-      return true;
-    };
-    // A bifurcation point ahead: step over it.
-    if (const std::optional<double> alpha = geometric_series_ratio(p);
-        alpha && *alpha > 0 && *alpha <= p.a_max + jump) {
-      if (std::optional<StepOver> over =
-              step_over_point(residual, p, *alpha, std::min(jump, 0.5 * *alpha), eps)) {
-        if (!take_step(*std::move(over))) return branch;
-        continue;
-      }
-    }
-
-    // Closure: the patch passes back through the start point, in the start direction.
-    // (Not on the first patch, which starts at the start point.)
-    // The start is looked for only when it can be within the patch's reach of its first point.
-    // With periodic unknowns (a joint that turns freely), the start is looked for in the period of the
-    // patch: U and U + k period are the same point.
-    Eigen::VectorXd start = start_point;
-    for (Eigen::Index i = 0; i < options.periods.size() && i < start.size(); ++i) {
-      const double T = options.periods[i];
-      if (T > 0) start[i] += T * std::round((p.start()[i] - start[i]) / T);
-    }
-    if (n > 0 && branch.length() > 10 * closure &&
-        (p.start() - start).norm() <= p.reach() + std::max(closure, 1e-2 * p.a_max * p.a_max)) {
-      const double best_a = p.closest_parameter(start, 0.0, p.a_max, 64);
-      double best_d = (p.at(best_a) - start).norm();
-      if (options.identity)
-        best_d = std::min(best_d, (options.identity(p.at(best_a)) - start_identity).norm());
-      // A first-order step is a cubic between two points of the curve, off it by O(h^4) in between: it
-      // passes the start point within that distance, not within the series' tolerance.
-      const double reach =
-          p.kind == Patch::Kind::kStep ? std::max(closure, 1e-2 * p.a_max * p.a_max) : closure;
-      if (best_d <= reach && p.derivative(best_a).dot(start_tangent) > 0) {
-        p.a_max = best_a;
-        branch.append(std::move(p));
-        branch.end = BranchEnd::kClosed;
-        branch.message = "closed on itself";
-        return branch;
-      }
-    }
-
-    // A patch that ends exactly on a singular point (a straight branch: its series is exact, and its range,
-    // unbounded, is cut at a = 1, which may fall on the point): no patch can start there. The patch is cut
-    // short of the point and bridged over it like a point seen ahead.
-    if (p.kind == Patch::Kind::kSeries &&
-        !tangent_at(end_known() ? end_of_patch.J : residual.jacobian(p.end()), p.derivative(p.a_max))) {
-      if (std::optional<StepOver> over =
-              step_over_point(residual, p, p.a_max, std::min(jump, 0.5 * p.a_max), eps)) {
-        if (!take_step(*std::move(over))) return branch;
-        continue;
-      }
-      branch.append(std::move(p));
-      branch.end = BranchEnd::kFailed;
-      branch.message = "a patch ends on a singular point that could not be stepped over";
-      return branch;
-    }
-
-    const bool corrected = end_known();
-    U = corrected ? end_of_patch.U : p.end();
-    t = p.derivative(p.a_max).normalized();
-    const bool on_curve = corrected && end_of_patch.corrected;
-    branch.append(std::move(p));
-    if (const std::optional<Crossing> c = corank.after_append(branch)) {
-      branch.crossings.push_back(*c);
-      if (options.on_crossing && !options.on_crossing(*c)) {
-        branch.end = BranchEnd::kReachedTraced;
-        branch.message = "reached a point of co-rank " + std::to_string(c->corank) +
-                         " from which this direction is already traced";
-        return branch;
-      }
-    }
-    // The next patch starts on the curve to rounding: the error of this one is not carried on (limit_gap
-    // has usually made this correction already, from the same point along the same tangent).
-    if (!(corrected ? on_curve : correct(residual, U, t, eps))) {
-      branch.end = BranchEnd::kFailed;
-      branch.message = "the end point of a patch could not be corrected onto the curve";
-      return branch;
-    }
+    if (!append_whole_patch(tr)) break;
   }
+  return std::move(tr.branch);
 }
 
 }  // namespace frontier

@@ -1,4 +1,5 @@
-// compute_boundary: scale, starts and seeds, the branch graph, and the planar classification.
+// compute_boundary: scale, starts and seeds, the branch graph, and the planar classification, each a stage
+// over one BoundaryJob.
 #include "frontier/workspace_boundary.hpp"
 
 #include <fmt/format.h>
@@ -8,7 +9,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "frontier/inverse_kinematics.hpp"
 #include "frontier/seconds_since.hpp"
@@ -336,11 +342,14 @@ std::vector<Eigen::Vector2d> piece_polyline(const WorkspaceBoundary& boundary, c
   return out;
 }
 
-WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const BoundaryRequest& request) {
+namespace {
+
+using LoopFunction = std::function<void(const double* u, const double* v, double* RW)>;
+using LoopJacobianFunction = std::function<void(const double* u, const double* v, double* RW, double* Rv)>;
+
+// The boundary's parameters, kind and slice from the request, which must fit the mechanism.
+WorkspaceBoundary requested_boundary(const MechanismModel& mechanism, const BoundaryRequest& request) {
   WorkspaceBoundary out;
-  auto say = [&](const std::string& line) {
-    if (request.progress) request.progress(line);
-  };
   out.parameters = mechanism.parameters(request.parameters);
   out.kind = request.kind;
   out.slice = request.slice;
@@ -348,246 +357,291 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
     throw MechanismError("a slice cuts a workspace with three outputs; '" + mechanism.name() + "' has " +
                          std::to_string(mechanism.sizes().outputs));
   }
+  return out;
+}
+
+std::vector<MechanismModel::Slice> slice_equations(const BoundaryRequest& request) {
   std::vector<MechanismModel::Slice> slices;
   if (request.slice) slices.push_back(request.slice->equation());
-  const Residual residual = mechanism.boundary(out.parameters, slices, request.kind);
-  const bool serial = request.kind == Singularity::kSerial;
-  const auto loop = mechanism.loop(out.parameters);
-  const auto loop_rv = mechanism.loop_jacobian(out.parameters);
-  const MechanismModel::Sizes& sizes = mechanism.sizes();
-  const int nu = sizes.outputs, nv = sizes.inputs, ne = sizes.equations;
+  return slices;
+}
 
-  // Samples of the joint space: the scale of the workspace, and seeds on the boundary system.
-  Samples rng(request.seed);
-  std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> configurations;  // (u, v)
+// The state of one boundary job: the request, the mechanism's functions at its parameters, and what the
+// stages of compute_boundary() have found so far.
+struct BoundaryJob {
+  BoundaryJob(const MechanismModel& model, const BoundaryRequest& given)
+      : mechanism(model),
+        request(given),
+        out(requested_boundary(model, given)),
+        residual(model.boundary(out.parameters, slice_equations(given), given.kind)),
+        serial(given.kind == Singularity::kSerial),
+        planar(model.sizes().outputs == 2 || given.slice.has_value()),
+        loop(model.loop(out.parameters)),
+        loop_rv(model.loop_jacobian(out.parameters)),
+        nu(model.sizes().outputs),
+        nv(model.sizes().inputs),
+        ne(model.sizes().equations),
+        rng(given.seed) {}
+
+  void say(const std::string& line) const {
+    if (request.progress) request.progress(line);
+  }
+
+  const MechanismModel& mechanism;
+  const BoundaryRequest& request;
+  WorkspaceBoundary out;
+  const Residual residual;
+  const bool serial;
+  const bool planar;  // the boundary is a region of a plane: two outputs, or a slice
+  const LoopFunction loop;
+  const LoopJacobianFunction loop_rv;
+  const int nu, nv, ne;
+  Samples rng;
+  std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> configurations;  // sampled (u, v)
+  double eps = 0;                                                           // the ANM's tolerance, absolute
+  std::vector<Seed> seeds;
+  int projected = 0, shot = 0;  // seeds from joint-space samples and from rays
+};
+
+// Samples of the joint space: the scale of the workspace, and with it the ANM's settings.
+void sample_joint_space(BoundaryJob& job) {
+  WorkspaceBoundary& out = job.out;
   double extent = 0;
-  for (int k = 0; k < std::max(request.sample_seeds, 16); ++k) {
-    const Eigen::VectorXd v = sample_inputs(mechanism, rng);
-    const Eigen::VectorXd guess =
-        configurations.empty() ? Eigen::VectorXd(Eigen::VectorXd::Zero(nu)) : configurations.back().first;
-    if (auto c = sample_configuration(loop, v, guess, ne)) {
+  for (int k = 0; k < std::max(job.request.sample_seeds, 16); ++k) {
+    const Eigen::VectorXd v = sample_inputs(job.mechanism, job.rng);
+    const Eigen::VectorXd guess = job.configurations.empty() ? Eigen::VectorXd(Eigen::VectorXd::Zero(job.nu))
+                                                             : job.configurations.back().first;
+    if (auto c = sample_configuration(job.loop, v, guess, job.ne)) {
       extent = std::max(extent, c->first.lpNorm<Eigen::Infinity>());
-      configurations.push_back(*std::move(c));
+      job.configurations.push_back(*std::move(c));
     }
   }
   out.scale = extent > 0 ? extent : 1.0;
-  out.anm.order = request.order > 0 ? request.order : mechanism.spec().order;
-  out.anm.tolerance = request.tolerance > 0 ? request.tolerance : mechanism.spec().tolerance;
+  out.anm.order = job.request.order > 0 ? job.request.order : job.mechanism.spec().order;
+  out.anm.tolerance = job.request.tolerance > 0 ? job.request.tolerance : job.mechanism.spec().tolerance;
   out.anm.scale = out.scale;
-  const double eps = out.anm.tolerance * out.scale;
+  job.eps = out.anm.tolerance * out.scale;
+}
 
-  std::vector<Seed> seeds;
-  auto seed_at = [&](const Eigen::VectorXd& U) {
-    const std::optional<Eigen::VectorXd> t =
-        tangent_at(residual.jacobian(U), Eigen::VectorXd::Zero(U.size()));
-    // A start on a singular point of the curve (a bifurcation) still has directions: the null space.
-    Eigen::VectorXd direction = t ? *t : Eigen::VectorXd::Unit(U.size(), 0);
-    if (!t) {
-      Eigen::JacobiSVD<Eigen::MatrixXd> svd(residual.jacobian(U), Eigen::ComputeFullV);
-      direction = svd.matrixV().col(U.size() - 1);
-    }
-    seeds.push_back(Seed{U, direction});
-  };
-  // A declared start is a hint: at other parameters than the ones it was written for it may solve
-  // nothing, and the starts are then searched for as if none were declared.
-  if (!mechanism.spec().start.empty() && serial && !request.slice) {
-    const double off = mechanism.start_residual(out.parameters);
-    if (off <= kDeclaredStartTolerance * out.scale) {
-      Eigen::VectorXd U = mechanism.checked_start(out.parameters, kDeclaredStartTolerance * out.scale);
-      correct(residual, U, Eigen::VectorXd::Unit(U.size(), 0), eps);
-      out.start = U;
-      seed_at(U);
-    } else {
-      out.notes.push_back(fmt::format(
-          "the declared start point does not solve the boundary system at these parameters (|R| = {:.3g}); "
-          "starts were searched for as if none were declared",
-          off));
-      say(out.notes.back());
-    }
+// A seed at U, a point of the system: its tangent, or at a singular point of the curve (a bifurcation) a
+// direction of the null space.
+void seed_at(BoundaryJob& job, const Eigen::VectorXd& U) {
+  const std::optional<Eigen::VectorXd> t =
+      tangent_at(job.residual.jacobian(U), Eigen::VectorXd::Zero(U.size()));
+  Eigen::VectorXd direction = t ? *t : Eigen::VectorXd::Unit(U.size(), 0);
+  if (!t) {
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(job.residual.jacobian(U), Eigen::ComputeFullV);
+    direction = svd.matrixV().col(U.size() - 1);
   }
-  int projected = 0, shot = 0;
-  // A configuration (u, v) made a point of the system: ξ the left singular vector of the smallest singular
-  // value of R_v (the direction in which the outputs move least) or of R_u, then projected.
-  auto project_configuration = [&](const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
-    Eigen::VectorXd U(mechanism.unknowns());
-    U.head(nu) = u;
-    U.segment(nu, nv) = principal_inputs(mechanism, v);
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(loop_jacobian(loop, u, U.segment(nu, nv), ne, request.kind),
-                                          Eigen::ComputeFullU);
-    U.tail(ne) = svd.matrixU().col(ne - 1);
-    const auto on = project(residual, U, eps);
-    if (on) {
-      if (out.start.size() == 0) out.start = *on;
-      seed_at(*on);
-    }
-    return on.has_value();
-  };
-  for (std::size_t k = 0; k < configurations.size() && static_cast<int>(k) < request.sample_seeds; ++k) {
-    projected += project_configuration(configurations[k].first, configurations[k].second) ? 1 : 0;
+  job.seeds.push_back(Seed{U, direction});
+}
+
+// A declared start is a hint: at other parameters than the ones it was written for it may solve nothing,
+// and the starts are then searched for as if none were declared.
+void seed_from_declared_start(BoundaryJob& job) {
+  WorkspaceBoundary& out = job.out;
+  if (job.mechanism.spec().start.empty() || !job.serial || job.request.slice) return;
+  const double off = job.mechanism.start_residual(out.parameters);
+  if (off <= kDeclaredStartTolerance * out.scale) {
+    Eigen::VectorXd U = job.mechanism.checked_start(out.parameters, kDeclaredStartTolerance * out.scale);
+    correct(job.residual, U, Eigen::VectorXd::Unit(U.size(), 0), job.eps);
+    out.start = U;
+    seed_at(job, U);
+  } else {
+    out.notes.push_back(fmt::format(
+        "the declared start point does not solve the boundary system at these parameters (|R| = {:.3g}); "
+        "starts were searched for as if none were declared",
+        off));
+    job.say(out.notes.back());
   }
-  // A joint at a limit (v = ±π/2, where dθ/dv = 0) empties a column of R_v; where R_v has no more
-  // columns than rows, that alone makes it rank deficient, and the configurations with the joint there
-  // form curves of the serial system that may touch nothing else: a leg of a platform at its shortest all
-  // round a hole inside the workspace. Uniform samples come near such a curve only by chance, so each
-  // limit of each joint is sampled on its own. Not yet on slices: there a seed with its joints at their
-  // limits may lie at a point where every joint is, and the graph does not yet leave every node it then
-  // finds there.
-  if (serial && nv <= ne && !request.slice) {
-    for (int k = 0; k < kLimitSamples; ++k) {
-      for (int i = 0; i < nv; ++i) {
-        if (!mechanism.spec().joints[static_cast<std::size_t>(i)].limited) continue;
-        for (const double limit : {-M_PI / 2, M_PI / 2}) {
-          Eigen::VectorXd v = sample_inputs(mechanism, rng);
-          v[i] = limit;
-          const Eigen::VectorXd guess = configurations.empty() ? Eigen::VectorXd(Eigen::VectorXd::Zero(nu))
-                                                               : configurations.front().first;
-          if (const auto c = sample_configuration(loop, v, guess, ne))
-            projected += project_configuration(c->first, c->second) ? 1 : 0;
-        }
+}
+
+// A configuration (u, v) made a point of the system and seeded: ξ the left singular vector of the smallest
+// singular value of R_v (the direction in which the outputs move least) or of R_u, then projected. False
+// where the projection fails.
+bool project_configuration(BoundaryJob& job, const Eigen::VectorXd& u, const Eigen::VectorXd& v) {
+  const int nu = job.nu, nv = job.nv, ne = job.ne;
+  Eigen::VectorXd U(job.mechanism.unknowns());
+  U.head(nu) = u;
+  U.segment(nu, nv) = principal_inputs(job.mechanism, v);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(loop_jacobian(job.loop, u, U.segment(nu, nv), ne, job.request.kind),
+                                        Eigen::ComputeFullU);
+  U.tail(ne) = svd.matrixU().col(ne - 1);
+  const auto on = project(job.residual, U, job.eps);
+  if (on) {
+    if (job.out.start.size() == 0) job.out.start = *on;
+    seed_at(job, *on);
+  }
+  return on.has_value();
+}
+
+// The sampled configurations projected onto the system, and configurations with a joint at a limit.
+void seed_from_samples(BoundaryJob& job) {
+  for (std::size_t k = 0; k < job.configurations.size() && static_cast<int>(k) < job.request.sample_seeds;
+       ++k) {
+    job.projected +=
+        project_configuration(job, job.configurations[k].first, job.configurations[k].second) ? 1 : 0;
+  }
+  // A joint at a limit (v = ±π/2, where dθ/dv = 0) empties a column of R_v; where R_v has no more columns
+  // than rows, that alone makes it rank deficient, and the configurations with the joint there form curves
+  // of the serial system that may touch nothing else: a leg of a platform at its shortest all round a hole
+  // inside the workspace. Uniform samples come near such a curve only by chance, so each limit of each joint
+  // is sampled on its own. Not yet on slices: there a seed with its joints at their limits may lie at a point
+  // where every joint is, and the graph does not yet leave every node it then finds there.
+  if (!job.serial || job.nv > job.ne || job.request.slice) return;
+  for (int k = 0; k < kLimitSamples; ++k) {
+    for (int i = 0; i < job.nv; ++i) {
+      if (!job.mechanism.spec().joints[static_cast<std::size_t>(i)].limited) continue;
+      for (const double limit : {-M_PI / 2, M_PI / 2}) {
+        Eigen::VectorXd v = sample_inputs(job.mechanism, job.rng);
+        v[i] = limit;
+        const Eigen::VectorXd guess = job.configurations.empty()
+                                          ? Eigen::VectorXd(Eigen::VectorXd::Zero(job.nu))
+                                          : job.configurations.front().first;
+        if (const auto c = sample_configuration(job.loop, v, guess, job.ne))
+          job.projected += project_configuration(job, c->first, c->second) ? 1 : 0;
       }
     }
   }
-  // Rays: from a reachable point of the plane, bisection on reachability (inverse kinematics) along evenly
-  // spaced directions finds points where reachability changes, which are on the boundary. Joint-space
-  // samples project onto whichever singular curve is nearest in (u, v, ξ), and may all miss a component
-  // (the five-bar's outer circles, from a few dozen samples); every ray ends on the boundary of the region
-  // it starts in, so the outer boundary is always seeded.
-  InverseKinematicsOptions ik_options;
-  ik_options.tolerance = 1e-10 * out.scale;
-  const InverseKinematics ik(loop, nu, nv, ne, ik_options, loop_rv);
-  if (serial && (nu == 2 || request.slice) && request.ray_seeds > 0) {
-    // The bisection only needs to come near the boundary: the projection puts the point on it. Few starts
-    // keep the unreachable half of the steps cheap; a point wrongly taken as unreachable only moves the
-    // seed along the ray.
-    InverseKinematicsOptions ray_options = ik_options;
-    ray_options.starts = 4;
-    ray_options.hint_perturbations = 4;
-    ray_options.max_iterations = 20;
-    // Points beyond the boundary are most of the bisection's solves, and each start crept towards its
-    // least-squares minimum for all 20 iterations; from the hint a reachable point converges
-    // quadratically, so a start whose |R|^2 has not halved in three iterations is given up.
-    ray_options.min_progress = 0.5;
-    ray_options.progress_window = 3;
-    const InverseKinematics ray_ik(loop, nu, nv, ne, ray_options, loop_rv);
-    // The plane's coordinates of u, and back.
-    auto to_u = [&out](const Eigen::Vector2d& p) { return out.output_point(p); };
-    auto to_plane = [&out](const Eigen::VectorXd& u) { return out.plane_point(u); };
-    std::optional<std::pair<Eigen::Vector2d, Eigen::VectorXd>> centre;  // a reachable point and its v
-    for (std::size_t k = 0; k < configurations.size() && !centre; ++k) {
-      const Eigen::Vector2d p = to_plane(configurations[k].first);
-      if (auto v = ray_ik.solve(to_u(p), &configurations[k].second)) centre.emplace(p, *v);
+}
+
+// Inverse kinematics for the rays: the bisection only needs to come near the boundary, since the projection
+// puts the point on it. Few starts keep the unreachable half of the steps cheap; a point wrongly taken as
+// unreachable only moves the seed along the ray. Points beyond the boundary are most of the bisection's
+// solves, and each start crept towards its least-squares minimum for all 20 iterations; from the hint a
+// reachable point converges quadratically, so a start whose |R|^2 has not halved in three iterations is
+// given up.
+InverseKinematicsOptions ray_options(InverseKinematicsOptions options) {
+  options.starts = 4;
+  options.hint_perturbations = 4;
+  options.max_iterations = 20;
+  options.min_progress = 0.5;
+  options.progress_window = 3;
+  return options;
+}
+
+// Rays: from a reachable point of the plane, bisection on reachability (inverse kinematics) along evenly
+// spaced directions finds points where reachability changes, which are on the boundary. Joint-space samples
+// project onto whichever singular curve is nearest in (u, v, ξ), and may all miss a component (whole circles
+// of a closed chain, from a few dozen samples); every ray ends on the boundary of the region it starts in, so
+// the outer boundary is always seeded.
+void seed_from_rays(BoundaryJob& job, const InverseKinematicsOptions& ik_options) {
+  const WorkspaceBoundary& out = job.out;
+  const InverseKinematics ray_ik(job.loop, job.nu, job.nv, job.ne, ray_options(ik_options), job.loop_rv);
+  auto to_u = [&out](const Eigen::Vector2d& p) { return out.output_point(p); };
+  std::optional<std::pair<Eigen::Vector2d, Eigen::VectorXd>> centre;  // a reachable point and its v
+  for (std::size_t k = 0; k < job.configurations.size() && !centre; ++k) {
+    const Eigen::Vector2d p = out.plane_point(job.configurations[k].first);
+    if (auto v = ray_ik.solve(to_u(p), &job.configurations[k].second)) centre.emplace(p, *v);
+  }
+  const double reach = 4 * out.scale + (centre ? centre->first.norm() : 0.0);
+  for (int r = 0; centre && r < job.request.ray_seeds; ++r) {
+    const double angle = 2 * M_PI * (r + 0.5) / job.request.ray_seeds;
+    const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
+    double lo = 0, hi = reach;
+    Eigen::VectorXd v_lo = centre->second;
+    if (ray_ik.reachable(to_u(centre->first + hi * d), &v_lo)) continue;  // the region does not end on it
+    while (hi - lo > 1e-2 * out.scale) {
+      const double mid = 0.5 * (lo + hi);
+      if (auto v = ray_ik.solve(to_u(centre->first + mid * d), &v_lo)) {
+        lo = mid;
+        v_lo = *v;
+      } else {
+        hi = mid;
+      }
     }
-    const double reach = 4 * out.scale + (centre ? centre->first.norm() : 0.0);
-    for (int r = 0; centre && r < request.ray_seeds; ++r) {
-      const double angle = 2 * M_PI * (r + 0.5) / request.ray_seeds;
-      const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
-      double lo = 0, hi = reach;
-      Eigen::VectorXd v_lo = centre->second;
-      if (ray_ik.reachable(to_u(centre->first + hi * d), &v_lo)) continue;  // the region does not end on it
-      while (hi - lo > 1e-2 * out.scale) {
-        const double mid = 0.5 * (lo + hi);
-        if (auto v = ray_ik.solve(to_u(centre->first + mid * d), &v_lo)) {
+    job.shot += project_configuration(job, to_u(centre->first + lo * d), v_lo) ? 1 : 0;
+  }
+}
+
+// Along one ray of the plane from p0 (a configuration v0 there), Newton from step to step keeps to one
+// assembly of the mechanism; wherever det R_u changes sign between two steps, bisection finds a configuration
+// of the parallel singularity set, which is projected. The ray ends where its assembly ends.
+void shoot_parallel_ray(BoundaryJob& job, const Eigen::Vector2d& p0, const Eigen::VectorXd& v0,
+                        const Eigen::Vector2d& d) {
+  const WorkspaceBoundary& out = job.out;
+  const double step = kParallelRayStep * out.scale, tolerance = 1e-12 * out.scale;
+  const int steps = static_cast<int>(std::ceil(4 / kParallelRayStep));
+  auto inputs_at = [&](const Eigen::Vector2d& p, const Eigen::VectorXd& hint) {
+    return continued_inputs(job.loop, job.loop_rv, out.output_point(p), hint, job.ne, tolerance,
+                            kSameAssembly);
+  };
+  auto det_ru = [&](const Eigen::Vector2d& p, const Eigen::VectorXd& v) {
+    return loop_jacobian(job.loop, out.output_point(p), v, job.ne, Singularity::kParallel).determinant();
+  };
+  Eigen::Vector2d p = p0;
+  Eigen::VectorXd v = v0;
+  double f = det_ru(p, v);
+  for (int i = 0; i < steps; ++i) {
+    const Eigen::Vector2d q = p + step * d;
+    const std::optional<Eigen::VectorXd> w = inputs_at(q, v);
+    if (!w) break;
+    const double g = det_ru(q, *w);
+    if ((f > 0) != (g > 0)) {
+      Eigen::Vector2d lo = p, hi = q;
+      Eigen::VectorXd v_lo = v;
+      for (int b = 0; b < 40 && (hi - lo).norm() > tolerance; ++b) {
+        const Eigen::Vector2d mid = 0.5 * (lo + hi);
+        const std::optional<Eigen::VectorXd> v_mid = inputs_at(mid, v_lo);
+        if (!v_mid) break;
+        if ((det_ru(mid, *v_mid) > 0) == (f > 0)) {
           lo = mid;
-          v_lo = *v;
+          v_lo = *v_mid;
         } else {
           hi = mid;
         }
       }
-      shot += project_configuration(to_u(centre->first + lo * d), v_lo) ? 1 : 0;
+      job.shot += project_configuration(job, out.output_point(lo), v_lo) ? 1 : 0;
     }
+    p = q;
+    v = *w;
+    f = g;
   }
-  // Parallel singularities, where R_u is square: joint-space samples project onto whichever curve is nearest
-  // and miss whole components (the Orthoglide's legs all turned outwards, at z = 0.5 and 0.8). Along rays
-  // of the plane from every sampled configuration brought onto it, Newton from step to step keeps to one
-  // assembly of the mechanism; wherever det R_u changes sign between two steps, bisection finds a
-  // configuration of the singularity set, which is projected. A ray ends where its assembly ends.
-  if (!serial && nu == ne && (nu == 2 || request.slice) && request.ray_seeds > 0) {
-    const double step = kParallelRayStep * out.scale, tolerance = 1e-12 * out.scale;
-    const int steps = static_cast<int>(std::ceil(4 / kParallelRayStep));
-    auto inputs_at = [&](const Eigen::Vector2d& p, const Eigen::VectorXd& hint) {
-      return continued_inputs(loop, loop_rv, out.output_point(p), hint, ne, tolerance, kSameAssembly);
-    };
-    auto det_ru = [&](const Eigen::Vector2d& p, const Eigen::VectorXd& v) {
-      return loop_jacobian(loop, out.output_point(p), v, ne, Singularity::kParallel).determinant();
-    };
-    for (std::size_t k = 0; k < configurations.size() && static_cast<int>(k) < request.sample_seeds; ++k) {
-      const Eigen::Vector2d p0 = out.plane_point(configurations[k].first);
-      std::optional<Eigen::VectorXd> v0 = ik.solve(out.output_point(p0), &configurations[k].second);
-      if (!v0) continue;
-      for (int r = 0; r < request.ray_seeds; ++r) {
-        const double angle = 2 * M_PI * (r + 0.5) / request.ray_seeds;
-        const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
-        Eigen::Vector2d p = p0;
-        Eigen::VectorXd v = *v0;
-        double f = det_ru(p, v);
-        for (int i = 0; i < steps; ++i) {
-          const Eigen::Vector2d q = p + step * d;
-          const std::optional<Eigen::VectorXd> w = inputs_at(q, v);
-          if (!w) break;
-          const double g = det_ru(q, *w);
-          if ((f > 0) != (g > 0)) {
-            Eigen::Vector2d lo = p, hi = q;
-            Eigen::VectorXd v_lo = v;
-            for (int b = 0; b < 40 && (hi - lo).norm() > tolerance; ++b) {
-              const Eigen::Vector2d mid = 0.5 * (lo + hi);
-              const std::optional<Eigen::VectorXd> v_mid = inputs_at(mid, v_lo);
-              if (!v_mid) break;
-              if ((det_ru(mid, *v_mid) > 0) == (f > 0)) {
-                lo = mid;
-                v_lo = *v_mid;
-              } else {
-                hi = mid;
-              }
-            }
-            shot += project_configuration(out.output_point(lo), v_lo) ? 1 : 0;
-          }
-          p = q;
-          v = *w;
-          f = g;
-        }
-      }
-    }
-  }
-  if (seeds.empty()) {
-    if (serial && request.slice) {
-      report_no_start_on_slice(out, *request.slice, configurations);
-      say(out.failure.empty() ? out.notes.back() : out.failure);
-      return out;
-    }
-    if (!serial) {
-      // Not an error: a serial arm has no parallel singularities.
-      out.notes.push_back(fmt::format(
-          "no joint-space sample projects onto the {} system: it has no solutions near them, and maybe "
-          "none at all",
-          to_string(request.kind)));
-      say(out.notes.back());
-      return out;
-    }
-    throw MechanismError("no start point for '" + mechanism.name() +
-                         "': none is declared and no joint-space sample projects onto the boundary system; "
-                         "declare one in describe()");
-  }
-  say(fmt::format("scale {:g}, {} starts ({} projected from joint-space samples, {} from rays)", out.scale,
-                  seeds.size(), projected, shot));
+}
 
-  // The graph.
-  GraphOptions options;
-  options.branch.anm = out.anm;
-  options.branch.box = mechanism.box();
-  options.branch.periods = mechanism.periods();
-  options.max_branches = request.max_branches;
-  options.identity = [&mechanism](const Eigen::VectorXd& U) { return mechanism.identity(U); };
-  options.configuration = [&mechanism](const Eigen::VectorXd& U) { return mechanism.configuration(U); };
-  const auto t0 = std::chrono::steady_clock::now();
-  out.graph = explore(residual, seeds, options);
-  out.seconds_graph = seconds_since(t0);
-  for (const Branch& b : out.graph.branches) out.patches += static_cast<int>(b.patches.size());
-  out.max_residual = largest_residual(residual, out.graph);
-  // Branches that ended early, counted by reason: one line of failure, with its advice once.
-  if (const std::string early = early_ends(out.graph); !early.empty()) {
-    out.failure += (out.failure.empty() ? "" : "\n") + early +
-                   "; the graph may be incomplete. Try a lower order or a larger tolerance (--order, --tol).";
+// Parallel singularities, where R_u is square: joint-space samples project onto whichever curve is nearest
+// and miss whole components (an assembly that no sample is near). Rays of the plane from every sampled
+// configuration brought onto it find them.
+void seed_from_parallel_rays(BoundaryJob& job, const InverseKinematics& ik) {
+  const WorkspaceBoundary& out = job.out;
+  for (std::size_t k = 0; k < job.configurations.size() && static_cast<int>(k) < job.request.sample_seeds;
+       ++k) {
+    const Eigen::Vector2d p0 = out.plane_point(job.configurations[k].first);
+    const std::optional<Eigen::VectorXd> v0 = ik.solve(out.output_point(p0), &job.configurations[k].second);
+    if (!v0) continue;
+    for (int r = 0; r < job.request.ray_seeds; ++r) {
+      const double angle = 2 * M_PI * (r + 0.5) / job.request.ray_seeds;
+      shoot_parallel_ray(job, p0, *v0, Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+    }
   }
+}
+
+// Without seeds there is no graph: said (and true) where the system has no solutions near the samples,
+// an error for the serial boundary of a whole workspace.
+void report_no_seeds(BoundaryJob& job) {
+  WorkspaceBoundary& out = job.out;
+  if (job.serial && job.request.slice) {
+    report_no_start_on_slice(out, *job.request.slice, job.configurations);
+    job.say(out.failure.empty() ? out.notes.back() : out.failure);
+    return;
+  }
+  if (!job.serial) {
+    // Not an error: a serial arm has no parallel singularities.
+    out.notes.push_back(fmt::format(
+        "no joint-space sample projects onto the {} system: it has no solutions near them, and maybe "
+        "none at all",
+        to_string(job.request.kind)));
+    job.say(out.notes.back());
+    return;
+  }
+  throw MechanismError("no start point for '" + job.mechanism.name() +
+                       "': none is declared and no joint-space sample projects onto the boundary system; "
+                       "declare one in describe()");
+}
+
+// The residual along the graph against the engine's bound: noted a little above it (between the points
+// where each patch is checked), a failure far above it.
+void check_residual(WorkspaceBoundary& out) {
   // The engine promises |R| <= bound along every patch; points between its checks may exceed it a little,
   // and the first-order method only puts the ends of its steps on the curve.
   out.residual_bound = out.anm.tolerance * out.scale;
@@ -599,67 +653,115 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
         out.graph.pinned_branches, kPinnedResidualSlack, out.residual_bound));
   }
   const double bound = out.residual_bound;
-  if (out.max_residual > bound) {
-    char what_text[160];
-    std::snprintf(what_text, sizeof what_text,
-                  "the largest residual at samples of the branches is %.2e, above the bound %.2e",
-                  out.max_residual, bound);
-    const std::string what = what_text;
-    if (out.max_residual > 100 * bound) {
-      out.failure += (out.failure.empty() ? "" : "\n") + what +
-                     (out.anm.order == 1
-                          ? ": with order 1 only the ends of the steps are on the curve; use order 2 or more"
-                          : ": try a smaller tolerance or a lower order");
-    } else {
-      out.notes.push_back(what + " (between the points where each patch is checked)");
-    }
+  if (!(out.max_residual > bound)) return;
+  char what_text[160];
+  std::snprintf(what_text, sizeof what_text,
+                "the largest residual at samples of the branches is %.2e, above the bound %.2e",
+                out.max_residual, bound);
+  const std::string what = what_text;
+  if (out.max_residual > 100 * bound) {
+    out.failure += (out.failure.empty() ? "" : "\n") + what +
+                   (out.anm.order == 1
+                        ? ": with order 1 only the ends of the steps are on the curve; use order 2 or more"
+                        : ": try a smaller tolerance or a lower order");
+  } else {
+    out.notes.push_back(what + " (between the points where each patch is checked)");
   }
+}
+
+// The graph from the seeds, with what it says of itself: early ends, its residual, a stop at a limit.
+void trace_graph(BoundaryJob& job) {
+  WorkspaceBoundary& out = job.out;
+  GraphOptions options;
+  options.branch.anm = out.anm;
+  options.branch.box = job.mechanism.box();
+  options.branch.periods = job.mechanism.periods();
+  options.max_branches = job.request.max_branches;
+  const MechanismModel& mechanism = job.mechanism;
+  options.identity = [&mechanism](const Eigen::VectorXd& U) { return mechanism.identity(U); };
+  options.configuration = [&mechanism](const Eigen::VectorXd& U) { return mechanism.configuration(U); };
+  const auto t0 = std::chrono::steady_clock::now();
+  out.graph = explore(job.residual, job.seeds, options);
+  out.seconds_graph = seconds_since(t0);
+  for (const Branch& b : out.graph.branches) out.patches += static_cast<int>(b.patches.size());
+  out.max_residual = largest_residual(job.residual, out.graph);
+  // Branches that ended early, counted by reason: one line of failure, with its advice once.
+  if (const std::string early = early_ends(out.graph); !early.empty()) {
+    out.failure += (out.failure.empty() ? "" : "\n") + early +
+                   "; the graph may be incomplete. Try a lower order or a larger tolerance (--order, --tol).";
+  }
+  check_residual(out);
   if (!out.graph.stopped.empty()) {
     out.failure +=
         std::string(out.failure.empty() ? "" : "\n") + "the graph was " + out.graph.stopped +
         ": it is incomplete" +
-        (request.slice ? " (a slice through a degenerate configuration, where the boundary surfaces "
-                         "are singular all along it, can do this: try a level a little off it)"
-                       : "");
+        (job.request.slice ? " (a slice through a degenerate configuration, where the boundary surfaces "
+                             "are singular all along it, can do this: try a level a little off it)"
+                           : "");
   }
   for (const std::string& n : out.graph.notes) out.notes.push_back(n);
-  say(std::to_string(out.graph.branches.size()) + " branches, " + std::to_string(out.graph.nodes.size()) +
-      " points, " + std::to_string(out.patches) + " patches");
+  job.say(std::to_string(out.graph.branches.size()) + " branches, " + std::to_string(out.graph.nodes.size()) +
+          " points, " + std::to_string(out.patches) + " patches");
+}
 
-  // Outer boundary and interior barriers.
-  if (serial && (nu == 2 || request.slice) && request.classify) {
-    const auto t1 = std::chrono::steady_clock::now();
-    std::vector<PlanarCurve> curves;
-    for (std::size_t i = 0; i < out.graph.branches.size(); ++i) {
-      const Branch& b = out.graph.branches[i];
-      if (b.patches.empty() || !(b.length() > 0)) continue;  // a start that went nowhere
-      curves.push_back(figure_curve(out, static_cast<int>(i), nu, nv).curve);
-      out.planar_curves.push_back(static_cast<int>(i));
-    }
-    PlanarReachability reachable = [&ik, &out](const Eigen::Vector2d& p, const Eigen::VectorXd* hint) {
-      return ik.reachable(out.output_point(p), hint);
-    };
-    try {
-      out.planar = analyse_planar_workspace(curves, reachable);
-      for (const std::string& n : out.planar->notes) out.notes.push_back(n);
-      bool outer = false;
-      for (const auto& piece : out.planar->pieces) outer = outer || piece.kind == PieceKind::kOuter;
-      if (outer && out.planar->loops.empty()) {
-        out.failure += (out.failure.empty() ? "" : "\n") +
-                       std::string(
-                           "the outer pieces close into no loop that encloses an area (overlapping "
-                           "traces of one curve?): the area is missing");
-      }
-      say("area " + std::to_string(out.planar->area) + " in " + std::to_string(out.planar->loops.size()) +
-          " loops");
-    } catch (const std::exception& e) {
-      out.failure += (out.failure.empty() ? "" : "\n") +
-                     std::string("the outer boundary could not be told from ") + "interior barriers (" +
-                     e.what() + "); the branches are written unclassified";
-    }
-    out.seconds_classification = seconds_since(t1);
+// Outer boundary and interior barriers: the planar analysis of the branches' curves, reachability told by
+// inverse kinematics.
+void classify(BoundaryJob& job, const InverseKinematics& ik) {
+  WorkspaceBoundary& out = job.out;
+  const auto t1 = std::chrono::steady_clock::now();
+  std::vector<PlanarCurve> curves;
+  for (std::size_t i = 0; i < out.graph.branches.size(); ++i) {
+    const Branch& b = out.graph.branches[i];
+    if (b.patches.empty() || !(b.length() > 0)) continue;  // a start that went nowhere
+    curves.push_back(figure_curve(out, static_cast<int>(i), job.nu, job.nv).curve);
+    out.planar_curves.push_back(static_cast<int>(i));
   }
-  return out;
+  PlanarReachability reachable = [&ik, &out](const Eigen::Vector2d& p, const Eigen::VectorXd* hint) {
+    return ik.reachable(out.output_point(p), hint);
+  };
+  try {
+    out.planar = analyse_planar_workspace(curves, reachable);
+    for (const std::string& n : out.planar->notes) out.notes.push_back(n);
+    bool outer = false;
+    for (const auto& piece : out.planar->pieces) outer = outer || piece.kind == PieceKind::kOuter;
+    if (outer && out.planar->loops.empty()) {
+      out.failure += (out.failure.empty() ? "" : "\n") +
+                     std::string(
+                         "the outer pieces close into no loop that encloses an area (overlapping "
+                         "traces of one curve?): the area is missing");
+    }
+    job.say("area " + std::to_string(out.planar->area) + " in " + std::to_string(out.planar->loops.size()) +
+            " loops");
+  } catch (const std::exception& e) {
+    out.failure += (out.failure.empty() ? "" : "\n") +
+                   std::string("the outer boundary could not be told from ") + "interior barriers (" +
+                   e.what() + "); the branches are written unclassified";
+  }
+  out.seconds_classification = seconds_since(t1);
+}
+
+}  // namespace
+
+WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const BoundaryRequest& request) {
+  BoundaryJob job(mechanism, request);
+  sample_joint_space(job);
+  seed_from_declared_start(job);
+  seed_from_samples(job);
+  InverseKinematicsOptions ik_options;
+  ik_options.tolerance = 1e-10 * job.out.scale;
+  const InverseKinematics ik(job.loop, job.nu, job.nv, job.ne, ik_options, job.loop_rv);
+  if (job.serial && job.planar && request.ray_seeds > 0) seed_from_rays(job, ik_options);
+  if (!job.serial && job.nu == job.ne && job.planar && request.ray_seeds > 0)
+    seed_from_parallel_rays(job, ik);
+  if (job.seeds.empty()) {
+    report_no_seeds(job);
+    return std::move(job.out);
+  }
+  job.say(fmt::format("scale {:g}, {} starts ({} projected from joint-space samples, {} from rays)",
+                      job.out.scale, job.seeds.size(), job.projected, job.shot));
+  trace_graph(job);
+  if (job.serial && job.planar && request.classify) classify(job, ik);
+  return std::move(job.out);
 }
 
 }  // namespace frontier
