@@ -57,48 +57,37 @@ const char* patch_kind(Patch::Kind kind) {
   return "?";
 }
 
-}  // namespace
-
-json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& boundary) {
+// The mechanism as the document describes it: its joints, unknowns and equations.
+json mechanism_json(const MechanismModel& mechanism, const WorkspaceBoundary& boundary) {
   const MechanismSpec& spec = mechanism.spec();
-  const BranchGraph& graph = boundary.graph;
-  json doc;
-  doc["frontier"] = cli::kVersion;
   json joints = json::array();
   for (const Joint& j : spec.joints) {
     joints.push_back(
         {{"name", j.name}, {"limited", j.limited}, {"lower", j.lower}, {"upper", j.upper}, {"unit", j.unit}});
   }
-  doc["mechanism"] = {{"name", mechanism.name()},
-                      {"description", spec.description},
-                      {"source", mechanism.source()},
-                      {"outputs", spec.outputs},
-                      {"output_unit", spec.output_unit},
-                      {"joints", joints},
-                      {"unknowns", mechanism.unknown_names()},
-                      {"equations", mechanism.equation_names(boundary.kind)}};
-  doc["system"] = to_string(boundary.kind);
-  if (boundary.slice) {
-    const SlicePlane& p = *boundary.slice;
-    doc["slice"] = {{"family", p.family},
-                    {"level", p.level},
-                    {"label", p.label()},
-                    {"origin", vector_json(p.origin)},
-                    {"e1", vector_json(p.e1)},
-                    {"e2", vector_json(p.e2)},
-                    {"axes", {p.axes[0], p.axes[1]}}};
-  }
-  json parameters = json::object();
-  for (std::size_t i = 0; i < spec.parameters.size(); ++i)
-    parameters[spec.parameters[i].name] = boundary.parameters[i];
-  doc["parameters"] = parameters;
-  doc["settings"] = {{"order", boundary.anm.order},
-                     {"tolerance", boundary.anm.tolerance},
-                     {"scale", boundary.scale},
-                     {"residual_bound", boundary.residual_bound},
-                     {"sample_spacing", kSampleSpacing * boundary.scale}};
+  return {{"name", mechanism.name()},
+          {"description", spec.description},
+          {"source", mechanism.source()},
+          {"outputs", spec.outputs},
+          {"output_unit", spec.output_unit},
+          {"joints", joints},
+          {"unknowns", mechanism.unknown_names()},
+          {"equations", mechanism.equation_names(boundary.kind)}};
+}
 
-  // Points: the graph's nodes, then one end point per branch end that is no node.
+json slice_json(const SlicePlane& p) {
+  return {{"family", p.family},
+          {"level", p.level},
+          {"label", p.label()},
+          {"origin", vector_json(p.origin)},
+          {"e1", vector_json(p.e1)},
+          {"e2", vector_json(p.e2)},
+          {"axes", {p.axes[0], p.axes[1]}}};
+}
+
+// Points: the graph's nodes, then one end point per branch end that is no node; and for each branch the ids
+// of the points on it.
+json points_json(const BranchGraph& graph, std::vector<std::vector<int>>& branch_points) {
   json points = json::array();
   for (std::size_t k = 0; k < graph.nodes.size(); ++k) {
     const GraphNode& n = graph.nodes[k];
@@ -111,7 +100,7 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
     if (n.perturbation_used) p["perturbation_used"] = true;
     points.push_back(p);
   }
-  std::vector<std::vector<int>> branch_points(graph.branches.size());
+  branch_points.assign(graph.branches.size(), {});
   for (const GraphEdge& e : graph.edges) {
     auto& list = branch_points[static_cast<std::size_t>(e.branch)];
     for (int id : {e.from, e.to}) {
@@ -128,97 +117,138 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
                       {"U", vector_json(b.patches.back().end())}});
     branch_points[i].push_back(id);
   }
-  doc["points"] = points;
+  return points;
+}
 
-  json branches = json::array();
-  const double spacing = kSampleSpacing * boundary.scale;
-  for (std::size_t i = 0; i < graph.branches.size(); ++i) {
-    const Branch& b = graph.branches[i];
-    json patches = json::array();
-    for (const Patch& p : b.patches) {
-      json columns = json::array();
-      for (Eigen::Index k = 0; k < p.coefficients.cols(); ++k)
-        columns.push_back(vector_json(p.coefficients.col(k)));
-      json patch = {{"kind", patch_kind(p.kind)}, {"a_max", p.a_max}, {"coefficients", columns}};
-      // A Padé patch is the rational function, not its Taylor polynomial, on [0, a_max]: both parts are
-      // written, or a reader would rebuild a curve that leaves the tolerance inside the range.
-      if (p.rational()) {
-        json numerator = json::array();
-        for (Eigen::Index k = 0; k < p.numerator.cols(); ++k)
-          numerator.push_back(vector_json(p.numerator.col(k)));
-        patch["pade"] = {{"numerator", numerator}, {"denominator", vector_json(p.denominator)}};
-      }
-      patches.push_back(patch);
-    }
-    json pieces = json::array();
-    auto add_piece = [&](const char* kind, double s0, double s1) {
-      json samples = json::array(), plane = json::array();
-      for (const auto& [s, U] : samples_between(b, s0, s1, spacing)) {
-        samples.push_back(vector_json(U));
-        if (boundary.slice) plane.push_back(vector_json(boundary.plane_point(U)));
-      }
-      json piece = {{"kind", kind}, {"s_begin", s0}, {"s_end", s1}, {"samples", samples}};
-      if (boundary.slice) piece["plane"] = plane;
-      pieces.push_back(piece);
-    };
-    bool any = false;
-    // A branch that went nowhere (no patches) has no curve in the analysis (compute_boundary skips it).
-    if (boundary.planar && !b.patches.empty() && b.length() > 0) {
-      const std::function<double(double)> arclength = planar_curve(b, static_cast<int>(i)).arclength;
-      for (const PlanarPiece& piece : boundary.planar->pieces) {
-        if (boundary.planar_curves[static_cast<std::size_t>(piece.curve)] != static_cast<int>(i) ||
-            piece.duplicate_of >= 0) {
-          continue;
-        }
-        add_piece(to_string(piece.kind), arclength(piece.s_begin), arclength(piece.s_end));
-        any = true;
-      }
-    }
-    // A branch with no plane image (only ξ moves) or an unclassified one: a single piece of unknown kind.
-    if (!any) {
-      add_piece(boundary.planar                           ? "point"
-                : boundary.kind == Singularity::kParallel ? "parallel"
-                                                          : "unclassified",
-                0.0, b.length());
-    }
-    branches.push_back({{"id", i},
-                        {"end", to_string(b.end)},
-                        {"message", b.message},
-                        {"points", branch_points[i]},
-                        {"length", b.length()},
-                        {"patches", patches},
-                        {"pieces", pieces}});
+json patch_json(const Patch& p) {
+  json columns = json::array();
+  for (Eigen::Index k = 0; k < p.coefficients.cols(); ++k)
+    columns.push_back(vector_json(p.coefficients.col(k)));
+  json patch = {{"kind", patch_kind(p.kind)}, {"a_max", p.a_max}, {"coefficients", columns}};
+  // A Padé patch is the rational function, not its Taylor polynomial, on [0, a_max]: both parts are written,
+  // or a reader would rebuild a curve that leaves the tolerance inside the range.
+  if (p.rational()) {
+    json numerator = json::array();
+    for (Eigen::Index k = 0; k < p.numerator.cols(); ++k)
+      numerator.push_back(vector_json(p.numerator.col(k)));
+    patch["pade"] = {{"numerator", numerator}, {"denominator", vector_json(p.denominator)}};
   }
-  doc["branches"] = branches;
+  return patch;
+}
 
-  if (boundary.planar) {
-    json loops = json::array();
-    for (const RegionLoop& loop : boundary.planar->loops) {
-      json outline = json::array();
-      for (const Eigen::Vector2d& q : loop.outline) outline.push_back({q.x(), q.y()});
-      loops.push_back({{"signed_area", loop.signed_area},
-                       {"kind", loop.signed_area > 0 ? "outer" : "hole"},
-                       {"outline", outline}});
-    }
-    doc["workspace"] = {{"area", boundary.planar->area}, {"loops", loops}};
-    if (!boundary.sensitivities.empty()) {
-      json d = json::object();
-      for (std::size_t k = 0; k < boundary.sensitivities.size() && k < spec.parameters.size(); ++k)
-        d[spec.parameters[k].name] = boundary.sensitivities[k];
-      doc["workspace"]["sensitivities"] = d;
+// One piece of a branch between two arclengths: its kind and samples (and their plane coordinates).
+json piece_json(const WorkspaceBoundary& boundary, const Branch& b, const char* kind, double s0, double s1) {
+  json samples = json::array(), plane = json::array();
+  for (const auto& [s, U] : samples_between(b, s0, s1, kSampleSpacing * boundary.scale)) {
+    samples.push_back(vector_json(U));
+    if (boundary.slice) plane.push_back(vector_json(boundary.plane_point(U)));
+  }
+  json piece = {{"kind", kind}, {"s_begin", s0}, {"s_end", s1}, {"samples", samples}};
+  if (boundary.slice) piece["plane"] = plane;
+  return piece;
+}
+
+// The pieces of branch i as the planar analysis classified them, or one piece of unknown kind: for a branch
+// with no plane image (only ξ moves), or an unclassified one.
+json pieces_json(const WorkspaceBoundary& boundary, std::size_t i) {
+  const Branch& b = boundary.graph.branches[i];
+  json pieces = json::array();
+  // A branch that went nowhere (no patches) has no curve in the analysis (compute_boundary skips it).
+  if (boundary.planar && !b.patches.empty() && b.length() > 0) {
+    const std::function<double(double)> arclength = planar_curve(b, static_cast<int>(i)).arclength;
+    for (const PlanarPiece& piece : boundary.planar->pieces) {
+      if (boundary.planar_curves[static_cast<std::size_t>(piece.curve)] != static_cast<int>(i) ||
+          piece.duplicate_of >= 0) {
+        continue;
+      }
+      pieces.push_back(
+          piece_json(boundary, b, to_string(piece.kind), arclength(piece.s_begin), arclength(piece.s_end)));
     }
   }
+  if (pieces.empty()) {
+    const char* kind = boundary.planar                           ? "point"
+                       : boundary.kind == Singularity::kParallel ? "parallel"
+                                                                 : "unclassified";
+    pieces.push_back(piece_json(boundary, b, kind, 0.0, b.length()));
+  }
+  return pieces;
+}
+
+json branch_json(const WorkspaceBoundary& boundary, std::size_t i, const std::vector<int>& points) {
+  const Branch& b = boundary.graph.branches[i];
+  json patches = json::array();
+  for (const Patch& p : b.patches) patches.push_back(patch_json(p));
+  return {{"id", i},
+          {"end", to_string(b.end)},
+          {"message", b.message},
+          {"points", points},
+          {"length", b.length()},
+          {"patches", patches},
+          {"pieces", pieces_json(boundary, i)}};
+}
+
+// The region: its loops and area, and the area's sensitivities where they were asked for.
+json workspace_json(const MechanismSpec& spec, const WorkspaceBoundary& boundary) {
+  json loops = json::array();
+  for (const RegionLoop& loop : boundary.planar->loops) {
+    json outline = json::array();
+    for (const Eigen::Vector2d& q : loop.outline) outline.push_back({q.x(), q.y()});
+    loops.push_back({{"signed_area", loop.signed_area},
+                     {"kind", loop.signed_area > 0 ? "outer" : "hole"},
+                     {"outline", outline}});
+  }
+  json workspace = {{"area", boundary.planar->area}, {"loops", loops}};
+  if (!boundary.sensitivities.empty()) {
+    json d = json::object();
+    for (std::size_t k = 0; k < boundary.sensitivities.size() && k < spec.parameters.size(); ++k)
+      d[spec.parameters[k].name] = boundary.sensitivities[k];
+    workspace["sensitivities"] = d;
+  }
+  return workspace;
+}
+
+json stats_json(const WorkspaceBoundary& boundary) {
+  const BranchGraph& graph = boundary.graph;
   int distinct = 0;
   for (const GraphNode& n : graph.nodes) distinct += n.mirror_of < 0 ? 1 : 0;
-  doc["stats"] = {{"branches", graph.branches.size()},
-                  {"points", graph.nodes.size()},
-                  {"distinct_points", distinct},
-                  {"patches", boundary.patches},
-                  {"max_residual", boundary.max_residual},
-                  {"duplicates_dropped", graph.duplicates_dropped},
-                  {"seconds_graph", boundary.seconds_graph},
-                  {"seconds_classification", boundary.seconds_classification}};
-  if (!boundary.sensitivities.empty()) doc["stats"]["seconds_sensitivities"] = boundary.seconds_sensitivities;
+  json stats = {{"branches", graph.branches.size()},
+                {"points", graph.nodes.size()},
+                {"distinct_points", distinct},
+                {"patches", boundary.patches},
+                {"max_residual", boundary.max_residual},
+                {"duplicates_dropped", graph.duplicates_dropped},
+                {"seconds_graph", boundary.seconds_graph},
+                {"seconds_classification", boundary.seconds_classification}};
+  if (!boundary.sensitivities.empty()) stats["seconds_sensitivities"] = boundary.seconds_sensitivities;
+  return stats;
+}
+
+}  // namespace
+
+json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& boundary) {
+  const MechanismSpec& spec = mechanism.spec();
+  json doc;
+  doc["frontier"] = cli::kVersion;
+  doc["mechanism"] = mechanism_json(mechanism, boundary);
+  doc["system"] = to_string(boundary.kind);
+  if (boundary.slice) doc["slice"] = slice_json(*boundary.slice);
+  json parameters = json::object();
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i)
+    parameters[spec.parameters[i].name] = boundary.parameters[i];
+  doc["parameters"] = parameters;
+  doc["settings"] = {{"order", boundary.anm.order},
+                     {"tolerance", boundary.anm.tolerance},
+                     {"scale", boundary.scale},
+                     {"residual_bound", boundary.residual_bound},
+                     {"sample_spacing", kSampleSpacing * boundary.scale}};
+  std::vector<std::vector<int>> branch_points;
+  doc["points"] = points_json(boundary.graph, branch_points);
+  json branches = json::array();
+  for (std::size_t i = 0; i < boundary.graph.branches.size(); ++i)
+    branches.push_back(branch_json(boundary, i, branch_points[i]));
+  doc["branches"] = branches;
+  if (boundary.planar) doc["workspace"] = workspace_json(spec, boundary);
+  doc["stats"] = stats_json(boundary);
   doc["notes"] = boundary.notes;
   if (!boundary.failure.empty()) doc["failure"] = boundary.failure;
   return doc;

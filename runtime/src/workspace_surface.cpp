@@ -330,6 +330,194 @@ SliceContours slice_contours(const WorkspaceBoundary& slice) {
   return c;
 }
 
+namespace {
+
+// The state of one surface job: every slice traced so far, with its summary for the placement, and the
+// surface being built. Slices are traced by trace() on any thread and taken in by record() one at a time.
+struct SurfaceJob {
+  SurfaceJob(const MechanismModel& model, const BoundaryRequest& given,
+             const std::function<void(const WorkspaceBoundary&, const SliceSummary&)>& report, int threads)
+      : mechanism(model),
+        request(given),
+        progress(report),
+        jobs(threads),
+        boundary(given.kind == Singularity::kSerial) {}
+
+  const MechanismModel& mechanism;
+  const BoundaryRequest& request;
+  const std::function<void(const WorkspaceBoundary&, const SliceSummary&)>& progress;
+  const int jobs;
+  const bool boundary;  // the workspace's boundary surface, not a singularity surface
+  WorkspaceSurface surface;
+  std::map<double, SliceContours> sheets;    // of each singularity slice, taken once for summary and loft
+  std::map<double, SliceSummary> summaries;  // of every slice computed
+  std::map<double, std::string> failures;    // of every slice computed that did not complete
+  double smallest = 0;                       // kSmallestSliceInProbes, in the slices' length
+};
+
+// The slice at `level`; `alone`: the only one being traced, which may report its progress.
+WorkspaceBoundary trace(const SurfaceJob& job, double level, bool alone) {
+  BoundaryRequest r = job.request;
+  r.slice = z_slice(level, job.mechanism.spec().outputs);
+  if (!alone) r.progress = nullptr;  // a person's lines from several threads at once would interleave
+  return compute_boundary(job.mechanism, r);
+}
+
+// The summary of a slice of the boundary: its loops (slivers left out, noted), their perimeter and area.
+void summarise_loops(SurfaceJob& job, const WorkspaceBoundary& b, SliceSummary& summary) {
+  for (const RegionLoop& loop : b.planar->loops) {
+    if (is_sliver(b, loop)) {
+      job.surface.notes.push_back(fmt::format("{}: a loop of area {:.2e} is taken for a sliver and left out",
+                                              b.slice->label(), loop.signed_area));
+      continue;
+    }
+    ++summary.loops;
+    for (std::size_t i = 0; i < loop.outline.size(); ++i)
+      summary.perimeter += (loop.outline[(i + 1) % loop.outline.size()] - loop.outline[i]).norm();
+  }
+  summary.area = b.planar->area;
+}
+
+// A singularity surface has no loops: a slice that has curves counts as one, their length as its perimeter
+// (for the placement's extent and curvature).
+void summarise_sheets(SurfaceJob& job, double level, const WorkspaceBoundary& b, SliceSummary& summary) {
+  for (const auto& piece : (job.sheets[level] = singularity_contours(b)).open_pieces) {
+    summary.loops = 1;
+    for (std::size_t i = 0; i + 1 < piece.size(); ++i) summary.perimeter += (piece[i + 1] - piece[i]).norm();
+  }
+}
+
+// A traced slice taken into the surface, and its summary for the placement.
+SliceSummary record(SurfaceJob& job, double level, WorkspaceBoundary&& traced) {
+  WorkspaceBoundary& b = job.surface.slices[level] = std::move(traced);
+  SliceSummary& summary = job.summaries[level];
+  summary.size = slice_size(b);
+  job.smallest = kSmallestSliceInProbes * GraphOptions{}.perturbation_radius * b.scale;
+  if (summary.size > 0 && summary.size < job.smallest) {
+    summary.ok = true;  // empty for the placement: beyond the traced extent
+    summary.too_small = true;
+  } else {
+    summary.ok = b.failure.empty();
+    if (!summary.ok) job.failures[level] = b.slice->label() + ": " + b.failure;
+    if (!job.boundary) {
+      summarise_sheets(job, level, b, summary);
+    } else if (b.planar) {
+      summarise_loops(job, b, summary);
+    }
+  }
+  if (job.progress) job.progress(b, summary);
+  return summary;
+}
+
+// The summary at a level, the slice traced there if it is new.
+const SliceSummary& summary_at(SurfaceJob& job, double level) {
+  if (!job.summaries.count(level)) record(job, level, trace(job, level, true));
+  return job.summaries.at(level);
+}
+
+// The levels not computed yet among `levels`, traced on `jobs` threads and recorded in their order: the same
+// slices, summaries, notes and progress as one at a time, one thread included.
+void prefetch(SurfaceJob& job, const std::vector<double>& levels) {
+  std::vector<double> todo;
+  for (const double z : levels)
+    if (!job.summaries.count(z) && std::find(todo.begin(), todo.end(), z) == todo.end()) todo.push_back(z);
+  std::vector<WorkspaceBoundary> traced(todo.size());
+  parallel_for(todo.size(), job.jobs, [&](std::size_t i) { traced[i] = trace(job, todo[i], false); });
+  for (std::size_t i = 0; i < todo.size(); ++i) record(job, todo[i], std::move(traced[i]));
+}
+
+// The levels, from the sampled extent widened by the placement until the end slices are empty.
+void place(SurfaceJob& job, int count, double extent_tolerance) {
+  const OutputRange range =
+      sampled_output_range(job.mechanism, job.mechanism.parameters(job.request.parameters));
+  const double margin = 0.05 * (range.upper[2] - range.lower[2]);
+  LevelOptions options;
+  options.extent_tolerance = extent_tolerance;
+  job.surface.placement =
+      place_levels_report([&job](double level) { return summary_at(job, level); }, range.lower[2] - margin,
+                          range.upper[2] + margin, count, options,
+                          [&job](const std::vector<double>& levels) { prefetch(job, levels); });
+}
+
+// Every slice that did not complete is a failure of the surface (an end, a bisection or a level may be wrong
+// by it), but for a level the placement moved off, or a point it tried instead: that slice is in no level
+// and decided nothing.
+void collect_failures(SurfaceJob& job) {
+  const std::vector<double>& levels = job.surface.placement.levels;
+  for (const double z : job.surface.placement.moved) {
+    if (!std::binary_search(levels.begin(), levels.end(), z)) job.failures.erase(z);
+  }
+  for (const auto& [level, failure] : job.failures) job.surface.failures.push_back(failure);
+}
+
+// A slice too small to trace inside the extent (where the placement split an interval or bracketed a change
+// of the loop count next to an end) is no level either.
+void drop_too_small(SurfaceJob& job) {
+  LevelPlacement& placement = job.surface.placement;
+  for (std::size_t i = placement.levels.size(); i-- > 0;) {
+    if (!placement.summaries[i].too_small) continue;
+    placement.notes.push_back(
+        fmt::format("slice at z = {:.9g} is {:.4g} across, below the resolution {:.4g}: "
+                    "left out",
+                    placement.levels[i], placement.summaries[i].size, job.smallest));
+    placement.levels.erase(placement.levels.begin() + static_cast<std::ptrdiff_t>(i));
+    placement.summaries.erase(placement.summaries.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+}
+
+// The end level i capped where the slices become too small (`up`: the upper end): what the cap leaves out.
+void note_cap(SurfaceJob& job, std::size_t i, bool up) {
+  const LevelPlacement& placement = job.surface.placement;
+  const double end = placement.levels[i];
+  auto beyond = [up](double level, double than) { return up ? level > than : level < than; };
+  // Beyond the end: the farthest slice too small to trace, and the nearest empty one (computed, no curves).
+  double small = end;
+  std::optional<double> empty;
+  for (const auto& [level, summary] : job.summaries) {
+    if (!beyond(level, end)) continue;
+    if (summary.too_small) {
+      if (beyond(level, small)) small = level;
+    } else if (summary.size == 0 && (!empty || beyond(*empty, level))) {
+      empty = level;
+    }
+  }
+  if (small == end) return;
+  std::string note = fmt::format(
+      "the surface is capped at z = {:.9g}, where its slice is {:.4g} across: slices beyond it (to z = "
+      "{:.9g} at least) are smaller than {:.4g}, {:g} probes of the branch switching, and are left out",
+      end, placement.summaries[i].size, small, job.smallest, kSmallestSliceInProbes);
+  if (empty) {
+    note += fmt::format("; z = {:.9g} is empty", *empty);
+    if (job.boundary) {
+      note += fmt::format(
+          " (the cap leaves out at most about the end slice's area times that distance, {:.2g}, if the "
+          "slices shrink towards the end)",
+          std::abs(placement.summaries[i].area * (*empty - end)));
+    }
+  }
+  job.surface.notes.push_back(note);
+}
+
+// The slices of the levels lofted: the closed outer mesh and its volume for the boundary, open sheets for
+// the interior barriers (or the singularity surface).
+void loft(SurfaceJob& job) {
+  WorkspaceSurface& surface = job.surface;
+  std::vector<SliceContours> stack;
+  for (double level : surface.placement.levels) {
+    const WorkspaceBoundary& b = surface.slices.at(level);
+    stack.push_back(job.boundary ? slice_contours(b) : job.sheets.at(level));
+  }
+  if (job.boundary) {
+    surface.outer = loft_outer(stack);
+    surface.check = check_mesh(surface.outer);
+    surface.mesh_volume = enclosed_volume(surface.outer);
+  }
+  surface.interior = loft_open(stack);
+  if (!job.boundary) surface.check = check_mesh(surface.interior);
+}
+
+}  // namespace
+
 WorkspaceSurface compute_surface(
     const MechanismModel& mechanism, const BoundaryRequest& request, int count,
     const std::function<void(const WorkspaceBoundary&, const SliceSummary&)>& progress,
@@ -339,161 +527,26 @@ WorkspaceSurface compute_surface(
                          std::to_string(mechanism.sizes().outputs));
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const bool boundary = request.kind == Singularity::kSerial;
-  WorkspaceSurface surface;
-  std::map<double, SliceContours> sheets;    // of each singularity slice, taken once for summary and loft
-  std::map<double, SliceSummary> summaries;  // of every slice computed
-  std::map<double, std::string> failures;    // of every slice computed that did not complete
-  double smallest = 0;                       // kSmallestSliceInProbes, in the slices' length
-  auto trace_level = [&](double level, bool alone) {
-    BoundaryRequest r = request;
-    r.slice = z_slice(level, mechanism.spec().outputs);
-    if (!alone) r.progress = nullptr;  // a person's lines from several threads at once would interleave
-    return compute_boundary(mechanism, r);
-  };
-  // A slice traced (by trace_level, on whichever thread) is taken into the surface here, one at a time.
-  auto record = [&](double level, WorkspaceBoundary&& traced) {
-    WorkspaceBoundary& b = surface.slices[level] = std::move(traced);
-    const std::optional<SlicePlane>& plane = b.slice;
-    SliceSummary& summary = summaries[level];
-    summary.size = slice_size(b);
-    smallest = kSmallestSliceInProbes * GraphOptions{}.perturbation_radius * b.scale;
-    if (summary.size > 0 && summary.size < smallest) {
-      summary.ok = true;  // empty for the placement: beyond the traced extent
-      summary.too_small = true;
-      if (progress) progress(b, summary);
-      return summary;
-    }
-    summary.ok = b.failure.empty();
-    if (!summary.ok) failures[level] = plane->label() + ": " + b.failure;
-    if (!boundary) {
-      // A singularity surface has no loops: a slice that has curves counts as one, their length as its
-      // perimeter (for the placement's extent and curvature).
-      for (const auto& piece : (sheets[level] = singularity_contours(b)).open_pieces) {
-        summary.loops = 1;
-        for (std::size_t i = 0; i + 1 < piece.size(); ++i)
-          summary.perimeter += (piece[i + 1] - piece[i]).norm();
-      }
-    } else if (b.planar) {
-      for (const RegionLoop& loop : b.planar->loops) {
-        if (is_sliver(b, loop)) {
-          surface.notes.push_back(fmt::format("{}: a loop of area {:.2e} is taken for a sliver and left out",
-                                              plane->label(), loop.signed_area));
-          continue;
-        }
-        ++summary.loops;
-        for (std::size_t i = 0; i < loop.outline.size(); ++i)
-          summary.perimeter += (loop.outline[(i + 1) % loop.outline.size()] - loop.outline[i]).norm();
-      }
-      summary.area = b.planar->area;
-    }
-    if (progress) progress(b, summary);
-    return summary;
-  };
-  auto slice_at = [&](double level) { return record(level, trace_level(level, true)); };
-  // The levels not computed yet among `levels`, traced on `jobs` threads and recorded in their order: the
-  // same slices, summaries, notes and progress as one at a time.
-  auto prefetch = [&](const std::vector<double>& levels) {
-    std::vector<double> todo;
-    for (const double z : levels)
-      if (!summaries.count(z) && std::find(todo.begin(), todo.end(), z) == todo.end()) todo.push_back(z);
-    // Recorded in the same order whatever `jobs` is, one thread included: the notes and progress too.
-    std::vector<WorkspaceBoundary> traced(todo.size());
-    parallel_for(todo.size(), jobs, [&](std::size_t i) { traced[i] = trace_level(todo[i], false); });
-    for (std::size_t i = 0; i < todo.size(); ++i) record(todo[i], std::move(traced[i]));
-  };
-  const OutputRange range = sampled_output_range(mechanism, mechanism.parameters(request.parameters));
-  // The sampled extent is from inside; the placement widens it until the end slices are empty.
-  const double margin = 0.05 * (range.upper[2] - range.lower[2]);
-  LevelOptions options;
-  options.extent_tolerance = extent_tolerance;
-  auto summary_at = [&](double level) {
-    const auto it = summaries.find(level);
-    return it != summaries.end() ? it->second : slice_at(level);
-  };
-  surface.placement = place_levels_report(summary_at, range.lower[2] - margin, range.upper[2] + margin, count,
-                                          options, prefetch);
-  // Every slice that did not complete is a failure of the surface (an end, a bisection or a level may be
-  // wrong by it), but for a level the placement moved off, or a point it tried instead: that slice is in no
-  // level and decided nothing.
-  for (const double z : surface.placement.moved) {
-    const std::vector<double>& levels = surface.placement.levels;
-    if (!std::binary_search(levels.begin(), levels.end(), z)) failures.erase(z);
+  SurfaceJob job(mechanism, request, progress, jobs);
+  place(job, count, extent_tolerance);
+  collect_failures(job);
+  drop_too_small(job);
+  if (job.surface.placement.levels.size() >= 2) {
+    note_cap(job, 0, false);
+    note_cap(job, job.surface.placement.levels.size() - 1, true);
   }
-  for (const auto& [level, failure] : failures) surface.failures.push_back(failure);
-  // A slice too small to trace inside the extent (where the placement split an interval or bracketed a
-  // change of the loop count next to an end) is no level either.
-  LevelPlacement& placement = surface.placement;
-  for (std::size_t i = placement.levels.size(); i-- > 0;) {
-    if (!placement.summaries[i].too_small) continue;
-    placement.notes.push_back(
-        fmt::format("slice at z = {:.9g} is {:.4g} across, below the resolution {:.4g}: "
-                    "left out",
-                    placement.levels[i], placement.summaries[i].size, smallest));
-    placement.levels.erase(placement.levels.begin() + static_cast<std::ptrdiff_t>(i));
-    placement.summaries.erase(placement.summaries.begin() + static_cast<std::ptrdiff_t>(i));
-  }
-  // Each end capped where the slices become too small: what the cap leaves out.
-  auto note_cap = [&](std::size_t i, bool up) {
-    const double end = placement.levels[i];
-    auto beyond = [up](double level, double than) { return up ? level > than : level < than; };
-    // Beyond the end: the farthest slice too small to trace, and the nearest empty one (computed, no curves).
-    double small = end;
-    std::optional<double> empty;
-    for (const auto& [level, summary] : summaries) {
-      if (!beyond(level, end)) continue;
-      if (summary.too_small) {
-        if (beyond(level, small)) small = level;
-      } else if (summary.size == 0 && (!empty || beyond(*empty, level))) {
-        empty = level;
-      }
-    }
-    if (small == end) return;
-    std::string note = fmt::format(
-        "the surface is capped at z = {:.9g}, where its slice is {:.4g} across: slices beyond it (to z = "
-        "{:.9g} at least) are smaller than {:.4g}, {:g} probes of the branch switching, and are left out",
-        end, placement.summaries[i].size, small, smallest, kSmallestSliceInProbes);
-    if (empty) {
-      note += fmt::format("; z = {:.9g} is empty", *empty);
-      if (boundary) {
-        note += fmt::format(
-            " (the cap leaves out at most about the end slice's area times that distance, {:.2g}, if the "
-            "slices shrink towards the end)",
-            std::abs(placement.summaries[i].area * (*empty - end)));
-      }
-    }
-    surface.notes.push_back(note);
-  };
-  if (placement.levels.size() >= 2) {
-    note_cap(0, false);
-    note_cap(placement.levels.size() - 1, true);
-  }
-  std::vector<SliceContours> stack;
-  for (double level : surface.placement.levels) {
-    const WorkspaceBoundary& b = surface.slices.at(level);
-    stack.push_back(boundary ? slice_contours(b) : sheets.at(level));
-  }
-  if (boundary) {
-    surface.outer = loft_outer(stack);
-    surface.check = check_mesh(surface.outer);
-    surface.mesh_volume = enclosed_volume(surface.outer);
-  }
-  surface.interior = loft_open(stack);
-  if (!boundary) surface.check = check_mesh(surface.interior);
-  if (boundary) {
+  loft(job);
+  WorkspaceSurface& surface = job.surface;
+  if (job.boundary) {
     measure_volume(
-        surface,
-        [&](double level) -> const SliceSummary& {
-          if (!summaries.count(level)) slice_at(level);
-          return summaries.at(level);
-        },
-        prefetch);
+        surface, [&job](double level) -> const SliceSummary& { return summary_at(job, level); },
+        [&job](const std::vector<double>& levels) { prefetch(job, levels); });
   }
   surface.notes.insert(surface.notes.end(), surface.placement.notes.begin(), surface.placement.notes.end());
   surface.notes.insert(surface.notes.end(), surface.outer.notes.begin(), surface.outer.notes.end());
   surface.notes.insert(surface.notes.end(), surface.interior.notes.begin(), surface.interior.notes.end());
   surface.seconds = seconds_since(t0);
-  return surface;
+  return std::move(surface);
 }
 
 }  // namespace frontier
