@@ -1,11 +1,11 @@
-# The command line: `frontier`, and the output writers (boundary.json, branches.csv, boundary.svg) as a
-# library of their own so that tests can read what they write.
+# The command line: `frontier`, and the output writers (boundary.json, branches.csv, boundary.svg, the
+# surface's PLY, OBJ and SVG) as a library of their own so that tests can read what they write.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 
 add_library(frontier_output STATIC output/atomic_file.cpp output/boundary_json.cpp output/boundary_svg.cpp
-                            output/svg_figure.cpp)
+                            output/mesh_files.cpp output/svg_figure.cpp)
 add_library(frontier::output ALIAS frontier_output)
 target_include_directories(frontier_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(frontier_output PUBLIC frontier::runtime nlohmann_json::nlohmann_json fmt::fmt

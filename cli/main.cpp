@@ -53,6 +53,7 @@
 #include "output/atomic_file.hpp"
 #include "output/boundary_json.hpp"
 #include "output/boundary_svg.hpp"
+#include "output/mesh_files.hpp"
 #include "version.hpp"
 
 namespace {
@@ -556,7 +557,7 @@ int run_surface(const CommonArgs& args, int count, bool parallel) {
     doc["seconds_sensitivities"] = d_volume.seconds;
   }
   if (!failures.empty()) doc["failures"] = failures;
-  frontier::SvgView view;
+  frontier::output::SvgView view;
   view.title =
       (parallel ? "Parallel singularity surface: " : "Workspace boundary surface: ") + mechanism.name();
   const std::string comment = "frontier surface " + mechanism.name();
@@ -564,16 +565,18 @@ int run_surface(const CommonArgs& args, int count, bool parallel) {
   std::vector<std::pair<fs::path, std::string>> files = {{p->dir / "surface.json", doc.dump(1) + "\n"}};
   if (parallel) {
     files.emplace_back(p->dir / "parallel.ply",
-                       frontier::to_ply(interior, comment + ": parallel singularities"));
+                       frontier::output::to_ply(interior, comment + ": parallel singularities"));
     files.emplace_back(p->dir / "parallel.obj",
-                       frontier::to_obj(interior, comment + ": parallel singularities"));
+                       frontier::output::to_obj(interior, comment + ": parallel singularities"));
   } else {
-    files.emplace_back(p->dir / "surface.ply", frontier::to_ply(outer, comment + ": outer boundary"));
-    files.emplace_back(p->dir / "surface.obj", frontier::to_obj(outer, comment + ": outer boundary"));
-    files.emplace_back(p->dir / "interior.ply", frontier::to_ply(interior, comment + ": interior sheets"));
-    files.emplace_back(p->dir / "interior.obj", frontier::to_obj(interior, comment + ": interior sheets"));
+    files.emplace_back(p->dir / "surface.ply", frontier::output::to_ply(outer, comment + ": outer boundary"));
+    files.emplace_back(p->dir / "surface.obj", frontier::output::to_obj(outer, comment + ": outer boundary"));
+    files.emplace_back(p->dir / "interior.ply",
+                       frontier::output::to_ply(interior, comment + ": interior sheets"));
+    files.emplace_back(p->dir / "interior.obj",
+                       frontier::output::to_obj(interior, comment + ": interior sheets"));
   }
-  files.emplace_back(p->dir / "surface.svg", frontier::surface_svg(outer, interior, view));
+  files.emplace_back(p->dir / "surface.svg", frontier::output::surface_svg(outer, interior, view));
   if (!write_all(p->dir, files)) return kOutput;
   fmt::print("{:<22} {}\n", "mechanism", args.name);
   fmt::print("{:<22} {} in z [{:.6f}, {:.6f}]\n", "levels", placement.levels.size(), placement.lo,

@@ -1,8 +1,9 @@
 // A spatial workspace's boundary surface from a stack of z = c slices: lofting the slices' outer loops into a
 // closed triangle mesh and their interior-barrier pieces into separate ribbons, the enclosed volume two ways
-// (divergence theorem on the mesh, quadrature of the slice areas), a mesh checker and PLY/OBJ/SVG writers
-// (the placement of slice levels is level_placement.hpp's). Pure geometry: nothing here knows about
-// continuation; the slices come from the caller (frontier surface, or analytic shapes in the tests).
+// (divergence theorem on the mesh, quadrature of the slice areas), and a mesh checker. The placement of
+// slice levels is level_placement.hpp's, the PLY/OBJ/SVG writers cli/output/mesh_files.hpp's. Pure
+// geometry: nothing here knows about continuation; the slices come from the caller (frontier surface, or
+// analytic shapes in the tests).
 //
 // Lofting (loft_outer), step by step:
 //  1. Every loop is resampled once, to `LoftOptions::samples` points equally spaced in arclength, starting at
@@ -106,28 +107,5 @@ struct MeshCheck {
 
 /// tolerance < 0: 1e-9 x the bounding box diagonal.
 MeshCheck check_mesh(const SurfaceMesh& mesh, double tolerance = -1);
-
-/// ASCII PLY (a comment line, vertices as doubles, faces as vertex_indices lists).
-std::string to_ply(const SurfaceMesh& mesh,
-                   const std::string& comment = "Frontier workspace boundary surface");
-/// Wavefront OBJ (1-based faces).
-std::string to_obj(const SurfaceMesh& mesh,
-                   const std::string& comment = "Frontier workspace boundary surface");
-
-struct SvgView {
-  double azimuth_deg = -60;                                // the viewer's direction around z, from +x
-  double elevation_deg = 25;                               // above the (x, y) plane
-  Eigen::Vector3d light = Eigen::Vector3d(0.4, 0.3, 1.0);  // towards the light, in the viewer's frame
-                                                           // (x right, y up, z towards the viewer)
-  int width = 800, height = 640;
-  double outer_opacity = 0.7;     // the outer surface is see-through so that interior sheets show
-  double interior_opacity = 0.9;  // interior sheets are lit on both sides
-  std::string title;
-};
-
-/// A shaded orthographic view: every triangle of both meshes one <polygon>, drawn back to front (painter's
-/// algorithm on the centroid depth), Lambert shading plus ambient light; the outer surface in blues, interior
-/// sheets in oranges; axes along the bounding box edges labelled x, y, z with their ranges.
-std::string surface_svg(const SurfaceMesh& outer, const SurfaceMesh& interior, const SvgView& view = {});
 
 }  // namespace frontier
