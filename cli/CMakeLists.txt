@@ -5,7 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 
 add_library(frontier_output STATIC output/atomic_file.cpp output/boundary_json.cpp output/boundary_svg.cpp
-                            output/mesh_files.cpp output/svg_figure.cpp)
+                            output/mesh_files.cpp output/surface_json.cpp output/svg_figure.cpp)
 add_library(frontier::output ALIAS frontier_output)
 target_include_directories(frontier_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(frontier_output PUBLIC frontier::runtime nlohmann_json::nlohmann_json fmt::fmt
@@ -24,5 +24,5 @@ endif()
 # GCC 12's -Wnull-dereference fires inside nlohmann::json's inlined accessors (a middle-end warning that
 # system-header suppression does not reach); our own code keeps it everywhere else. Source properties come
 # after the target's options on the command line, so this one wins.
-set_source_files_properties(output/boundary_json.cpp output/boundary_svg.cpp PROPERTIES
+set_source_files_properties(output/boundary_json.cpp output/boundary_svg.cpp output/surface_json.cpp PROPERTIES
                             COMPILE_OPTIONS -Wno-null-dereference)

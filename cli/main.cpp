@@ -54,6 +54,7 @@
 #include "output/boundary_json.hpp"
 #include "output/boundary_svg.hpp"
 #include "output/mesh_files.hpp"
+#include "output/surface_json.hpp"
 #include "version.hpp"
 
 namespace {
@@ -461,7 +462,63 @@ int run_singularities(const CommonArgs& args, const SliceArgs& slice_args, const
   return finish(all.notes, all.failures, p->dir / "singularities.json");
 }
 
-// The slice at one level as the mesher needs it: outer loops and interior pieces lifted back to 3-D.
+// The files of a surface: surface.json, the meshes, and the shaded view. A singularity surface is open sheets
+// only: they are its mesh files, parallel.ply and parallel.obj.
+std::vector<std::pair<fs::path, std::string>> surface_files(const fs::path& dir,
+                                                            const frontier::MechanismModel& mechanism,
+                                                            const frontier::WorkspaceSurface& surface,
+                                                            bool parallel, const nlohmann::json& doc) {
+  const frontier::SurfaceMesh &outer = surface.outer, &interior = surface.interior;
+  const std::string comment = "frontier surface " + mechanism.name();
+  std::vector<std::pair<fs::path, std::string>> files = {{dir / "surface.json", doc.dump(1) + "\n"}};
+  if (parallel) {
+    files.emplace_back(dir / "parallel.ply",
+                       frontier::output::to_ply(interior, comment + ": parallel singularities"));
+    files.emplace_back(dir / "parallel.obj",
+                       frontier::output::to_obj(interior, comment + ": parallel singularities"));
+  } else {
+    files.emplace_back(dir / "surface.ply", frontier::output::to_ply(outer, comment + ": outer boundary"));
+    files.emplace_back(dir / "surface.obj", frontier::output::to_obj(outer, comment + ": outer boundary"));
+    files.emplace_back(dir / "interior.ply",
+                       frontier::output::to_ply(interior, comment + ": interior sheets"));
+    files.emplace_back(dir / "interior.obj",
+                       frontier::output::to_obj(interior, comment + ": interior sheets"));
+  }
+  frontier::output::SvgView view;
+  view.title =
+      (parallel ? "Parallel singularity surface: " : "Workspace boundary surface: ") + mechanism.name();
+  files.emplace_back(dir / "surface.svg", frontier::output::surface_svg(outer, interior, view));
+  return files;
+}
+
+// The summary table of a surface on stdout.
+void print_surface(const CommonArgs& args, const frontier::MechanismModel& mechanism,
+                   const frontier::WorkspaceSurface& surface, bool parallel,
+                   const frontier::VolumeSensitivities& d_volume) {
+  const frontier::LevelPlacement& placement = surface.placement;
+  const frontier::MeshCheck& check = surface.check;
+  fmt::print("{:<22} {}\n", "mechanism", args.name);
+  fmt::print("{:<22} {} in z [{:.6f}, {:.6f}]\n", "levels", placement.levels.size(), placement.lo,
+             placement.hi);
+  if (parallel) {
+    fmt::print("{:<22} {} vertices, {} triangles\n", "singularity sheets", check.vertices, check.triangles);
+  } else {
+    fmt::print("{:<22} {} vertices, {} triangles, {}\n", "outer surface", check.vertices, check.triangles,
+               check.closed_manifold() ? "closed manifold" : "NOT a closed manifold");
+    fmt::print("{:<22} {} triangles\n", "interior sheets", surface.interior.triangles.size());
+    fmt::print("{:<22} {:.9f} +- {:.1e} (slice areas over z, {} breakpoints, {} slices more, {:.1f} s)\n",
+               "volume", surface.volume, surface.volume_error, surface.breakpoints.size(),
+               surface.volume_slices, surface.seconds_volume);
+    fmt::print("{:<22} {:.6f}\n", "mesh volume", surface.mesh_volume);
+    for (std::size_t k = 0; k < d_volume.d_volume.size(); ++k) {
+      fmt::print("{:<22} {:.9g} +- {:.1e}\n", "d volume / d " + mechanism.spec().parameters[k].name,
+                 d_volume.d_volume[k], d_volume.error[k]);
+    }
+  }
+  fmt::print("{:<22} {:.1f} ms\n", "wall time", 1e3 * surface.seconds);
+}
+
+// frontier surface: the slices at placed levels lofted into a mesh, the volume, and their files.
 int run_surface(const CommonArgs& args, int count, bool parallel) {
   int code = kOk;
   const std::optional<Prepared> p = prepare(args, code);
@@ -502,103 +559,16 @@ int run_surface(const CommonArgs& args, int count, bool parallel) {
     print_error(e.what());
     return kMechanism;
   }
-  const frontier::LevelPlacement& placement = surface.placement;
-  const frontier::SurfaceMesh &outer = surface.outer, &interior = surface.interior;
-  const frontier::MeshCheck& check = surface.check;
-  const double seconds = surface.seconds;
-  const std::vector<std::string>& failures = surface.failures;
-
-  nlohmann::json levels = nlohmann::json::array();
-  for (std::size_t i = 0; i < placement.levels.size(); ++i) {
-    levels.push_back({{"z", placement.levels[i]},
-                      {"loops", placement.summaries[i].loops},
-                      {"area", placement.summaries[i].area}});
-  }
   frontier::VolumeSensitivities d_volume;
   if (args.sensitivities && !parallel && !surface.quadrature.panels.empty())
     d_volume = frontier::volume_sensitivities(mechanism, surface);
   std::vector<std::string> notes = surface.notes;
   notes.insert(notes.end(), d_volume.notes.begin(), d_volume.notes.end());
-  nlohmann::json doc = {{"frontier", frontier::cli::kVersion},
-                        {"mechanism", mechanism.name()},
-                        {"system", parallel ? "parallel" : "serial"},
-                        {"levels", levels},
-                        {"extent", {placement.lo, placement.hi}},
-                        {"seconds", seconds},
-                        {"notes", notes}};
-  const nlohmann::json mesh = {{"vertices", check.vertices},
-                               {"triangles", check.triangles},
-                               {"closed_manifold", check.closed_manifold()},
-                               {"boundary_edges", check.boundary_edges},
-                               {"nonmanifold_edges", check.nonmanifold_edges},
-                               {"inconsistent_edges", check.inconsistent_edges}};
-  if (parallel) {
-    doc["sheets"] = mesh;  // open sheets: boundary edges are expected
-  } else {
-    doc["volume"] = surface.volume;
-    doc["volume_error"] = surface.volume_error;
-    nlohmann::json breakpoints = nlohmann::json::array();
-    for (const auto& bracket : surface.breakpoints) breakpoints.push_back({bracket[0], bracket[1]});
-    doc["volume_breakpoints"] = breakpoints;
-    doc["volume_slices"] = surface.volume_slices;
-    doc["seconds_volume"] = surface.seconds_volume;
-    doc["mesh_volume"] = surface.mesh_volume;
-    doc["outer"] = mesh;
-    doc["interior"] = {{"vertices", interior.vertices.size()}, {"triangles", interior.triangles.size()}};
-  }
-  if (!d_volume.d_volume.empty()) {
-    nlohmann::json values = nlohmann::json::object(), errors = nlohmann::json::object();
-    for (std::size_t k = 0; k < d_volume.d_volume.size(); ++k) {
-      values[mechanism.spec().parameters[k].name] = d_volume.d_volume[k];
-      errors[mechanism.spec().parameters[k].name] = d_volume.error[k];
-    }
-    doc["volume_sensitivities"] = values;
-    doc["volume_sensitivity_errors"] = errors;
-    doc["seconds_sensitivities"] = d_volume.seconds;
-  }
-  if (!failures.empty()) doc["failures"] = failures;
-  frontier::output::SvgView view;
-  view.title =
-      (parallel ? "Parallel singularity surface: " : "Workspace boundary surface: ") + mechanism.name();
-  const std::string comment = "frontier surface " + mechanism.name();
-  // A singularity surface is open sheets only: they are the mesh files, parallel.ply and parallel.obj.
-  std::vector<std::pair<fs::path, std::string>> files = {{p->dir / "surface.json", doc.dump(1) + "\n"}};
-  if (parallel) {
-    files.emplace_back(p->dir / "parallel.ply",
-                       frontier::output::to_ply(interior, comment + ": parallel singularities"));
-    files.emplace_back(p->dir / "parallel.obj",
-                       frontier::output::to_obj(interior, comment + ": parallel singularities"));
-  } else {
-    files.emplace_back(p->dir / "surface.ply", frontier::output::to_ply(outer, comment + ": outer boundary"));
-    files.emplace_back(p->dir / "surface.obj", frontier::output::to_obj(outer, comment + ": outer boundary"));
-    files.emplace_back(p->dir / "interior.ply",
-                       frontier::output::to_ply(interior, comment + ": interior sheets"));
-    files.emplace_back(p->dir / "interior.obj",
-                       frontier::output::to_obj(interior, comment + ": interior sheets"));
-  }
-  files.emplace_back(p->dir / "surface.svg", frontier::output::surface_svg(outer, interior, view));
-  if (!write_all(p->dir, files)) return kOutput;
-  fmt::print("{:<22} {}\n", "mechanism", args.name);
-  fmt::print("{:<22} {} in z [{:.6f}, {:.6f}]\n", "levels", placement.levels.size(), placement.lo,
-             placement.hi);
-  if (parallel) {
-    fmt::print("{:<22} {} vertices, {} triangles\n", "singularity sheets", check.vertices, check.triangles);
-  } else {
-    fmt::print("{:<22} {} vertices, {} triangles, {}\n", "outer surface", check.vertices, check.triangles,
-               check.closed_manifold() ? "closed manifold" : "NOT a closed manifold");
-    fmt::print("{:<22} {} triangles\n", "interior sheets", interior.triangles.size());
-    fmt::print("{:<22} {:.9f} +- {:.1e} (slice areas over z, {} breakpoints, {} slices more, {:.1f} s)\n",
-               "volume", surface.volume, surface.volume_error, surface.breakpoints.size(),
-               surface.volume_slices, surface.seconds_volume);
-    fmt::print("{:<22} {:.6f}\n", "mesh volume", surface.mesh_volume);
-    for (std::size_t k = 0; k < d_volume.d_volume.size(); ++k) {
-      fmt::print("{:<22} {:.9g} +- {:.1e}\n", "d volume / d " + mechanism.spec().parameters[k].name,
-                 d_volume.d_volume[k], d_volume.error[k]);
-    }
-  }
-  fmt::print("{:<22} {:.1f} ms\n", "wall time", 1e3 * seconds);
+  const nlohmann::json doc = frontier::output::surface_json(mechanism, surface, parallel, d_volume, notes);
+  if (!write_all(p->dir, surface_files(p->dir, mechanism, surface, parallel, doc))) return kOutput;
+  print_surface(args, mechanism, surface, parallel, d_volume);
   fmt::print("{:<22} {}\n", "written to", p->dir.string());
-  return finish(notes, failures, p->dir / "surface.json");
+  return finish(notes, surface.failures, p->dir / "surface.json");
 }
 
 void add_common_options(CLI::App* command, CommonArgs& args) {

@@ -6,6 +6,7 @@ add_library(frontier_runtime STATIC
   src/patch.cpp
   src/pade.cpp
   src/branch.cpp
+  src/bridge.cpp
   src/bifurcation.cpp
   src/inverse_kinematics.cpp
   src/surface_mesh.cpp

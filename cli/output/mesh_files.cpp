@@ -8,6 +8,8 @@
 #include <sstream>
 #include <vector>
 
+#include "output/svg_figure.hpp"
+
 namespace frontier::output {
 
 using Vec2 = Eigen::Vector2d;
@@ -112,23 +114,9 @@ std::string surface_svg(const SurfaceMesh& outer, const SurfaceMesh& interior, c
     << "\" viewBox=\"0 0 " << view.width << ' ' << view.height << "\">\n"
     << "<rect x=\"0\" y=\"0\" width=\"" << view.width << "\" height=\"" << view.height
     << "\" fill=\"white\"/>\n";
-  auto escape = [](const std::string& text) {
-    std::string o;
-    for (char ch : text) {
-      if (ch == '<')
-        o += "&lt;";
-      else if (ch == '>')
-        o += "&gt;";
-      else if (ch == '&')
-        o += "&amp;";
-      else
-        o += ch;
-    }
-    return o;
-  };
   if (!view.title.empty())
     s << "<text x=\"" << w / 2 << "\" y=\"24\" text-anchor=\"middle\" font-family=\"sans-serif\" "
-      << "font-size=\"16\">" << escape(view.title) << "</text>\n";
+      << "font-size=\"16\">" << xml_escape(view.title) << "</text>\n";
   // Axes first, so the surface is drawn over them: three edges of the bounding box from its lowest corner.
   const Vec3 o = box.min();
   const Vec3 ends[3] = {Vec3(box.max().x(), o.y(), o.z()), Vec3(o.x(), box.max().y(), o.z()),
@@ -146,7 +134,7 @@ std::string surface_svg(const SurfaceMesh& outer, const SurfaceMesh& interior, c
     range.precision(3);
     range << names[k] << " [" << o[k] << ", " << ends[k][k] << "]";
     s << "<text x=\"" << label.x() << "\" y=\"" << label.y() << "\" stroke=\"none\" fill=\"#222\" "
-      << "text-anchor=\"middle\">" << escape(range.str()) << "</text>\n";
+      << "text-anchor=\"middle\">" << xml_escape(range.str()) << "</text>\n";
   }
   s << "</g>\n<g stroke-linejoin=\"round\" stroke-width=\"0.4\">\n";
   for (const Face& f : faces) {
