@@ -18,6 +18,16 @@ option(FRONTIER_WERROR "Treat compiler warnings as errors" OFF)
 option(FRONTIER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FRONTIER_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FRONTIER_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FRONTIER_BUILD_PYTHON "Build the Python module frontier (python/)" ON)
+if(FRONTIER_BUILD_PYTHON)
+  # The libraries are linked into the Python extension as well as into the programs.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  # Debian's interpreter, where Debian's numpy, pytest and matplotlib are, unless one is named: a python3
+  # earlier on PATH may have none of them.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+endif()
 
 include(cmake/FrontierCompileOptions.cmake)
 
@@ -34,6 +44,9 @@ endif()
 include(cmake/FrontierAD.cmake)
 add_subdirectory(mechanisms)
 add_subdirectory(cli)
+if(FRONTIER_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(examples)
 
 if(FRONTIER_BUILD_TESTS)

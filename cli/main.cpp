@@ -35,13 +35,11 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <thread>
 #include <utility>
 #include <vector>
 
 #include "design/design_optimizer.hpp"
 #include "design/design_sweep.hpp"
-#include "frontier/area_sensitivity.hpp"
 #include "frontier/mechanism_model.hpp"
 #include "frontier/parallel_for.hpp"
 #include "frontier/seconds_since.hpp"
@@ -49,12 +47,12 @@
 #include "frontier/volume_sensitivity.hpp"
 #include "frontier/workspace_boundary.hpp"
 #include "frontier/workspace_surface.hpp"
+#include "jobs/jobs.hpp"
 #include "number_text.hpp"
 #include "output/atomic_file.hpp"
 #include "output/boundary_json.hpp"
 #include "output/boundary_svg.hpp"
 #include "output/mesh_files.hpp"
-#include "output/surface_json.hpp"
 #include "version.hpp"
 
 namespace {
@@ -155,28 +153,21 @@ std::optional<Prepared> prepare(const CommonArgs& args, int& exit_code) {
   return p;
 }
 
-frontier::BoundaryRequest request_for(const CommonArgs& args, const Prepared& p) {
-  frontier::BoundaryRequest request;
-  request.parameters = p.overrides;
-  request.order = args.order;
-  request.tolerance = args.tolerance;
-  request.sample_seeds = args.seeds;
-  if (!args.quiet) request.progress = [](const std::string& line) { print_message("  ", line); };
-  return request;
+frontier::jobs::Options options_for(const CommonArgs& args, const Prepared& p) {
+  frontier::jobs::Options options;
+  options.parameters = p.overrides;
+  options.order = args.order;
+  options.tolerance = args.tolerance;
+  options.seeds = args.seeds;
+  options.jobs = args.jobs;
+  options.sensitivities = args.sensitivities;
+  if (!args.quiet) options.progress = [](const std::string& line) { print_message("  ", line); };
+  return options;
 }
 
 // When main() began: the summaries' wall time is the whole job, reading the command line and writing the
 // files included.
 std::chrono::steady_clock::time_point job_start;
-
-// d area / d p into `b`, where it has a region and they were asked for.
-void add_sensitivities(const CommonArgs& args, const frontier::MechanismModel& mechanism,
-                       frontier::WorkspaceBoundary& b) {
-  if (!args.sensitivities || !b.planar) return;
-  const auto t0 = std::chrono::steady_clock::now();
-  b.sensitivities = frontier::area_sensitivities(mechanism, b);
-  b.seconds_sensitivities = seconds_since(t0);
-}
 
 // Notes go to the JSON file in full; a person at the terminal gets the first few.
 void print_notes(const std::vector<std::string>& notes, const fs::path& file) {
@@ -209,22 +200,9 @@ int run_boundary(const CommonArgs& args) {
   const std::optional<Prepared> p = prepare(args, code);
   if (!p) return code;
   const frontier::MechanismModel& mechanism = *p->mechanism;
-  if (mechanism.dimension(frontier::Singularity::kSerial) != 1) {
-    print_error(fmt::format(
-        "'{}' has {} outputs: its boundary is a surface; use frontier slices {} (or frontier surface {})",
-        args.name, mechanism.sizes().outputs, args.name, args.name));
-    return kUsage;
-  }
-  const frontier::BoundaryRequest request = request_for(args, *p);
-  frontier::WorkspaceBoundary boundary;
-  try {
-    if (!args.quiet) fmt::print(stderr, "frontier: boundary of '{}' ({})\n", args.name, mechanism.source());
-    boundary = frontier::compute_boundary(mechanism, request);
-  } catch (const frontier::MechanismError& e) {
-    print_error(e.what());
-    return kMechanism;
-  }
-  add_sensitivities(args, mechanism, boundary);
+  frontier::jobs::require_planar(mechanism);
+  if (!args.quiet) fmt::print(stderr, "frontier: boundary of '{}' ({})\n", args.name, mechanism.source());
+  const frontier::WorkspaceBoundary boundary = frontier::jobs::boundary(mechanism, options_for(args, *p));
   const auto t_output = std::chrono::steady_clock::now();
   const nlohmann::json doc = frontier::output::boundary_json(mechanism, boundary);
   std::vector<std::pair<fs::path, std::string>> files = {
@@ -269,43 +247,13 @@ struct Traced {
   std::vector<std::string> notes, failures;
 };
 
-// `kind` traced on every plane (an empty plane: the system itself), the planes on every core (--jobs): each
-// slice is independent and deterministic, so the results are the same whatever the number of threads.
-struct Slice {
-  frontier::WorkspaceBoundary boundary;
-  double seconds = 0;
-};
-std::vector<Slice> compute_slices(const CommonArgs& args, const Prepared& p, frontier::Singularity kind,
-                                  const std::vector<std::optional<frontier::SlicePlane>>& planes) {
-  std::vector<Slice> out(planes.size());
-  frontier::parallel_for(planes.size(), args.jobs > 0 ? args.jobs : frontier::available_cores(),
-                         [&](std::size_t i) {
-                           const auto t0 = std::chrono::steady_clock::now();
-                           frontier::BoundaryRequest request = request_for(args, p);
-                           request.kind = kind;
-                           request.slice = planes[i];
-                           request.progress = nullptr;
-                           out[i].boundary = frontier::compute_boundary(*p.mechanism, request);
-                           if (kind == frontier::Singularity::kSerial)
-                             add_sensitivities(args, *p.mechanism, out[i].boundary);
-                           out[i].seconds = seconds_since(t0);
-                         });
-  return out;
-}
-
 // Traces `kind` on every slice of `slices` (none: the system itself), printing one line a slice, in order.
-std::optional<Traced> trace(const CommonArgs& args, const Prepared& p, frontier::Singularity kind,
-                            const std::vector<frontier::SlicePlane>& slices, int& code) {
+Traced trace(const CommonArgs& args, const Prepared& p, frontier::Singularity kind,
+             const std::vector<frontier::SlicePlane>& slices) {
   std::vector<std::optional<frontier::SlicePlane>> planes(slices.begin(), slices.end());
   if (planes.empty()) planes.emplace_back();
-  std::vector<Slice> computed;
-  try {
-    computed = compute_slices(args, p, kind, planes);
-  } catch (const frontier::MechanismError& e) {
-    print_error(e.what());
-    code = kMechanism;
-    return std::nullopt;
-  }
+  const std::vector<frontier::jobs::Slice> computed =
+      frontier::jobs::slices(*p.mechanism, options_for(args, p), kind, planes);
   Traced out;
   for (std::size_t i = 0; i < planes.size(); ++i) {
     const std::optional<frontier::SlicePlane>& plane = planes[i];
@@ -333,30 +281,15 @@ std::optional<Traced> trace(const CommonArgs& args, const Prepared& p, frontier:
   return out;
 }
 
-// A list of levels: the values given, or `count` evenly spaced strictly inside [lo, hi].
-std::vector<double> levels(const std::vector<double>& given, int count, double lo, double hi) {
-  if (!given.empty() || count <= 0) return given;
-  std::vector<double> out;
-  for (int i = 0; i < count; ++i) out.push_back(lo + (hi - lo) * (i + 0.5) / count);
-  return out;
-}
-
 struct SliceArgs {
   std::vector<double> z, phi_degrees;
   int count = 0;
 };
 
-std::vector<frontier::SlicePlane> slice_planes(const SliceArgs& s, const Prepared& p, bool default_z) {
-  const frontier::MechanismModel& m = *p.mechanism;
-  std::vector<frontier::SlicePlane> planes;
-  std::vector<double> z = s.z;
-  if (z.empty() && s.phi_degrees.empty() && (s.count > 0 || default_z)) {
-    const frontier::OutputRange range = frontier::sampled_output_range(m, m.parameters(p.overrides));
-    z = levels({}, s.count > 0 ? s.count : 6, range.lower[2], range.upper[2]);
-  }
-  for (double level : z) planes.push_back(frontier::z_slice(level, m.spec().outputs));
-  for (double deg : s.phi_degrees) planes.push_back(frontier::phi_slice(deg * M_PI / 180, m.spec().outputs));
-  return planes;
+std::vector<frontier::SlicePlane> slice_planes(const CommonArgs& args, const SliceArgs& s, const Prepared& p,
+                                               bool default_z) {
+  return frontier::jobs::slice_planes(*p.mechanism, options_for(args, p), s.z, s.phi_degrees, s.count,
+                                      default_z);
 }
 
 // The notes, then every failure (a failure of several lines stays one message), and the exit code.
@@ -372,23 +305,17 @@ int run_slices(const CommonArgs& args, const SliceArgs& slice_args) {
   const std::optional<Prepared> p = prepare(args, code);
   if (!p) return code;
   const frontier::MechanismModel& mechanism = *p->mechanism;
-  if (mechanism.sizes().outputs != 3) {
-    print_error(
-        fmt::format("slices cut a workspace with three outputs; '{}' has {} (use frontier boundary {})",
-                    args.name, mechanism.sizes().outputs, args.name));
-    return kUsage;
-  }
-  const std::vector<frontier::SlicePlane> planes = slice_planes(slice_args, *p, true);
+  frontier::jobs::require_spatial(mechanism, "slices cut a workspace with three outputs");
+  const std::vector<frontier::SlicePlane> planes = slice_planes(args, slice_args, *p, true);
   if (!args.quiet)
     fmt::print(stderr, "frontier: {} slices of '{}' ({})\n", planes.size(), args.name, mechanism.source());
   const auto t0 = std::chrono::steady_clock::now();
-  const std::optional<Traced> t = trace(args, *p, frontier::Singularity::kSerial, planes, code);
-  if (!t) return code;
-  nlohmann::json doc = {{"frontier", frontier::cli::kVersion}, {"slices", t->docs}};
+  const Traced t = trace(args, *p, frontier::Singularity::kSerial, planes);
+  const nlohmann::json doc = frontier::jobs::slices_json(t.docs);
   std::vector<nlohmann::json> z_docs, phi_docs;
-  for (const nlohmann::json& d : t->docs) (d["slice"]["family"] == "phi" ? phi_docs : z_docs).push_back(d);
+  for (const nlohmann::json& d : t.docs) (d["slice"]["family"] == "phi" ? phi_docs : z_docs).push_back(d);
   std::vector<std::pair<fs::path, std::string>> files = {{p->dir / "slices.json", doc.dump(1) + "\n"},
-                                                         {p->dir / "slices.csv", t->csv}};
+                                                         {p->dir / "slices.csv", t.csv}};
   if (!z_docs.empty()) files.emplace_back(p->dir / "slices.svg", frontier::output::slices_svg(z_docs));
   if (!phi_docs.empty())
     files.emplace_back(p->dir / "slices_phi.svg", frontier::output::slices_svg(phi_docs));
@@ -397,23 +324,19 @@ int run_slices(const CommonArgs& args, const SliceArgs& slice_args) {
   fmt::print("{:<22} {}\n", "slices", planes.size());
   fmt::print("{:<22} {:.1f} ms\n", "wall time", 1e3 * seconds_since(t0));
   fmt::print("{:<22} {}\n", "written to", p->dir.string());
-  return finish(t->notes, t->failures, p->dir / "slices.json");
+  return finish(t.notes, t.failures, p->dir / "slices.json");
 }
 
 // Why the `kind` singularities of `mechanism` cannot be traced as asked (printed), or kOk.
-int singularity_problem(const frontier::MechanismModel& mechanism, const std::string& name,
-                        frontier::Singularity kind, bool sliced) {
-  if (!mechanism.has(kind)) {
-    print_error(fmt::format("'{}' was built without its {} system (add_workspace_mechanism WRT)", name,
-                            frontier::to_string(kind)));
-    return kMechanism;
-  }
-  const bool surfaces = mechanism.dimension(kind) == 2;
-  if (surfaces != sliced) {
-    print_error(fmt::format("the {} singularities of '{}' are {}", frontier::to_string(kind), name,
-                            surfaces ? "surfaces: give slice levels (--z or --phi, or --count)"
-                                     : "curves: slice levels (--z, --phi, --count) apply only to surfaces"));
+int singularity_problem(const frontier::MechanismModel& mechanism, frontier::Singularity kind, bool sliced) {
+  try {
+    frontier::jobs::require_traceable(mechanism, kind, sliced);
+  } catch (const frontier::jobs::UsageError& e) {
+    print_error(e.what());
     return kUsage;
+  } catch (const frontier::MechanismError& e) {
+    print_error(e.what());
+    return kMechanism;
   }
   return kOk;
 }
@@ -426,10 +349,10 @@ int run_singularities(const CommonArgs& args, const SliceArgs& slice_args, const
   std::vector<frontier::Singularity> kinds;
   if (kind != "parallel") kinds.push_back(frontier::Singularity::kSerial);
   if (kind != "serial") kinds.push_back(frontier::Singularity::kParallel);
-  const std::vector<frontier::SlicePlane> planes = slice_planes(slice_args, *p, false);
+  const std::vector<frontier::SlicePlane> planes = slice_planes(args, slice_args, *p, false);
   // Every system is checked before any is traced, and every problem is reported; the first sets the code.
   for (frontier::Singularity k : kinds) {
-    const int problem = singularity_problem(mechanism, args.name, k, !planes.empty());
+    const int problem = singularity_problem(mechanism, k, !planes.empty());
     if (code == kOk) code = problem;
   }
   if (code != kOk) return code;
@@ -441,14 +364,12 @@ int run_singularities(const CommonArgs& args, const SliceArgs& slice_args, const
     const bool surfaces = mechanism.dimension(k) == 2;
     if (!args.quiet)
       fmt::print(stderr, "frontier: {} singularities of '{}'\n", frontier::to_string(k), args.name);
-    std::optional<Traced> t =
-        trace(args, *p, k, surfaces ? planes : std::vector<frontier::SlicePlane>{}, code);
-    if (!t) return code;
-    doc[frontier::to_string(k)] = t->docs;
-    firsts[k == frontier::Singularity::kSerial ? 0 : 1] = t->docs.front();
-    all.csv += all.csv.empty() ? t->csv : t->csv.substr(t->csv.find('\n') + 1);
-    all.notes.insert(all.notes.end(), t->notes.begin(), t->notes.end());
-    all.failures.insert(all.failures.end(), t->failures.begin(), t->failures.end());
+    const Traced t = trace(args, *p, k, surfaces ? planes : std::vector<frontier::SlicePlane>{});
+    doc[frontier::to_string(k)] = t.docs;
+    firsts[k == frontier::Singularity::kSerial ? 0 : 1] = t.docs.front();
+    all.csv += all.csv.empty() ? t.csv : t.csv.substr(t.csv.find('\n') + 1);
+    all.notes.insert(all.notes.end(), t.notes.begin(), t.notes.end());
+    all.failures.insert(all.failures.end(), t.failures.begin(), t.failures.end());
   }
   std::vector<std::pair<fs::path, std::string>> files = {{p->dir / "singularities.json", doc.dump(1) + "\n"},
                                                          {p->dir / "singularities.csv", all.csv}};
@@ -524,51 +445,33 @@ int run_surface(const CommonArgs& args, int count, bool parallel) {
   const std::optional<Prepared> p = prepare(args, code);
   if (!p) return code;
   const frontier::MechanismModel& mechanism = *p->mechanism;
-  if (mechanism.sizes().outputs != 3) {
-    print_error(fmt::format("a boundary surface needs three outputs; '{}' has {} (use frontier boundary {})",
-                            args.name, mechanism.sizes().outputs, args.name));
-    return kUsage;
-  }
-  frontier::BoundaryRequest request = request_for(args, *p);
-  request.progress = nullptr;
+  frontier::jobs::require_spatial(mechanism, "a boundary surface needs three outputs");
   if (parallel) {
-    if (const int problem = singularity_problem(mechanism, args.name, frontier::Singularity::kParallel, true))
+    if (const int problem = singularity_problem(mechanism, frontier::Singularity::kParallel, true))
       return problem;
-    request.kind = frontier::Singularity::kParallel;
   }
-  frontier::WorkspaceSurface surface;
-  try {
-    if (!args.quiet)
-      fmt::print(stderr, "frontier: {} of '{}' from {} z levels\n",
-                 parallel ? "parallel-singularity surface" : "surface", args.name, count);
-    auto progress = [&](const frontier::WorkspaceBoundary& b, const frontier::SliceSummary& summary) {
-      if (args.quiet) return;
-      const char* state = summary.too_small ? "  (below the surface's resolution: taken as beyond its ends)"
-                          : !b.failure.empty() ? "  (incomplete)"
-                                               : "";
-      if (parallel) {
-        fmt::print(stderr, "  {:<12} {} curves{}\n", b.slice->label(), b.graph.branches.size(), state);
-      } else {
-        fmt::print(stderr, "  {:<12} {} loops  area {:.6f}{}\n", b.slice->label(),
-                   b.planar ? b.planar->loops.size() : 0, b.planar ? b.planar->area : 0.0, state);
-      }
-    };
-    surface = frontier::compute_surface(mechanism, request, count, progress, 1e-6,
-                                        args.jobs > 0 ? args.jobs : frontier::available_cores());
-  } catch (const frontier::MechanismError& e) {
-    print_error(e.what());
-    return kMechanism;
-  }
-  frontier::VolumeSensitivities d_volume;
-  if (args.sensitivities && !parallel && !surface.quadrature.panels.empty())
-    d_volume = frontier::volume_sensitivities(mechanism, surface);
-  std::vector<std::string> notes = surface.notes;
-  notes.insert(notes.end(), d_volume.notes.begin(), d_volume.notes.end());
-  const nlohmann::json doc = frontier::output::surface_json(mechanism, surface, parallel, d_volume, notes);
-  if (!write_all(p->dir, surface_files(p->dir, mechanism, surface, parallel, doc))) return kOutput;
-  print_surface(args, mechanism, surface, parallel, d_volume);
+  if (!args.quiet)
+    fmt::print(stderr, "frontier: {} of '{}' from {} z levels\n",
+               parallel ? "parallel-singularity surface" : "surface", args.name, count);
+  auto progress = [&](const frontier::WorkspaceBoundary& b, const frontier::SliceSummary& summary) {
+    if (args.quiet) return;
+    const char* state = summary.too_small    ? "  (below the surface's resolution: taken as beyond its ends)"
+                        : !b.failure.empty() ? "  (incomplete)"
+                                             : "";
+    if (parallel) {
+      fmt::print(stderr, "  {:<12} {} curves{}\n", b.slice->label(), b.graph.branches.size(), state);
+    } else {
+      fmt::print(stderr, "  {:<12} {} loops  area {:.6f}{}\n", b.slice->label(),
+                 b.planar ? b.planar->loops.size() : 0, b.planar ? b.planar->area : 0.0, state);
+    }
+  };
+  const frontier::jobs::Surface s =
+      frontier::jobs::surface(mechanism, options_for(args, *p), count, parallel, progress);
+  const nlohmann::json doc = frontier::jobs::surface_json(mechanism, s);
+  if (!write_all(p->dir, surface_files(p->dir, mechanism, s.surface, parallel, doc))) return kOutput;
+  print_surface(args, mechanism, s.surface, parallel, s.d_volume);
   fmt::print("{:<22} {}\n", "written to", p->dir.string());
-  return finish(notes, surface.failures, p->dir / "surface.json");
+  return finish(s.notes, s.surface.failures, p->dir / "surface.json");
 }
 
 void add_common_options(CLI::App* command, CommonArgs& args) {
@@ -582,19 +485,6 @@ void add_common_options(CLI::App* command, CommonArgs& args) {
   command->add_option("--seeds", args.seeds, "Joint-space samples projected onto the system as extra starts")
       ->check(CLI::Range(0, 10000));
   command->add_flag("--quiet,-q", args.quiet, "No progress on stderr");
-}
-
-// A design study measures a planar workspace's area or a spatial one's volume: anything else is refused.
-int design_problem(const frontier::MechanismModel& mechanism, const std::string& name) {
-  const bool planar = mechanism.dimension(frontier::Singularity::kSerial) == 1;
-  const bool spatial =
-      mechanism.sizes().outputs == 3 && mechanism.dimension(frontier::Singularity::kSerial) == 2;
-  if (planar || spatial) return kOk;
-  print_error(
-      fmt::format("'{}' has {} outputs and {} joints: design studies take planar workspaces (areas) "
-                  "and spatial ones (volumes)",
-                  name, mechanism.sizes().outputs, mechanism.sizes().inputs));
-  return kUsage;
 }
 
 struct SweepArgs {
@@ -628,7 +518,7 @@ int run_sweep(const SweepArgs& args) {
     print_error(std::string(e.what()) + "; run 'frontier sweep --help' for the usage");
     return kUsage;
   }
-  if (const int problem = design_problem(*mechanism, args.name)) return problem;
+  frontier::jobs::require_design(*mechanism);
   const frontier::design::Measure measure = frontier::design::measure_of(*mechanism);
   const fs::path dir = args.out.empty() ? fs::path("out") / (args.name + "-sweep") : fs::path(args.out);
   try {
@@ -637,8 +527,7 @@ int run_sweep(const SweepArgs& args) {
     print_error(e.what());
     return kOutput;
   }
-  const int jobs =
-      args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = args.jobs > 0 ? args.jobs : frontier::available_cores();
   const std::vector<frontier::design::Design> designs =
       frontier::design::run_sweep(*mechanism, axes, shard, jobs, measure, {args.levels});
   std::vector<std::pair<fs::path, std::string>> files = {
@@ -693,7 +582,7 @@ int run_optimize(const OptimizeArgs& args) {
     print_error(std::string(e.what()) + "; run 'frontier optimize --help' for the usage");
     return kUsage;
   }
-  if (const int problem = design_problem(*mechanism, args.name)) return problem;
+  frontier::jobs::require_design(*mechanism);
   const frontier::design::Measure measure = frontier::design::measure_of(*mechanism);
   if (!args.maximize.empty() && args.maximize != frontier::design::to_string(measure)) {
     print_error(fmt::format(
@@ -711,28 +600,7 @@ int run_optimize(const OptimizeArgs& args) {
   const frontier::design::Optimum best =
       frontier::design::maximise(*mechanism, measure, variables, budget, {args.levels});
   const std::string what = frontier::design::to_string(measure);
-  nlohmann::json doc;
-  doc["frontier"] = frontier::cli::kVersion;
-  doc["mechanism"] = args.name;
-  doc["maximize"] = what;
-  nlohmann::json parameters = nlohmann::json::object(), sensitivities = nlohmann::json::object(),
-                 history = nlohmann::json::array();
-  for (std::size_t k = 0; k < best.values.size(); ++k) parameters[variables[k].name] = best.values[k];
-  for (std::size_t k = 0; k < best.gradient.size(); ++k)
-    sensitivities[mechanism->spec().parameters[k].name] = best.gradient[k];
-  for (const auto& e : best.history) {
-    nlohmann::json at = nlohmann::json::object();
-    for (std::size_t k = 0; k < e.values.size(); ++k) at[variables[k].name] = e.values[k];
-    history.push_back({{"parameters", at}, {what, e.value}});
-  }
-  doc["parameters"] = parameters;
-  doc[what] = best.value;
-  doc["sensitivities"] = sensitivities;
-  doc["iterations"] = best.iterations;
-  doc["history"] = history;
-  doc["status"] = best.status;
-  doc["complete"] = best.complete;
-  if (!args.sum.empty()) doc["budget"] = args.sum;
+  const nlohmann::json doc = frontier::design::optimize_json(*mechanism, measure, variables, best, args.sum);
   if (!write_all(dir, {{dir / "optimize.json", doc.dump(1) + "\n"}})) return kOutput;
   fmt::print("{:<22} {}\n", "mechanism", args.name);
   for (std::size_t k = 0; k < best.values.size(); ++k)
@@ -865,6 +733,9 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("singularities")) return run_singularities(args, slice_args, kind);
     if (app.got_subcommand("surface")) return run_surface(args, surface_levels, surface_kind == "parallel");
     return run_boundary(args);
+  } catch (const frontier::jobs::UsageError& e) {
+    print_error(e.what());
+    return kUsage;
   } catch (const frontier::MechanismError& e) {
     print_error(e.what());
     return kMechanism;

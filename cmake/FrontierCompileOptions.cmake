@@ -7,6 +7,11 @@ target_compile_options(frontier_compile_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wunused
   -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
   -fno-math-errno)
+# Position-independent code (the Python module links the libraries too) without assuming that a library's
+# own functions may be replaced when it is loaded, so that calls within it are still inlined.
+if(CMAKE_POSITION_INDEPENDENT_CODE)
+  target_compile_options(frontier_compile_options INTERFACE -fno-semantic-interposition)
+endif()
 if(FRONTIER_WERROR)
   target_compile_options(frontier_compile_options INTERFACE -Werror)
 endif()

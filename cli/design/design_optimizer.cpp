@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "number_text.hpp"
+#include "version.hpp"
 
 namespace frontier::design {
 
@@ -201,6 +202,35 @@ Optimum maximise(const MechanismModel& mechanism, Measure measure, const std::ve
     }
   }
   return out;
+}
+
+nlohmann::json optimize_json(const MechanismModel& mechanism, Measure measure,
+                             const std::vector<Variable>& variables, const Optimum& best,
+                             const std::string& budget_text) {
+  const std::string what = to_string(measure);
+  nlohmann::json parameters = nlohmann::json::object(), sensitivities = nlohmann::json::object(),
+                 history = nlohmann::json::array();
+  for (std::size_t k = 0; k < best.values.size(); ++k) parameters[variables[k].name] = best.values[k];
+  for (std::size_t k = 0; k < best.gradient.size(); ++k)
+    sensitivities[mechanism.spec().parameters[k].name] = best.gradient[k];
+  for (const auto& e : best.history) {
+    nlohmann::json at = nlohmann::json::object();
+    for (std::size_t k = 0; k < e.values.size(); ++k) at[variables[k].name] = e.values[k];
+    history.push_back({{"parameters", at}, {what, e.value}});
+  }
+  nlohmann::json doc;
+  doc["frontier"] = cli::kVersion;
+  doc["mechanism"] = mechanism.name();
+  doc["maximize"] = what;
+  doc["parameters"] = parameters;
+  doc[what] = best.value;
+  doc["sensitivities"] = sensitivities;
+  doc["iterations"] = best.iterations;
+  doc["history"] = history;
+  doc["status"] = best.status;
+  doc["complete"] = best.complete;
+  if (!budget_text.empty()) doc["budget"] = budget_text;
+  return doc;
 }
 
 }  // namespace frontier::design

@@ -3,6 +3,7 @@
 // SLSQP.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,5 +52,11 @@ struct Optimum {
 Optimum maximise(const MechanismModel& mechanism, Measure measure, const std::vector<Variable>& variables,
                  const std::optional<Budget>& budget, const MeasureOptions& options = {},
                  double x_tolerance = 1e-8, int max_evaluations = 200);
+
+/// optimize.json: the optimum's `parameters`, the measure, `sensitivities` (every parameter), `iterations`,
+/// `history`, `status`, `complete`, and the `budget` as given (`budget_text`, left out when empty).
+nlohmann::json optimize_json(const MechanismModel& mechanism, Measure measure,
+                             const std::vector<Variable>& variables, const Optimum& best,
+                             const std::string& budget_text);
 
 }  // namespace frontier::design

@@ -1,0 +1,127 @@
+"""Matplotlib figures of Frontier's results, in the style of the command line's SVG figures (the paper's
+Fig. 2 for a boundary): the workspace shaded, its outer boundary in dark blue, interior barriers in grey,
+bifurcation points in red and degenerate points in orange."""
+
+import numpy as np
+
+OUTER = "#0b2e59"
+INTERIOR = "#7a7a7a"
+REGION = "#d6e6f5"
+BIFURCATION = "#e74c3c"
+DEGENERATE = "#e67e22"
+
+
+def _axes(ax, projection=None):
+    if ax is not None:
+        return ax
+    import matplotlib.pyplot as plt
+
+    figure = plt.figure()
+    return figure.add_subplot(projection=projection)
+
+
+def _plane_point(boundary, U):
+    """A point of the unknowns in the figure's plane: slice coordinates for a slice, else (U_1, U_2)."""
+    s = boundary.slice
+    if s is None:
+        return U[:2]
+    d = U[:3] - np.asarray(s["origin"])
+    return np.array([np.dot(s["e1"], d), np.dot(s["e2"], d)])
+
+
+def _axis_labels(boundary):
+    mechanism = boundary.document["mechanism"]
+    names = boundary.slice["axes"] if boundary.slice else (list(mechanism["outputs"]) + ["u1", "u2"])[:2]
+    unit = mechanism.get("output_unit", "")
+    return [f"{n} [{unit}]" if unit else n for n in names]
+
+
+def plot_boundary(boundary, ax=None, points=True, region=True):
+    """The boundary's region, its outer and interior pieces and (with `points`) its bifurcation and
+    degenerate points, numbered once per position. Returns the axes."""
+    ax = _axes(ax)
+    if region:
+        for loop in boundary.loops:
+            colour = REGION if loop.kind == "outer" else "white"
+            ax.fill(loop.outline[:, 0], loop.outline[:, 1], color=colour, zorder=0, linewidth=0)
+    for piece in boundary.pieces:
+        if piece.kind == "point" or len(piece.plane) < 2:
+            continue
+        outer = piece.kind == "outer"
+        ax.plot(piece.plane[:, 0], piece.plane[:, 1], color=OUTER if outer else INTERIOR,
+                linewidth=1.6 if outer else 0.9, linestyle="-" if outer else "--", zorder=2)
+    if points:
+        _mark_points(ax, boundary)
+    x_label, y_label = _axis_labels(boundary)
+    ax.set_xlabel(x_label)
+    ax.set_ylabel(y_label)
+    ax.set_aspect("equal", adjustable="datalim")
+    title = f"Workspace boundary: {boundary.mechanism}"
+    if boundary.slice:
+        title += f" at {boundary.slice['label']}"
+    if boundary.area is not None:
+        title += f"  (area {boundary.area:.6f})"
+    ax.set_title(title)
+    return ax
+
+
+def _mark_points(ax, boundary):
+    placed = []
+    span = max(np.ptp(np.vstack([p.plane for p in boundary.pieces if len(p.plane)] or [np.zeros((1, 2))]),
+                      axis=0).max(), 1e-300)
+    for p in boundary.points:
+        if p.type == "end" or p.mirror_of is not None:
+            continue
+        q = _plane_point(boundary, p.U)
+        if any(np.linalg.norm(q - r) < 1e-6 * span for r in placed):
+            continue
+        placed.append(q)
+        colour = DEGENERATE if p.type == "degenerate" else BIFURCATION
+        ax.plot(q[0], q[1], "o", color=colour, markersize=4, zorder=3)
+        ax.annotate(str(len(placed)), q, textcoords="offset points", xytext=(3, 3), fontsize=7)
+
+
+def plot_surface(surface, ax=None, interior=True):
+    """The outer surface shaded, and (with `interior`) the interior sheets lighter, on 3-D axes."""
+    ax = _axes(ax, projection="3d")
+    v, t = surface.vertices, surface.triangles
+    if len(t):
+        ax.plot_trisurf(v[:, 0], v[:, 1], v[:, 2], triangles=t, color=REGION, edgecolor=OUTER,
+                        linewidth=0.1, alpha=0.9)
+    if interior and len(surface.interior_triangles):
+        w = surface.interior_vertices
+        ax.plot_trisurf(w[:, 0], w[:, 1], w[:, 2], triangles=surface.interior_triangles, color=INTERIOR,
+                        alpha=0.4, linewidth=0)
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.set_zlabel("z")
+    name = surface.document.get("mechanism", "")
+    if surface.volume is not None:
+        ax.set_title(f"Workspace boundary surface: {name}  (volume {surface.volume:.6f})")
+    return ax
+
+
+def plot_sweep(sweep, ax=None):
+    """The measure against the one varying parameter, or a colour map over the first two."""
+    ax = _axes(ax)
+    varying = [name for name, values in sweep.axes if len(values) > 1]
+    if not varying:
+        raise ValueError("no parameter of the sweep varies: there is nothing to plot")
+    if len(varying) == 1:
+        x = sweep.columns[varying[0]]
+        ax.plot(x, sweep.values, "o-", color=OUTER)
+        ax.set_xlabel(varying[0])
+        ax.set_ylabel(sweep.measure)
+    elif len(varying) == 2:
+        x, y = sweep.columns[varying[0]], sweep.columns[varying[1]]
+        nx = len(dict(sweep.axes)[varying[0]])
+        shape = (-1, nx)
+        mesh = ax.pcolormesh(x.reshape(shape), y.reshape(shape), sweep.values.reshape(shape), shading="auto")
+        ax.figure.colorbar(mesh, ax=ax, label=sweep.measure)
+        ax.set_xlabel(varying[0])
+        ax.set_ylabel(varying[1])
+    else:
+        raise ValueError(f"{len(varying)} parameters of the sweep vary ({', '.join(varying)}): a figure "
+                         "shows one or two")
+    ax.set_title(f"{sweep.measure} over the designs")
+    return ax
