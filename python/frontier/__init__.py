@@ -106,8 +106,7 @@ def sweep(name, params, levels=12, jobs=None, shard=(1, 1)):
     index, count = shard
     csv_text = _frontier.sweep(name, axes, _whole(levels, "levels", 12), _whole(jobs, "jobs", 0),
                                _whole(index, "shard", 1) - 1, _whole(count, "shard", 1))
-    measure = "area" if len(describe(name)["outputs"]) == 2 else "volume"
-    return Sweep(csv_text, axes, measure)
+    return Sweep(csv_text, axes)
 
 
 def _axis_values(name, spec):

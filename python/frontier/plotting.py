@@ -65,10 +65,19 @@ def plot_boundary(boundary, ax=None, points=True, region=True):
     return ax
 
 
+def _span(boundary):
+    """The larger side of the box around the pieces in the plane (1 when there are none)."""
+    planes = [p.plane for p in boundary.pieces if len(p.plane)]
+    if not planes:
+        return 1.0
+    points = np.vstack(planes)
+    return float(np.max(points.max(axis=0) - points.min(axis=0))) or 1.0
+
+
 def _mark_points(ax, boundary):
+    """Bifurcation and degenerate points (not ends, not mirrors), numbered once per position."""
     placed = []
-    span = max(np.ptp(np.vstack([p.plane for p in boundary.pieces if len(p.plane)] or [np.zeros((1, 2))]),
-                      axis=0).max(), 1e-300)
+    span = _span(boundary)
     for p in boundary.points:
         if p.type == "end" or p.mirror_of is not None:
             continue

@@ -199,25 +199,25 @@ class Surface:
 
 class Sweep:
     """A grid of designs: ``frontier sweep``'s sweep.csv, one row per design. ``columns`` maps each column
-    name to a numpy array (text columns such as status stay lists); ``rows`` is one dict per design."""
+    name to a numpy array (the text columns, status and message, to lists); ``rows`` is one dict per
+    design; ``measure`` is area or volume, the column ``values`` gives."""
 
-    def __init__(self, csv_text, axes, measure):
+    TEXT_COLUMNS = ("status", "message")
+
+    def __init__(self, csv_text, axes):
         self._csv = csv_text
         self.axes = axes
-        self.measure = measure
+        names = next(csv.reader(io.StringIO(csv_text)))
+        self.measure = "area" if "area" in names else "volume"
         self.rows = list(csv.DictReader(io.StringIO(csv_text)))
-        names = self.rows[0].keys() if self.rows else next(csv.reader(io.StringIO(csv_text)))
+        for r in self.rows:
+            for name in names:
+                if name not in self.TEXT_COLUMNS:
+                    r[name] = float(r[name]) if r[name] != "" else float("nan")
         self.columns = {}
         for name in names:
             values = [r[name] for r in self.rows]
-            try:
-                self.columns[name] = np.array([float(v) if v != "" else np.nan for v in values])
-            except ValueError:
-                self.columns[name] = values
-        for r in self.rows:
-            for name in r:
-                if isinstance(self.columns[name], np.ndarray):
-                    r[name] = float(r[name]) if r[name] != "" else float("nan")
+            self.columns[name] = values if name in self.TEXT_COLUMNS else np.array(values, dtype=float)
 
     @property
     def values(self):

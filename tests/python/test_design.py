@@ -36,3 +36,12 @@ def test_the_optimum_under_a_budget_is_the_closed_form_one():
     assert best.document["budget"] == "l1+l2=1.6" and best.history
     with pytest.raises(frontier.UsageError, match="not volume"):
         frontier.optimize("rr", {"l1": (0.2, 1.6)}, maximize="volume")
+
+
+def test_a_spatial_mechanism_is_swept_by_its_volume():
+    s = frontier.sweep("torus", {"b": (0.5, 0.75, 2)}, levels=3)
+    assert s.complete and s.measure == "volume"
+    a = frontier.describe("torus")["parameters"]["a"]
+    exact = 2 * math.pi**2 * a * s.columns["b"] ** 2  # Pappus: the disc of radius b round the core circle
+    assert np.allclose(s.values, exact, rtol=1e-6)
+    assert s.columns["status"] == ["ok", "ok"] and isinstance(s.columns["message"], list)
