@@ -1,10 +1,11 @@
-# frontier_ad_generate(OUTPUT out.hpp SOURCE in.cpp FUNCTION f[,g...] [WRT p,...] [AUGMENT] [NAMESPACE ns])
+# frontier_ad_generate(OUTPUT out.hpp SOURCE in.cpp FUNCTION f[,g...] [WRT p,...] [AUGMENT] [NAMESPACE ns]
+#                      [FROM dir])
 #
-# Runs frontier-ad at build time. The command runs in the source tree with the input's path relative to it,
-# so that the banner of the generated file is the same on every machine; it reruns when the input or the
-# transformer changes.
+# Runs frontier-ad at build time. The command runs in the source tree (or FROM, for an input written into
+# the build tree) with the input's path relative to it, so that the banner of the generated file is the same
+# on every machine; it reruns when the input or the transformer changes.
 function(frontier_ad_generate)
-  cmake_parse_arguments(ARG "AUGMENT" "OUTPUT;SOURCE;NAMESPACE" "FUNCTION;WRT;CLANG_ARGS" ${ARGN})
+  cmake_parse_arguments(ARG "AUGMENT" "OUTPUT;SOURCE;NAMESPACE;FROM" "FUNCTION;WRT;CLANG_ARGS" ${ARGN})
   foreach(required OUTPUT SOURCE FUNCTION)
     if(NOT ARG_${required})
       message(FATAL_ERROR "frontier_ad_generate: ${required} is required")
@@ -14,7 +15,11 @@ function(frontier_ad_generate)
     message(FATAL_ERROR "frontier_ad_generate: unknown arguments ${ARG_UNPARSED_ARGUMENTS}")
   endif()
   get_filename_component(source "${ARG_SOURCE}" ABSOLUTE)
-  file(RELATIVE_PATH relative "${PROJECT_SOURCE_DIR}" "${source}")
+  set(from "${PROJECT_SOURCE_DIR}")
+  if(ARG_FROM)
+    set(from "${ARG_FROM}")
+  endif()
+  file(RELATIVE_PATH relative "${from}" "${source}")
   list(JOIN ARG_FUNCTION "," functions)
   set(command $<TARGET_FILE:frontier-ad> ${relative} --function ${functions} -o ${ARG_OUTPUT})
   if(ARG_WRT)
@@ -34,7 +39,7 @@ function(frontier_ad_generate)
     OUTPUT ${ARG_OUTPUT}
     COMMAND ${command}
     DEPENDS frontier-ad ${source}
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    WORKING_DIRECTORY ${from}
     COMMENT "frontier-ad ${relative} (${functions})"
     VERBATIM)
 endfunction()

@@ -1,5 +1,11 @@
 # add_workspace_mechanism(NAME name SOURCE file.cpp [FUNCTION ResidualW] [WRT v u])
+# add_workspace_mechanism(NAME name URDF robot.urdf [TIP link] [BASE link] [OUTPUTS x y z] [WRT v u])
+# add_workspace_mechanism(NAME name DH robot.dh.json [OUTPUTS x y z] [WRT v u])
 # frontier_mechanism_library(TARGET target)
+#
+# With URDF or DH the mechanism file is written at build time by frontier-import (again when the description
+# changes) into ${CMAKE_BINARY_DIR}/imported/NAME.cpp, and is then built like any other: TIP defaults to the
+# only leaf link, BASE to the root, OUTPUTS to the coordinates of the tip point that move.
 #
 # add_workspace_mechanism runs frontier-ad --augment on the mechanism file at build time (again when the file
 # or the transformer changes), writes an entry file that compiles the generated code together with the
@@ -19,11 +25,35 @@ include(${CMAKE_CURRENT_LIST_DIR}/FrontierAD.cmake)
 set(FRONTIER_MECHANISM_HEADERS cmath math.h algorithm array string vector utility frontier/mechanism.hpp)
 set(_frontier_mechanisms_dir ${CMAKE_CURRENT_LIST_DIR})
 
+# The mechanism file of a robot description, written at build time by frontier-import into `out_var`.
+function(_frontier_import_mechanism name description tip base outputs out_var)
+  set(imported ${CMAKE_BINARY_DIR}/imported/${name}.cpp)
+  # Run from the source tree with the description's path relative to it, so that the file written (and the
+  # code generated from it) does not depend on where the tree is.
+  file(RELATIVE_PATH relative "${PROJECT_SOURCE_DIR}" "${description}")
+  set(args ${relative} --name ${name} -o ${imported})
+  if(tip)
+    list(APPEND args --tip ${tip})
+  endif()
+  if(base)
+    list(APPEND args --base ${base})
+  endif()
+  if(outputs)
+    list(JOIN outputs "," joined)
+    list(APPEND args --outputs ${joined})
+  endif()
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/imported)
+  add_custom_command(OUTPUT ${imported} COMMAND frontier-import ${args} DEPENDS frontier-import ${description}
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} COMMENT "frontier-import: ${name} from ${relative}"
+                     VERBATIM)
+  set(${out_var} ${imported} PARENT_SCOPE)
+endfunction()
+
 function(add_workspace_mechanism)
-  cmake_parse_arguments(ARG "" "NAME;SOURCE;FUNCTION" "WRT" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;SOURCE;FUNCTION;URDF;DH;TIP;BASE" "WRT;OUTPUTS" ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "add_workspace_mechanism: unknown arguments: ${ARG_UNPARSED_ARGUMENTS} "
-                        "(expected NAME, SOURCE, FUNCTION, WRT)")
+                        "(expected NAME, SOURCE or URDF or DH, FUNCTION, TIP, BASE, OUTPUTS, WRT)")
   endif()
   if(NOT ARG_NAME)
     message(FATAL_ERROR "add_workspace_mechanism: NAME is required")
@@ -36,12 +66,32 @@ function(add_workspace_mechanism)
     message(FATAL_ERROR "add_workspace_mechanism: NAME '${ARG_NAME}' may not end in _parallel (the name of "
                         "a mechanism's parallel-singularity system)")
   endif()
-  if(NOT ARG_SOURCE)
-    message(FATAL_ERROR "add_workspace_mechanism(${ARG_NAME}): SOURCE is required")
+  set(given)
+  foreach(kind SOURCE URDF DH)
+    if(ARG_${kind})
+      list(APPEND given ${kind})
+    endif()
+  endforeach()
+  list(LENGTH given count)
+  if(NOT count EQUAL 1)
+    message(FATAL_ERROR "add_workspace_mechanism(${ARG_NAME}): give one of SOURCE, URDF and DH")
   endif()
-  get_filename_component(source "${ARG_SOURCE}" ABSOLUTE)
+  if((ARG_TIP OR ARG_BASE) AND NOT ARG_URDF)
+    message(FATAL_ERROR "add_workspace_mechanism(${ARG_NAME}): TIP and BASE apply to URDF only")
+  endif()
+  if(ARG_OUTPUTS AND ARG_SOURCE)
+    message(FATAL_ERROR "add_workspace_mechanism(${ARG_NAME}): OUTPUTS applies to URDF and DH (a mechanism "
+                        "file declares its own)")
+  endif()
+  get_filename_component(source "${ARG_SOURCE}${ARG_URDF}${ARG_DH}" ABSOLUTE)
   if(NOT EXISTS "${source}")
-    message(FATAL_ERROR "add_workspace_mechanism(${ARG_NAME}): SOURCE ${source} does not exist")
+    message(FATAL_ERROR "add_workspace_mechanism(${ARG_NAME}): ${given} ${source} does not exist")
+  endif()
+  set(description "${source}")
+  set(from_build_tree)
+  if(NOT ARG_SOURCE)
+    _frontier_import_mechanism(${ARG_NAME} "${source}" "${ARG_TIP}" "${ARG_BASE}" "${ARG_OUTPUTS}" source)
+    set(from_build_tree FROM ${CMAKE_BINARY_DIR})  # the banner then names imported/NAME.cpp
   endif()
   if(NOT ARG_FUNCTION)
     set(ARG_FUNCTION ResidualW)
@@ -61,8 +111,12 @@ function(add_workspace_mechanism)
     message(FATAL_ERROR "add_workspace_mechanism: a mechanism called '${ARG_NAME}' is already added")
   endif()
 
-  # Only the headers that the entry file includes first may appear in a mechanism file.
-  file(STRINGS "${source}" lines)
+  # Only the headers that the entry file includes first may appear in a mechanism file (an imported one
+  # is written with those only).
+  set(lines)
+  if(ARG_SOURCE)
+    file(STRINGS "${source}" lines)
+  endif()
   set(line_number 0)
   foreach(line IN LISTS lines)
     math(EXPR line_number "${line_number} + 1")
@@ -80,7 +134,7 @@ function(add_workspace_mechanism)
   set(FRONTIER_NAME ${ARG_NAME})
   set(FRONTIER_FUNCTION ${ARG_FUNCTION})
   set(FRONTIER_SOURCE ${source})
-  file(RELATIVE_PATH FRONTIER_SOURCE_RELATIVE "${PROJECT_SOURCE_DIR}" "${source}")
+  file(RELATIVE_PATH FRONTIER_SOURCE_RELATIVE "${PROJECT_SOURCE_DIR}" "${description}")
   set(FRONTIER_GENERATED_INCLUDES)
   set(FRONTIER_SERIAL nullptr)
   set(FRONTIER_PARALLEL nullptr)
@@ -92,7 +146,7 @@ function(add_workspace_mechanism)
       set(system ${ARG_NAME}_parallel)
     endif()
     frontier_ad_generate(OUTPUT ${dir}/${system}.hpp SOURCE ${source} FUNCTION ${ARG_FUNCTION} AUGMENT WRT ${w}
-                         NAMESPACE frontier::mechanisms::${system}
+                         NAMESPACE frontier::mechanisms::${system} ${from_build_tree}
                          CLANG_ARGS -I${PROJECT_SOURCE_DIR}/runtime/include)
     list(APPEND headers ${dir}/${system}.hpp)
     string(APPEND FRONTIER_GENERATED_INCLUDES "#include \"${system}.hpp\"\n")

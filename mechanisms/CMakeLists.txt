@@ -1,5 +1,5 @@
-# The bundled mechanisms: every mechanisms/*.cpp is one mechanism, named after its file, picked up without
-# editing this file (add a file, rebuild, and `frontier list` shows it).
+# The bundled mechanisms: every mechanisms/*.cpp, *.urdf and *.dh.json is one mechanism, named after its
+# file, picked up without editing this file (add a file, rebuild, and `frontier list` shows it).
 #
 # For each, add_workspace_mechanism() runs frontier-ad --augment, which writes the boundary system and its
 # tangent (the paper's eq. 6) to ${CMAKE_BINARY_DIR}/generated/NAME.hpp, in namespace
@@ -12,6 +12,18 @@ list(SORT mechanism_sources)
 foreach(source IN LISTS mechanism_sources)
   get_filename_component(name ${source} NAME_WE)
   add_workspace_mechanism(NAME ${name} SOURCE ${source})
+endforeach()
+# Robot descriptions are mechanisms too: a URDF file (the chain from its root to its only leaf link) or a DH
+# table (NAME.dh.json), imported at build time by frontier-import.
+file(GLOB robot_descriptions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.urdf ${CMAKE_CURRENT_SOURCE_DIR}/*.dh.json)
+list(SORT robot_descriptions)
+foreach(description IN LISTS robot_descriptions)
+  get_filename_component(name ${description} NAME_WE)
+  if(description MATCHES "[.]urdf$")
+    add_workspace_mechanism(NAME ${name} URDF ${description})
+  else()
+    add_workspace_mechanism(NAME ${name} DH ${description})
+  endif()
 endforeach()
 frontier_mechanism_library(TARGET frontier_mechanisms)
 add_library(frontier::mechanisms ALIAS frontier_mechanisms)

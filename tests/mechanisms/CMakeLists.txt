@@ -18,3 +18,4 @@ frontier_add_test(orthoglide_test SOURCES orthoglide_test.cpp LIBRARIES frontier
 frontier_add_test(area_sensitivity_test SOURCES area_sensitivity_test.cpp LIBRARIES frontier::mechanisms)
 frontier_add_test(ball_test SOURCES ball_test.cpp LIBRARIES frontier::mechanisms)
 frontier_add_test(revolution_test SOURCES revolution_test.cpp LIBRARIES frontier::mechanisms COST 50)
+frontier_add_test(imported_test SOURCES imported_test.cpp LIBRARIES frontier::mechanisms)

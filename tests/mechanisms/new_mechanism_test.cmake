@@ -3,7 +3,7 @@
 # header it may not must stop the configuration with file:line. The copy uses the transformer of this build.
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/src)
-foreach(item CMakeLists.txt cmake cli codegen runtime mechanisms examples)
+foreach(item CMakeLists.txt cmake cli codegen import runtime mechanisms examples)
   file(COPY ${SOURCE}/${item} DESTINATION ${WORK}/src)
 endforeach()
 file(WRITE ${WORK}/src/mechanisms/probe_arm.cpp [=[
