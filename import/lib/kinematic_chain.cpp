@@ -2,6 +2,8 @@
 // tip move, and which joints cannot move them.
 #include "lib/kinematic_chain.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
@@ -111,8 +113,8 @@ std::vector<std::string> hold_joints_that_cannot_move(KinematicChain& chain,
     // Central differences are exact to about h^2 times the third derivative plus rounding, 1e-10 x scale.
     if (largest > 1e-8 * scale) continue;
     joint.held = true;
-    joint.held_because = "it cannot move the outputs anywhere in the joint space (largest derivative " +
-                         std::to_string(largest) + ")";
+    joint.held_because = fmt::format(
+        "it cannot move the outputs anywhere in the joint space (largest derivative {:.1e})", largest);
     notes.push_back("joint '" + joint.name + "' is left out of the inputs: " + joint.held_because +
                     "; it is held at the middle of its range");
   }

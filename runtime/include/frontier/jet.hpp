@@ -28,7 +28,10 @@ class Jet {
   static constexpr int kDirections = N;
 
   Jet() = default;  // uninitialised, like a double: the generated code assigns before it reads
-  Jet(double constant) : value_(constant) {}  // NOLINT: constants mix freely with active values
+  // NOLINTNEXTLINE: constants mix freely with active values. The derivatives are zeroed although they are
+  // never read, so that copying a constant (a local array's entry into a temporary) copies no
+  // indeterminate values.
+  Jet(double constant) : value_(constant), d_{} {}
 
   /// Input number `direction` of an evaluation: value `value`, derivative the unit vector e_direction.
   static Jet input(double value, int direction) {
