@@ -10,6 +10,7 @@ add_library(frontier_runtime STATIC
   src/bifurcation.cpp
   src/inverse_kinematics.cpp
   src/surface_mesh.cpp
+  src/mesh_check.cpp
   src/level_placement.cpp
   src/planar_workspace.cpp
   src/planar/sampling.cpp
