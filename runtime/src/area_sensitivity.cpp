@@ -12,41 +12,31 @@ namespace frontier {
 
 namespace {
 
-// Relative step of the central differences in p.
-constexpr double kParameterStep = 1e-6;
-
-// What the integration needs of the boundary system: R at the boundary's parameters for J, and R at each
-// parameter moved by ± its step for dR/dp.
+// What the integration needs of the boundary system: R at the boundary's parameters for J, and the
+// mechanism, parameters and slice for dR/dp (exact, on Jets seeded on p: mechanism_model.hpp).
 struct Systems {
   Residual at;
-  std::vector<Residual> plus, minus;
-  std::vector<double> steps;
+  const MechanismModel& mechanism;
+  std::vector<double> parameters;
+  std::vector<MechanismModel::Slice> slices;
+  Singularity kind;
 };
 
 Systems systems_of(const MechanismModel& mechanism, const WorkspaceBoundary& boundary) {
   std::vector<MechanismModel::Slice> slices;
   if (boundary.slice) slices.push_back(boundary.slice->equation());
-  Systems s{mechanism.boundary(boundary.parameters, slices, boundary.kind), {}, {}, {}};
-  for (std::size_t k = 0; k < boundary.parameters.size(); ++k) {
-    std::vector<double> up = boundary.parameters, down = boundary.parameters;
-    const double h = kParameterStep * std::max(1.0, std::fabs(boundary.parameters[k]));
-    up[k] += h;
-    down[k] -= h;
-    s.plus.push_back(mechanism.boundary(up, slices, boundary.kind));
-    s.minus.push_back(mechanism.boundary(down, slices, boundary.kind));
-    s.steps.push_back(h);
-  }
-  return s;
+  return Systems{mechanism.boundary(boundary.parameters, slices, boundary.kind), mechanism,
+                 boundary.parameters, slices, boundary.kind};
 }
 
 // The plane velocity of the outputs, d(plane point)/dp_k, at U, for every k.
 std::vector<Eigen::Vector2d> plane_velocities(const Systems& s, const WorkspaceBoundary& boundary,
                                               const Eigen::VectorXd& U) {
   const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> J(s.at.jacobian(U));
+  const Eigen::MatrixXd Rp = s.mechanism.boundary_parameter_jacobian(s.parameters, s.slices, s.kind, U);
   std::vector<Eigen::Vector2d> out;
-  for (std::size_t k = 0; k < s.steps.size(); ++k) {
-    const Eigen::VectorXd Rp = (s.plus[k](U) - s.minus[k](U)) / (2 * s.steps[k]);
-    const Eigen::VectorXd Up = J.solve(-Rp);
+  for (Eigen::Index k = 0; k < Rp.cols(); ++k) {
+    const Eigen::VectorXd Up = J.solve(-Rp.col(k));
     out.push_back(boundary.plane_point(U + Up) - boundary.plane_point(U));  // plane_point is affine
   }
   return out;

@@ -161,6 +161,31 @@ Residual MechanismModel::boundary(const std::vector<double>& parameters, const s
   return Residual(n, value, series, std::move(jacobian));
 }
 
+Eigen::MatrixXd MechanismModel::boundary_parameter_jacobian(const std::vector<double>& parameters,
+                                                            const std::vector<Slice>& slices,
+                                                            Singularity kind,
+                                                            const Eigen::VectorXd& U) const {
+  const Residual R = boundary(parameters, slices, kind);  // checks the kind, the sizes and the slices
+  const int rows = R.equations(), np = sizes_.parameters;
+  Eigen::MatrixXd Rp = Eigen::MatrixXd::Zero(rows, np);
+  if (np == 0) return Rp;
+  const System& system = this->system(kind);
+  if (system.parameter_jacobian) {
+    system.parameter_jacobian(U.data(), parameters.data(), Rp.data(), rows);
+    return Rp;
+  }
+  // More parameters than a Jet holds: central differences, with a relative step that balances their
+  // truncation (h^2) against rounding (eps / h).
+  for (int k = 0; k < np; ++k) {
+    std::vector<double> up = parameters, down = parameters;
+    const double h = 1e-6 * std::max(1.0, std::fabs(parameters[static_cast<std::size_t>(k)]));
+    up[static_cast<std::size_t>(k)] += h;
+    down[static_cast<std::size_t>(k)] -= h;
+    Rp.col(k) = (boundary(up, slices, kind)(U) - boundary(down, slices, kind)(U)) / (2 * h);
+  }
+  return Rp;
+}
+
 std::function<void(const double*, const double*, double*)> MechanismModel::loop(
     const std::vector<double>& parameters) const {
   return [f = loop_, parameters](const double* u, const double* v, double* RW) {

@@ -118,6 +118,49 @@ TEST(Mechanisms, BoundaryJacobianOnJetsMatchesTheTape) {
   }
 }
 
+// dR/dp, route 1: Jets seeded on p through the generated system; route 2: central differences of the
+// system in p. Every system of every mechanism, at points off the curves (dR/dp is defined everywhere).
+TEST(Mechanisms, BoundaryParameterJacobianMatchesCentralDifferences) {
+  for (const MechanismModel& m : frontier::registered_mechanisms()) {
+    if (m.sizes().parameters == 0) continue;
+    for (frontier::Singularity kind : {frontier::Singularity::kSerial, frontier::Singularity::kParallel}) {
+      if (!m.has(kind)) continue;
+      std::vector<MechanismModel::Slice> slices;
+      if (m.dimension(kind) == 2) slices.push_back({Eigen::VectorXd::Unit(m.sizes().outputs, 2), 0.3});
+      const std::vector<double> p = m.parameters();
+      const Eigen::VectorXd U = Eigen::VectorXd::LinSpaced(m.unknowns(), -0.6, 0.8);
+      const Eigen::MatrixXd Rp = m.boundary_parameter_jacobian(p, slices, kind, U);
+      ASSERT_EQ(Rp.cols(), m.sizes().parameters);
+      for (int k = 0; k < m.sizes().parameters; ++k) {
+        std::vector<double> up = p, down = p;
+        const double h = 1e-6 * std::max(1.0, std::fabs(p[static_cast<std::size_t>(k)]));
+        up[static_cast<std::size_t>(k)] += h;
+        down[static_cast<std::size_t>(k)] -= h;
+        const Eigen::VectorXd fd =
+            (m.boundary(up, slices, kind)(U) - m.boundary(down, slices, kind)(U)) / (2 * h);
+        EXPECT_LE((fd - Rp.col(k)).lpNorm<Eigen::Infinity>(),
+                  1e-7 * std::max(1.0, fd.lpNorm<Eigen::Infinity>()))
+            << m.name() << " (" << frontier::to_string(kind) << ") parameter " << k;
+      }
+    }
+  }
+}
+
+// The 2R arm's loop is linear in its link lengths: dRW/dl1 = -(cos q1, sin q1) exactly, which central
+// differences would give only to about 1e-10. The rows after RW are (R_v)^T xi and xi.xi - 1.
+TEST(Mechanisms, BoundaryParameterJacobianIsExact) {
+  const MechanismModel& rr = frontier::find_mechanism("rr");
+  const Eigen::VectorXd U = Eigen::VectorXd::LinSpaced(rr.unknowns(), -0.6, 0.8);
+  const Eigen::MatrixXd Rp =
+      rr.boundary_parameter_jacobian(rr.parameters(), {}, frontier::Singularity::kSerial, U);
+  const double q1 = M_PI / 2 * std::sin(U[2]), q2 = M_PI / 2 + M_PI / 3 * std::sin(U[3]);
+  EXPECT_DOUBLE_EQ(Rp(0, 0), -std::cos(q1));
+  EXPECT_DOUBLE_EQ(Rp(1, 0), -std::sin(q1));
+  EXPECT_DOUBLE_EQ(Rp(0, 1), -std::cos(q1 + q2));
+  EXPECT_DOUBLE_EQ(Rp(1, 1), -std::sin(q1 + q2));
+  EXPECT_EQ(Rp(Rp.rows() - 1, 0), 0.0);  // xi.xi - 1 does not depend on p
+}
+
 // Inverse kinematics takes R_v from the generated tangent (MechanismModel::loop_jacobian), where the serial
 // system exists: checked against central differences of the mechanism's own RW, the independent route.
 TEST(Mechanisms, LoopJacobianIsTheCentralDifferenceOfTheLoop) {

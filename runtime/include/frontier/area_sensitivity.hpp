@@ -10,8 +10,9 @@
 // region keeps its topology: at a parameter where a loop appears, vanishes or two loops merge, the area is
 // not differentiable and the figure is a one-sided one.
 //
-// dR/dp comes from central differences of the generated boundary system in p (the system is generated
-// with derivatives in U only); the integral is Gauss-Legendre on every patch of every piece of every loop.
+// dR/dp is exact: the generated boundary system evaluated on Jets seeded on p, its tangent code in v
+// included (MechanismModel::boundary_parameter_jacobian); the integral is Gauss-Legendre on every patch of
+// every piece of every loop.
 #pragma once
 
 #include <vector>

@@ -53,7 +53,8 @@ template <bool kParallel, bool kHasParameters, class Tangent>
 MechanismModel::System augmented_system(const MechanismModel::Sizes& s, Tangent tangent) {
   const int nu = s.outputs, nv = s.inputs, ne = s.equations, np = s.parameters;
   const int directions = kParallel ? nu : nv;
-  auto evaluate = [=](const auto* U, const double* p, auto* R) {
+  // U and p on the same scalar type T, or p on double (a constant of any T).
+  auto evaluate = [=](const auto* U, const auto* p, auto* R) {
     using T = std::remove_const_t<std::remove_pointer_t<decltype(U)>>;
     LocalArray<T, 64> seed(static_cast<std::size_t>(directions * directions), T(0.0));
     for (int k = 0; k < directions; ++k) seed[static_cast<std::size_t>(k * directions + k)] = T(1.0);
@@ -93,9 +94,27 @@ MechanismModel::System augmented_system(const MechanismModel::Sizes& s, Tangent 
                                               R, J, ld);
         };
       });
+  MechanismModel::ParameterJacobian parameter_jacobian;
+  if constexpr (kHasParameters) {
+    parameter_jacobian = for_jet_size<MechanismModel::ParameterJacobian>(
+        np, [evaluate, n, m, np](auto size) -> MechanismModel::ParameterJacobian {
+          return [evaluate, n, m, np](const double* U, const double* p, double* Rp, int ld) {
+            using J = Jet<decltype(size)::value>;
+            LocalArray<J, 64> Uj(static_cast<std::size_t>(n), J(0.0));
+            for (int i = 0; i < n; ++i) Uj[static_cast<std::size_t>(i)] = J(U[i]);
+            LocalArray<J, 16> pj(static_cast<std::size_t>(np), J(0.0));
+            for (int k = 0; k < np; ++k) pj[static_cast<std::size_t>(k)] = J::input(p[k], k);
+            LocalArray<J, 64> Rj(static_cast<std::size_t>(m), J(0.0));
+            evaluate(Uj.data(), pj.data(), Rj.data());
+            for (int i = 0; i < m; ++i)
+              for (int k = 0; k < np; ++k) Rp[i + ld * k] = Rj[static_cast<std::size_t>(i)].derivative(k);
+          };
+        });
+  }
   return MechanismModel::System{
       [evaluate](const double* U, const double* p, double* R) { evaluate(U, p, R); },
-      [evaluate](const Taylor* U, const double* p, Taylor* R) { evaluate(U, p, R); }, std::move(jacobian)};
+      [evaluate](const Taylor* U, const double* p, Taylor* R) { evaluate(U, p, R); }, std::move(jacobian),
+      std::move(parameter_jacobian)};
 }
 
 /// RW and R_v from the serial system's generated tangent, on double: with the seed the identity, RWd is

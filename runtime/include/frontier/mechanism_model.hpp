@@ -47,6 +47,8 @@ class MechanismModel {
   /// R(U) and R'(U) on Jets (jet.hpp), J column-major with leading dimension ld.
   using JacobianBoundary =
       std::function<void(const double* U, const double* p, double* R, double* J, int ld)>;
+  /// dR/dp at U on Jets seeded on the parameters, column-major with leading dimension ld.
+  using ParameterJacobian = std::function<void(const double* U, const double* p, double* Rp, int ld)>;
   using Loop = std::function<void(const double* u, const double* v, const double* p, double* RW)>;
   /// RW(u, v) and R_v = ∂RW/∂v into Rv (column-major n_e x n_v): the generated tangent of the serial
   /// system evaluated on double, seeded with the identity.
@@ -62,6 +64,7 @@ class MechanismModel {
     DoubleBoundary value;
     TaylorBoundary series;
     JacobianBoundary jacobian;  // empty beyond Residual::kMaxJetUnknowns: the tape gives the Jacobian then
+    ParameterJacobian parameter_jacobian;  // empty without parameters, or with more than a Jet holds
     explicit operator bool() const { return static_cast<bool>(value); }
   };
 
@@ -95,6 +98,13 @@ class MechanismModel {
   /// one of dimension 2 takes one; anything else, or a kind that was not generated, is a MechanismError.
   Residual boundary(const std::vector<double>& parameters, const std::vector<Slice>& slices = {},
                     Singularity kind = Singularity::kSerial) const;
+  /// dR/dp at U of boundary(parameters, slices, kind), one column per parameter (the slice rows are 0):
+  /// exact, by forward mode on Jets seeded on p through the generated system (its own tangent code
+  /// included, so that d(R_v^T xi)/dp is the mixed derivative); by central differences where the system
+  /// has more parameters than a Jet holds.
+  Eigen::MatrixXd boundary_parameter_jacobian(const std::vector<double>& parameters,
+                                              const std::vector<Slice>& slices, Singularity kind,
+                                              const Eigen::VectorXd& U) const;
   /// RW(u, v) for these parameter values: the mechanism's own equations, for inverse kinematics.
   std::function<void(const double* u, const double* v, double* RW)> loop(
       const std::vector<double>& parameters) const;
