@@ -31,31 +31,11 @@ namespace {
 // A boundary's two documents: boundary.json (as `frontier boundary` writes it) and branches.csv.
 using Documents = std::pair<std::string, std::string>;
 
-struct JobArgs {
-  std::map<std::string, double> params;
-  int order = 0;
-  double tol = 0;
-  int seeds = 24;
-  int jobs = 0;
-  bool sensitivities = false;
-};
-
 // The mechanism, with the parameter overrides checked (an unknown name throws MechanismError).
 const MechanismModel& mechanism_with(const std::string& name, const std::map<std::string, double>& params) {
   const MechanismModel& m = find_mechanism(name);
   m.parameters(params);
   return m;
-}
-
-jobs::Options options_of(const JobArgs& a) {
-  jobs::Options o;
-  o.parameters = a.params;
-  o.order = a.order;
-  o.tolerance = a.tol;
-  o.seeds = a.seeds;
-  o.jobs = a.jobs;
-  o.sensitivities = a.sensitivities;
-  return o;
 }
 
 Documents documents_of(const MechanismModel& m, const WorkspaceBoundary& b) {
@@ -99,18 +79,18 @@ py::dict describe(const std::string& name) {
   return d;
 }
 
-Documents boundary(const std::string& name, const JobArgs& a) {
-  const MechanismModel& m = mechanism_with(name, a.params);
+Documents boundary(const std::string& name, const jobs::Options& options) {
+  const MechanismModel& m = mechanism_with(name, options.parameters);
   py::gil_scoped_release unlocked;
-  return documents_of(m, jobs::boundary(m, options_of(a)));
+  return documents_of(m, jobs::boundary(m, options));
 }
 
-std::vector<Documents> slices(const std::string& name, const JobArgs& a, const std::vector<double>& z,
-                              const std::vector<double>& phi_degrees, int count) {
-  const MechanismModel& m = mechanism_with(name, a.params);
+std::vector<Documents> slices(const std::string& name, const jobs::Options& options,
+                              const std::vector<double>& z, const std::vector<double>& phi_degrees,
+                              int count) {
+  const MechanismModel& m = mechanism_with(name, options.parameters);
   jobs::require_spatial(m, "slices cut a workspace with three outputs");
   py::gil_scoped_release unlocked;
-  const jobs::Options options = options_of(a);
   const std::vector<SlicePlane> planes = jobs::slice_planes(m, options, z, phi_degrees, count, true);
   const std::vector<jobs::Slice> computed =
       jobs::slices(m, options, Singularity::kSerial, {planes.begin(), planes.end()});
@@ -136,15 +116,16 @@ py::array_t<std::int64_t> triangle_array(const SurfaceMesh& mesh) {
 }
 
 // surface.json as text, and the outer and interior meshes (vertices, triangles) as arrays.
-py::tuple surface(const std::string& name, const JobArgs& a, int levels, const std::string& kind) {
+py::tuple surface(const std::string& name, const jobs::Options& options, int levels,
+                  const std::string& kind) {
   if (kind != "serial" && kind != "parallel")
     throw py::value_error("kind must be 'serial' or 'parallel', not '" + kind + "'");
-  const MechanismModel& m = mechanism_with(name, a.params);
+  const MechanismModel& m = mechanism_with(name, options.parameters);
   std::optional<jobs::Surface> s;
   std::string doc;
   {
     py::gil_scoped_release unlocked;
-    s = jobs::surface(m, options_of(a), levels, kind == "parallel");
+    s = jobs::surface(m, options, levels, kind == "parallel");
     doc = jobs::surface_json(m, *s).dump(1) + "\n";
   }
   return py::make_tuple(doc, vertex_array(s->surface.outer), triangle_array(s->surface.outer),
@@ -221,14 +202,16 @@ PYBIND11_MODULE(_frontier, module) {
   py::register_exception<frontier::MechanismError>(module, "MechanismError", PyExc_RuntimeError);
   py::register_exception<frontier::jobs::UsageError>(module, "UsageError", PyExc_ValueError);
 
-  py::class_<fp::JobArgs>(module, "JobArgs")
+  // The options every computing job shares (cli/jobs): zero means the mechanism's own value.
+  using Options = frontier::jobs::Options;
+  py::class_<Options>(module, "Options")
       .def(py::init<>())
-      .def_readwrite("params", &fp::JobArgs::params)
-      .def_readwrite("order", &fp::JobArgs::order)
-      .def_readwrite("tol", &fp::JobArgs::tol)
-      .def_readwrite("seeds", &fp::JobArgs::seeds)
-      .def_readwrite("jobs", &fp::JobArgs::jobs)
-      .def_readwrite("sensitivities", &fp::JobArgs::sensitivities);
+      .def_readwrite("parameters", &Options::parameters)
+      .def_readwrite("order", &Options::order)
+      .def_readwrite("tolerance", &Options::tolerance)
+      .def_readwrite("seeds", &Options::seeds)
+      .def_readwrite("jobs", &Options::jobs)
+      .def_readwrite("sensitivities", &Options::sensitivities);
 
   module.def("mechanisms", &fp::mechanism_names, "The names of the mechanisms compiled in");
   module.def("describe", &fp::describe, py::arg("name"));

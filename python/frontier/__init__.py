@@ -40,10 +40,10 @@ def describe(name):
 
 
 def _job_args(params, order, tol, seeds, jobs=None, sensitivities=False):
-    args = _frontier.JobArgs()
-    args.params = {str(k): float(v) for k, v in (params or {}).items()}
+    args = _frontier.Options()
+    args.parameters = {str(k): float(v) for k, v in (params or {}).items()}
     args.order = _whole(order, "order", 0)
-    args.tol = 0.0 if tol is None else float(tol)
+    args.tolerance = 0.0 if tol is None else float(tol)
     args.seeds = _whole(seeds, "seeds", 24)
     args.jobs = _whole(jobs, "jobs", 0)
     args.sensitivities = bool(sensitivities)
