@@ -76,9 +76,9 @@ void write_rotation(std::ostringstream& out, const Entry (&m)[3][3], const std::
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       out << fmt::format("  const double {}{}{} = {};\n", tag, i, j, product_entry(i, j, m));
-  out << "  ";
-  for (int i = 0; i < 9; ++i)
-    out << fmt::format("R[{}] = {}{}{};{}", i, tag, i / 3, i % 3, i == 8 ? "\n" : " ");
+  for (int i = 0; i < 9; ++i)  // one row of R a line
+    out << fmt::format("{}R[{}] = {}{}{};{}", i % 3 == 0 ? "  " : "", i, tag, i / 3, i % 3,
+                       i % 3 == 2 ? "\n" : " ");
 }
 
 void constant_matrix(const Eigen::Matrix3d& rotation, Entry (&m)[3][3]) {
@@ -176,6 +176,21 @@ std::string joint_declaration(const ChainJoint& j) {
                      j.type == ChainJoint::Type::kPrismatic ? ", \"m\"" : "");
 }
 
+// `text` as // comment lines of at most 110 characters, broken between words; `lead` starts the first.
+std::string comment(const std::string& lead, const std::string& text) {
+  constexpr std::size_t kWidth = 110;
+  std::string out, line = "// " + lead;
+  std::istringstream words(text);
+  for (std::string word; words >> word;) {
+    if (line.size() + 1 + word.size() > kWidth) {
+      out += line + "\n";
+      line = "//";
+    }
+    line += " " + word;
+  }
+  return out + line + "\n";
+}
+
 std::string escaped(const std::string& text) {
   std::string out;
   for (char c : text) out += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
@@ -214,14 +229,14 @@ std::string mechanism_source(const KinematicChain& chain, const WriterOptions& o
   if (options.outputs.empty()) throw ImportError("no output coordinate of the tip point moves");
   const int n_out = static_cast<int>(options.outputs.size());
   std::ostringstream out;
-  out << fmt::format(
-      "// {}: written by frontier-import from {} (robot '{}'), the chain from link '{}' to link "
-      "'{}'.\n",
-      options.name, chain.source, chain.robot, chain.base, chain.tip);
-  out << "// u: the tip point's coordinates; v: the joint inputs (q = c + r sin v for a limited joint, q = v "
-         "for "
-         "a\n// free one); p: the lengths of the joints' origins. Import it again rather than edit it.\n";
-  for (const std::string& note : options.notes) out << "// Note: " << note << "\n";
+  out << comment(
+      options.name + ":",
+      fmt::format("written by frontier-import from {} (robot '{}'), the chain from link '{}' to link "
+                  "'{}'. u: the tip point's coordinates; v: the joint inputs (q = c + r sin v for a "
+                  "limited joint, q = v for a free one); p: the lengths of the joints' origins. Import "
+                  "it again rather than edit it.",
+                  chain.source, chain.robot, chain.base, chain.tip));
+  for (const std::string& note : options.notes) out << comment("Note:", note);
   out << "#include <cmath>\n\n#include \"frontier/mechanism.hpp\"\n\n";
   out << fmt::format(
       "void ResidualW(const double u[{}], const double v[{}], double RW[{}]{}) {{\n", n_out, inputs, n_out,
