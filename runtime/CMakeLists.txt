@@ -17,6 +17,7 @@ add_library(frontier_runtime STATIC
   src/planar/track.cpp
   src/planar/crossings.cpp
   src/planar/pieces.cpp
+  src/planar/faces.cpp
   src/planar/classification.cpp
   src/planar/loops.cpp
   src/branch_graph.cpp

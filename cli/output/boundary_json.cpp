@@ -30,10 +30,10 @@ std::vector<std::pair<double, Eigen::VectorXd>> samples_between(const Branch& b,
     lo = std::clamp(lo, 0.0, b.length());
     hi = std::clamp(hi, lo, b.length());
     const int n = static_cast<int>(std::clamp(std::ceil((hi - lo) / spacing), 1.0, 1e6));
-    for (int i = 0; i <= n; ++i) {
-      const double s = lo + (hi - lo) * i / n;
-      out.emplace_back(s, b.at(s));
-    }
+    std::vector<double> s(n + 1);
+    for (int i = 0; i <= n; ++i) s[i] = lo + (hi - lo) * i / n;
+    std::vector<Eigen::VectorXd> U = b.at_each(s);
+    for (int i = 0; i <= n; ++i) out.emplace_back(s[i], std::move(U[i]));
   };
   // On a closed branch a piece from a point back to itself (a curve cut at one point only) is all of it.
   if (s_end > s_begin || (s_end == s_begin && b.end != BranchEnd::kClosed)) {

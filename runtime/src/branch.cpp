@@ -149,6 +149,58 @@ Eigen::VectorXd Branch::at(double s) const {
   return patches[i].at(a);
 }
 
+double Branch::speed(std::size_t i, double a) const {
+  if (i < speed2_.size() && !speed2_[i].empty()) return std::sqrt(std::max(0.0, horner(speed2_[i], a)));
+  return patches[i].derivative(a).norm();
+}
+
+double Branch::arclength_between(std::size_t i, double a0, double a1) const {
+  // In pieces no longer than arclength_in_patch()'s, an eighth of the patch: the same accuracy.
+  const double a_max = patches[i].a_max;
+  const int pieces =
+      a_max > 0 ? std::max(1, static_cast<int>(std::ceil(kQuadraturePieces * (a1 - a0) / a_max))) : 1;
+  const double h = (a1 - a0) / pieces;
+  double s = 0.0;
+  for (int piece = 0; piece < pieces; ++piece) {
+    const double mid = a0 + h * (piece + 0.5);
+    for (int g = 0; g < kGaussLegendrePoints; ++g)
+      s += kGaussLegendreWeights[g] * 0.5 * h * speed(i, mid + 0.5 * h * kGaussLegendreNodes[g]);
+  }
+  return s;
+}
+
+std::vector<Eigen::VectorXd> Branch::at_each(const std::vector<double>& s) const {
+  if (!std::is_sorted(s.begin(), s.end()))
+    throw std::invalid_argument("Branch::at_each: the arclengths are not ascending");
+  std::vector<Eigen::VectorXd> out;
+  if (s.empty()) return out;
+  if (patches.empty()) throw std::logic_error("an empty branch has no points");
+  // The walk: patch i, its parameter a and the arclength from the patch's start to a, which grows by the
+  // arclength from one point to the next.
+  std::size_t i = 0;
+  double a = 0.0, along = 0.0;
+  for (const double target_s : s) {
+    while (i + 1 < patches.size() && starts_[i + 1] <= target_s) {
+      ++i;
+      a = along = 0.0;
+    }
+    const double target = target_s - starts_[i];
+    double x = std::clamp(a + (target - along) / std::max(speed(i, a), 1e-300), a, patches[i].a_max);
+    for (int it = 0; it < 50; ++it) {
+      const double f = along + arclength_between(i, a, x) - target;
+      const double step = f / speed(i, x);
+      const double next = std::clamp(x - step, a, patches[i].a_max);
+      const bool done = std::fabs(next - x) <= 1e-15 * std::max(1.0, next);
+      x = next;
+      if (done) break;
+    }
+    along += arclength_between(i, a, x);
+    a = x;
+    out.push_back(patches[i].at(a));
+  }
+  return out;
+}
+
 Eigen::VectorXd Branch::tangent(double s) const {
   const auto [i, a] = locate(s);
   return patches[i].derivative(a).normalized();

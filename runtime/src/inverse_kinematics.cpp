@@ -196,6 +196,11 @@ bool InverseKinematics::iterate(const Eigen::VectorXd& u, Eigen::VectorXd& v, Wo
 
 std::optional<Eigen::VectorXd> InverseKinematics::solve(const Eigen::VectorXd& u,
                                                         const Eigen::VectorXd* hint) const {
+  return search(u, hint, true);
+}
+
+std::optional<Eigen::VectorXd> InverseKinematics::search(const Eigen::VectorXd& u,
+                                                         const Eigen::VectorXd* hint, bool all_starts) const {
   if (u.size() != outputs_) {
     throw std::invalid_argument("InverseKinematics::solve: expected " + std::to_string(outputs_) +
                                 " outputs, got " + std::to_string(u.size()));
@@ -218,8 +223,8 @@ std::optional<Eigen::VectorXd> InverseKinematics::solve(const Eigen::VectorXd& u
       if (iterate(u, v, w)) return v;
     }
   }
-  for (const Eigen::VectorXd& start : starts_) {
-    v = start;
+  for (std::size_t k = 0; all_starts && k < starts_.size(); ++k) {
+    v = starts_[k];
     if (iterate(u, v, w)) return v;
   }
   return std::nullopt;

@@ -111,7 +111,10 @@ PlanarWorkspace analyse_planar_workspace(const std::vector<PlanarCurve>& curves,
                                          const PlanarWorkspaceOptions& options) {
   if (!reachable) throw std::invalid_argument("analyse_planar_workspace: the reachability test is empty");
   return analyse_planar_workspace(
-      curves, [&reachable](const Eigen::Vector2d& point, const Eigen::VectorXd*) { return reachable(point); },
+      curves,
+      [&reachable](const Eigen::Vector2d& point, const Eigen::VectorXd*, ReachSearch) {
+        return reachable(point);
+      },
       options);
 }
 

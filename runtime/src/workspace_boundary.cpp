@@ -716,7 +716,10 @@ void classify(BoundaryJob& job, const InverseKinematics& ik) {
     curves.push_back(figure_curve(out, static_cast<int>(i), job.nu, job.nv).curve);
     out.planar_curves.push_back(static_cast<int>(i));
   }
-  PlanarReachability reachable = [&ik, &out](const Eigen::Vector2d& p, const Eigen::VectorXd* hint) {
+  PlanarReachability reachable = [&ik, &out](const Eigen::Vector2d& p, const Eigen::VectorXd* hint,
+                                             ReachSearch search) {
+    if (search == ReachSearch::kNearHint && hint != nullptr)
+      return ik.reachable_near(out.output_point(p), *hint);
     return ik.reachable(out.output_point(p), hint);
   };
   try {

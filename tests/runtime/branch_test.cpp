@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <optional>
+#include <stdexcept>
+#include <vector>
 
 namespace {
 
@@ -72,6 +74,24 @@ TEST(Branch, ArclengthParametrisationIsExact) {
     const Eigen::VectorXd t = b.tangent(s);
     EXPECT_NEAR(t[0], -std::sin(s), kGeometry) << s;
   }
+}
+
+TEST(Branch, AtEachWalksToTheSamePointsAsAt) {
+  // On an ellipse (its speed varies along every patch), the walk's incremental arclength and at()'s
+  // quadrature from each patch's start are the same integral by the same rule: equal to rounding.
+  const Residual ellipse =
+      Residual::from(2, [](const auto* U, auto* R) { R[0] = U[0] * U[0] / 4.0 + U[1] * U[1] - 1.0; });
+  const Branch b = trace_branch(ellipse, Eigen::Vector2d(2, 0), Eigen::Vector2d(0, 1), BranchOptions());
+  ASSERT_EQ(b.end, BranchEnd::kClosed) << b.message;
+  std::vector<double> s;
+  for (int k = 0; k <= 997; ++k) s.push_back(b.length() * k / 997);
+  s.push_back(b.length());  // a repeated arclength
+  const std::vector<Eigen::VectorXd> walked = b.at_each(s);
+  ASSERT_EQ(walked.size(), s.size());
+  for (std::size_t k = 0; k < s.size(); ++k)
+    EXPECT_LE((walked[k] - b.at(s[k])).norm(), 1e-13) << "s = " << s[k];
+  EXPECT_TRUE(b.at_each({}).empty());
+  EXPECT_THROW(b.at_each({1.0, 0.5}), std::invalid_argument);
 }
 
 TEST(Branch, FoldsAreEventsNotBifurcations) {

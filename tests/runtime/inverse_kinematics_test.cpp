@@ -138,6 +138,30 @@ TEST(InverseKinematics, AHintFromTheNearbyBoundaryPointSavesWork) {
   EXPECT_NEAR(kC1 + kR1 * std::sin((*with_hint)[0]), q1, 1e-2);
 }
 
+TEST(InverseKinematics, ASearchNearTheHintFindsANearbyPointForAFractionOfAFullSearch) {
+  // reachable_near() tries the hint and its perturbed copies only: it reaches the point just inside the outer
+  // arc beside the hint's sample. A point just outside is unreachable either way, and the search near the
+  // hint takes a fraction of the residual evaluations of the full search, which tries every fixed start.
+  int calls = 0;
+  const LoopResidual counted = [&calls](const double* u, const double* v, double* R) {
+    ++calls;
+    kRR(u, v, R);
+  };
+  const InverseKinematics ik(counted, 2, 2, 2);
+  const double q1 = 0.3;
+  const Eigen::Vector2d p = rr_point(q1, M_PI / 6);
+  const Eigen::VectorXd hint = Eigen::Vector2d(std::asin((q1 - kC1) / kR1), -M_PI / 2);
+  EXPECT_TRUE(ik.reachable_near(p - kSideOffset * p.normalized(), hint));
+  const Eigen::VectorXd outside = p + kSideOffset * p.normalized();
+  calls = 0;
+  EXPECT_FALSE(ik.reachable_near(outside, hint));
+  const int near_calls = calls;
+  calls = 0;
+  EXPECT_FALSE(ik.reachable(outside, &hint));
+  EXPECT_LT(5 * near_calls, calls);
+  EXPECT_THROW(ik.reachable_near(Eigen::Vector3d::Zero(), hint), std::invalid_argument);
+}
+
 TEST(InverseKinematics, SolvesARedundantArmWithMoreInputsThanEquations) {
   // The paper's RRR arm, l = (4, 2, 1), every joint in [-pi/3, pi/3]: two equations, three inputs.
   const LoopResidual rrr = [](const double* u, const double* v, double* R) {

@@ -1,8 +1,8 @@
 // The planar workspace analysis on boundary curves whose region is known in closed form: annulus, union of
 // two disks, disks with chords, touching disks, a figure eight, a barrier leaving the boundary tangentially,
-// a dangling outer piece, a traced circle, and the RR arm's annular sector (its sides given as arcs, and as
-// the fold-back closed curves that the continuation traces), with inverse kinematics as the reachability
-// test.
+// a dangling outer piece, a disk cut into sectors, a traced circle, and the RR arm's annular sector (its
+// sides given as arcs, and as the fold-back closed curves that the continuation traces), with inverse
+// kinematics as the reachability test.
 #include "frontier/planar_workspace.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "frontier/inverse_kinematics.hpp"
 
@@ -257,8 +258,10 @@ TEST(PlanarWorkspace, TwoBarriersThatOsculateWhereTheyMeetAreTwoCurvesNotAPartia
 
 TEST(PlanarWorkspace, ADanglingOuterPieceIsLeftOutAndTheLoopStillCloses) {
   // A segment from (1, 0) to (1/2, 0) with an unreachable sliver just above it that no curve bounds (an
-  // incomplete boundary, or a misclassified piece): it is outer, and at (1, 0) it is the loop's first choice
-  // (the sharpest left turn). The chain must back out of that dead end and close the circle.
+  // incomplete boundary, or a misclassified piece). The disk is one face with the segment's two sides on it,
+  // and the sliver's test disagrees with the others: the face is mixed, and each side is classified by its
+  // own test points. The segment is outer, and at (1, 0) it is the loop's first choice (the sharpest left
+  // turn); the chain must back out of that dead end and close the circle.
   const auto reachable = [](const Vec& p) {
     const bool sliver = p.x() >= 0.5 && p.x() <= 1 && p.y() > 0 && p.y() < 1e-3;
     return p.norm() < 1 && !sliver;
@@ -266,11 +269,43 @@ TEST(PlanarWorkspace, ADanglingOuterPieceIsLeftOutAndTheLoopStillCloses) {
   const PlanarWorkspace w =
       analyse_planar_workspace({circle({0, 0}, 1, 0), segment({1, 0}, {0.5, 0}, 1)}, reachable);
   ASSERT_EQ(w.pieces.size(), 2u);
+  EXPECT_TRUE(has_note(w, "disagree on reachability")) << all_notes(w);
   EXPECT_EQ(w.pieces[1].kind, PieceKind::kOuter);
   EXPECT_EQ(w.pieces[1].loop, -1);
   EXPECT_TRUE(has_note(w, "do not chain")) << all_notes(w);
   ASSERT_EQ(w.loops.size(), 1u);
   EXPECT_EQ(w.loops[0].pieces, std::vector<int>{0});
+  EXPECT_NEAR(w.area, M_PI, kArea);
+}
+
+TEST(PlanarWorkspace, AnUnreachableFaceIsSearchedEverywhereOnlyAFewTimes) {
+  // The unit disk cut by 8 diameters: 16 arcs and 16 radii, 17 faces (16 sectors and the outside). Each face
+  // is tested beside its longest sides at `classification_points` points that search everywhere, and beside
+  // each other side once, near that side's hint only when the face is unreachable. So the outside, with 16
+  // sides, takes 3 searches everywhere (the costly tests of inverse kinematics: those that fail), not one or
+  // more a piece. The arcs are outer and the radii interior.
+  std::vector<PlanarCurve> curves{circle({0, 0}, 1, 0)};
+  for (int k = 0; k < 8; ++k) {
+    const double a = M_PI * (k + 0.5) / 8;
+    curves.push_back(segment({-std::cos(a), -std::sin(a)}, {std::cos(a), std::sin(a)}, k + 1));
+  }
+  for (PlanarCurve& c : curves) c.inputs = [](double) { return Eigen::VectorXd::Zero(1).eval(); };
+  int tests = 0, failed_everywhere = 0;
+  const auto reachable = [&](const Vec& p, const Eigen::VectorXd* hint, frontier::ReachSearch search) {
+    EXPECT_NE(hint, nullptr);
+    ++tests;
+    const bool inside = p.norm() < 1;
+    failed_everywhere += !inside && search == frontier::ReachSearch::kEverywhere;
+    return inside;
+  };
+  const PlanarWorkspaceOptions options;
+  const PlanarWorkspace w = analyse_planar_workspace(curves, reachable, options);
+  ASSERT_EQ(w.pieces.size(), 32u);
+  for (const auto& piece : w.pieces)
+    EXPECT_EQ(piece.kind, piece.curve == 0 ? PieceKind::kOuter : PieceKind::kInterior) << piece.curve;
+  EXPECT_EQ(failed_everywhere, options.classification_points);
+  EXPECT_EQ(tests, 2 * 32);  // every face has at least 3 sides: one test a side
+  EXPECT_TRUE(w.notes.empty()) << all_notes(w);
   EXPECT_NEAR(w.area, M_PI, kArea);
 }
 
@@ -393,10 +428,11 @@ TEST(PlanarWorkspace, RRArmRegionFromFoldBackCurvesCountsEachArcOnce) {
   curves.push_back(corner);
   const InverseKinematics ik = rr::solver();
   int hinted = 0;
-  const PlanarWorkspace w = analyse_planar_workspace(curves, [&](const Vec& p, const Eigen::VectorXd* hint) {
-    hinted += hint != nullptr;
-    return ik.reachable(Eigen::VectorXd(p), hint);
-  });
+  const PlanarWorkspace w =
+      analyse_planar_workspace(curves, [&](const Vec& p, const Eigen::VectorXd* hint, frontier::ReachSearch) {
+        hinted += hint != nullptr;
+        return ik.reachable(Eigen::VectorXd(p), hint);
+      });
   EXPECT_GT(hinted, 0);
   EXPECT_TRUE(has_note(w, "stay at one point")) << all_notes(w);
   EXPECT_TRUE(has_note(w, "each arc is counted once")) << all_notes(w);

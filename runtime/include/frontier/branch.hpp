@@ -88,6 +88,10 @@ class Branch {
   double length() const { return starts_.empty() ? 0.0 : starts_.back() + lengths_.back(); }
   /// U at arclength s in [0, length()].
   Eigen::VectorXd at(double s) const;
+  /// U at each arclength of `s`, which must be ascending: the same points as at(), found by walking the
+  /// patches once and inverting the arclength from the previous point, for the cost of a few points.
+  /// Throws std::invalid_argument when `s` is not ascending.
+  std::vector<Eigen::VectorXd> at_each(const std::vector<double>& s) const;
   /// Unit tangent dU/ds at arclength s.
   Eigen::VectorXd tangent(double s) const;
   /// Points at most `spacing` apart in arclength, both ends included.
@@ -108,6 +112,9 @@ class Branch {
  private:
   // Patch and parameter a at arclength s.
   std::pair<std::size_t, double> locate(double s) const;
+  // |dU/da| of patch i at a, and the arclength of patch i between a0 and a1 by one Gauss-Legendre rule.
+  double speed(std::size_t i, double a) const;
+  double arclength_between(std::size_t i, double a0, double a1) const;
   std::vector<double> starts_;   // arclength at each patch start
   std::vector<double> lengths_;  // arclength of each patch, by quadrature once when it is appended
   // |dU/da|² of each appended patch as a polynomial in a (degree 2K - 2, from the Gram matrix of the

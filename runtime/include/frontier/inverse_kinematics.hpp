@@ -71,6 +71,11 @@ class InverseKinematics {
   bool reachable(const Eigen::VectorXd& u, const Eigen::VectorXd* hint = nullptr) const {
     return solve(u, hint).has_value();
   }
+  /// Whether u is reached from `hint` or its perturbed copies alone, without the other starts: a cheap test
+  /// that finds a point near a known solution and may miss one far from it. Throws as solve().
+  bool reachable_near(const Eigen::VectorXd& u, const Eigen::VectorXd& hint) const {
+    return search(u, &hint, false).has_value();
+  }
 
   int outputs() const { return outputs_; }
   int inputs() const { return inputs_; }
@@ -79,6 +84,9 @@ class InverseKinematics {
 
  private:
   struct Workspace;
+  // solve(), with the fixed starts tried after the hint only when `all_starts`.
+  std::optional<Eigen::VectorXd> search(const Eigen::VectorXd& u, const Eigen::VectorXd* hint,
+                                        bool all_starts) const;
   // Levenberg-Marquardt from v (updated in place); true when it reaches the tolerance. `w` holds the
   // vectors and matrices of the iteration, allocated once per solve.
   bool iterate(const Eigen::VectorXd& u, Eigen::VectorXd& v, Workspace& w) const;

@@ -32,12 +32,19 @@
 //     `duplicate_of` and its classification, but enters no loop, so it is counted once. A piece that only
 //     partly overlaps another is noted, unless the stretch they share lies at a vertex of both (a curve that
 //     leaves another there with contact of high order: two curves, rightly both kept).
-//  6. Classification (classification.cpp): reachability at `classification_points` points spread along the
-//     piece's length in the plane, offset by +-`side_offset` along the unit normal; the offset shrinks to a
-//     quarter of the distance to the nearest other curve and a tenth of the distance to the piece's ends, so
-//     that a test point never lands beyond a curve that leaves this one tangentially or meets it at an end.
-//     The majority decides and disagreements are noted. Reachable on exactly one side: outer. Both: interior
-//     barrier. Neither: a piece of zero thickness, noted and treated as interior.
+//  6. Classification (faces.cpp, classification.cpp): the pieces cut the plane into faces, and reachability
+//     is a property of a face. Each piece run forwards and backwards gives two half-edges; at each vertex the
+//     next half-edge is the next one clockwise, so the half-edges fall into cycles, each with one face on its
+//     left. A face is tested at `classification_points` points offset by `side_offset` to the left of its
+//     longest sides (the middles first); the offset shrinks to a quarter of the distance to the nearest other
+//     curve and a tenth of the distance to the side's ends, so that a test point never lands beyond a curve
+//     that leaves this one tangentially or meets it at an end. The majority decides. Every other side is then
+//     tested once at its middle, searching near its hint only when the face is unreachable (inverse
+//     kinematics that fails from every start is the costly test, and now runs a few times a face rather than
+//     a few times a piece). A face whose tests disagree (a gap in its boundary joins two faces, or a test
+//     missed) is noted, and each side on it is classified by the majority of its own test points. A piece
+//     reachable on exactly one side is outer; both: interior barrier; neither: a piece of zero thickness,
+//     noted and treated as interior.
 //  7. Loops (loops.cpp): outer pieces oriented with the reachable side on the left and chained end to end; at
 //     a vertex with several ways on, the first outgoing piece clockwise from the reverse of the incoming
 //     direction (the next edge of the face on the left), directions compared at the same small distance from
@@ -149,9 +156,14 @@ BranchPlanarCurve planar_curve(const Branch& branch, int id, int first_output = 
 BranchPlanarCurve planar_curve(const Branch& branch, int id, const Eigen::MatrixXd& plane,
                                const Eigen::Vector2d& offset, int first_input = 2, int inputs = 0);
 
+/// How far a reachability test searches: everywhere, or near its hint only (a cheap test that confirms a
+/// point beside a boundary sample and may miss one far from it). Without a hint, a test searches everywhere.
+enum class ReachSearch { kEverywhere, kNearHint };
+
 /// Reachability of a point of the output plane; `hint` is the curve's inputs at the nearby boundary point
 /// when the curve provides them, else null.
-using PlanarReachability = std::function<bool(const Eigen::Vector2d& point, const Eigen::VectorXd* hint)>;
+using PlanarReachability =
+    std::function<bool(const Eigen::Vector2d& point, const Eigen::VectorXd* hint, ReachSearch search)>;
 
 /// Throws std::invalid_argument for no curves, a curve without functions or with a non-positive or non-finite
 /// length, breaks outside its range, a curve that is not finite at its samples, an empty reachability test,

@@ -1,10 +1,12 @@
-// Step 6 of the planar analysis: each piece outer boundary or interior barrier, by reachability just off its
-// two sides; a duplicate takes its original's classification.
+// Step 6 of the planar analysis: each piece outer boundary or interior barrier, by the reachability of the
+// faces on its two sides (a few test points a face, see faces.hpp); a duplicate takes its original's
+// classification.
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "planar/analysis.hpp"
+#include "planar/faces.hpp"
 
 namespace frontier::planar {
 namespace {
@@ -62,69 +64,145 @@ struct PlaneLength {
   std::vector<double> along;
 };
 
-// How many test points beside a piece are reachable on either side, and how close to it they had to be.
-struct SideCounts {
-  int left = 0, right = 0, tested = 0;
-  double smallest_offset = kInf;
+// One reachability test just off a piece, on its left (`left`) or right, at fraction f of its plane length.
+struct SideTest {
+  bool made = false;  // false where the piece has no direction to take a normal from
+  bool reachable = false;
+  double offset = 0;
 };
 
-SideCounts test_sides(const PlanarAnalysis& state, const PieceData& piece,
-                      const std::vector<double>& fractions) {
+SideTest test_side(const PlanarAnalysis& state, const PieceData& piece, double f, bool left,
+                   ReachSearch search) {
   const PlanarWorkspaceOptions& options = state.options;
   const Track& track = state.tracks[piece.track];
   const PlaneLength length(piece);
-  SideCounts counts;
-  for (double f : fractions) {
-    const double t = length.parameter_at(f);
-    // The offset stays well below the distance to the piece's ends and to every other curve, so that the
-    // test points are beside this piece and not beyond a curve that meets it at an end or runs close beside
-    // it (a curve that leaves another tangentially is only ~d^2 away from it at a distance d from where it
-    // leaves).
-    const double reach = 4 * options.side_offset * state.scale;
-    const double offset =
-        std::min({options.side_offset * state.scale, 0.1 * std::min(f, 1 - f) * length.total(),
-                  0.25 * clearance(state, piece, track.at(t), reach)});
-    counts.smallest_offset = std::min(counts.smallest_offset, offset);
-    Vec d = track.d(t);
-    if (!(d.norm() > 0))
-      d = track.at(t + 1e-6 * (piece.t1 - piece.t0)) - track.at(t - 1e-6 * (piece.t1 - piece.t0));
-    if (!(d.norm() > 0)) continue;
-    const Vec normal = Vec(-d.y(), d.x()).normalized();
-    const Vec x = track.at(t);
-    Eigen::VectorXd hint;
-    const Eigen::VectorXd* hint_ptr = nullptr;
-    if (track.curve->inputs) {
-      hint = track.curve->inputs(track.wrap(t));
-      hint_ptr = &hint;
-    }
-    counts.left += state.reachable(x + offset * normal, hint_ptr) ? 1 : 0;
-    counts.right += state.reachable(x - offset * normal, hint_ptr) ? 1 : 0;
-    ++counts.tested;
+  const double t = length.parameter_at(f);
+  // The offset stays well below the distance to the piece's ends and to every other curve, so that the test
+  // point is beside this piece and not beyond a curve that meets it at an end or runs close beside it (a
+  // curve that leaves another tangentially is only ~d^2 away from it at a distance d from where it leaves).
+  const double reach = 4 * options.side_offset * state.scale;
+  SideTest test;
+  test.offset = std::min({options.side_offset * state.scale, 0.1 * std::min(f, 1 - f) * length.total(),
+                          0.25 * clearance(state, piece, track.at(t), reach)});
+  Vec d = track.d(t);
+  if (!(d.norm() > 0))
+    d = track.at(t + 1e-6 * (piece.t1 - piece.t0)) - track.at(t - 1e-6 * (piece.t1 - piece.t0));
+  if (!(d.norm() > 0)) return test;
+  const Vec normal = Vec(-d.y(), d.x()).normalized();
+  Eigen::VectorXd hint;
+  const Eigen::VectorXd* hint_ptr = nullptr;
+  if (track.curve->inputs) {
+    hint = track.curve->inputs(track.wrap(t));
+    hint_ptr = &hint;
   }
-  return counts;
+  test.made = true;
+  test.reachable =
+      state.reachable(track.at(t) + (left ? test.offset : -test.offset) * normal, hint_ptr, search);
+  return test;
 }
 
-// Piece k classified by the majority of its test points, with a note where they disagree or see nothing.
-void classify(PlanarAnalysis& state, int k, const std::vector<double>& fractions) {
-  const PieceData& piece = state.pieces[k];
-  const std::string name = "piece " + std::to_string(k) + " of " + state.tracks[piece.track].name();
-  const SideCounts c = test_sides(state, piece, fractions);
-  if (c.smallest_offset < 1e-3 * state.options.side_offset * state.scale) {
-    state.out.notes.push_back(name + " is only " + number(PlaneLength(piece).total()) +
-                              " long: its sides are tested as close as " + number(c.smallest_offset));
+SideTest test_side(const PlanarAnalysis& state, const HalfEdge& side, double f, ReachSearch search) {
+  return test_side(state, state.pieces[side.piece], f, side.forward, search);
+}
+
+std::string side_name(const PlanarAnalysis& state, const HalfEdge& side) {
+  return std::string(side.forward ? "left" : "right") + " of piece " + std::to_string(side.piece) + " of " +
+         state.tracks[state.pieces[side.piece].track].name();
+}
+
+// What the tests say of one face: reachable by the majority of the tests beside its longest sides, and
+// `mixed` when any side disagrees (a gap in its boundary joins two faces, or a test missed).
+struct FaceVerdict {
+  bool reachable = false, mixed = false;
+  int tested = 0, reachable_tests = 0;
+  double smallest_offset = kInf;
+};
+
+// The face of `cycle` tested at `fractions.size()` points beside its longest sides, the middles first (a face
+// bounded by one closed curve is tested at several points along it); `primary` gets the sides whose middles
+// were tested.
+FaceVerdict test_face(const PlanarAnalysis& state, const std::vector<HalfEdge>& sides,
+                      const std::vector<double>& fractions, std::vector<bool>& primary) {
+  FaceVerdict verdict;
+  const int wanted = static_cast<int>(fractions.size());
+  for (std::size_t j = 0; j < fractions.size() && verdict.tested < wanted; ++j) {
+    for (std::size_t i = 0; i < sides.size() && verdict.tested < wanted; ++i) {
+      const SideTest test = test_side(state, sides[i], fractions[j], ReachSearch::kEverywhere);
+      if (!test.made) continue;
+      if (j == 0) primary[i] = true;
+      verdict.smallest_offset = std::min(verdict.smallest_offset, test.offset);
+      verdict.reachable_tests += test.reachable ? 1 : 0;
+      ++verdict.tested;
+    }
   }
+  verdict.reachable = 2 * verdict.reachable_tests > verdict.tested;
+  verdict.mixed = verdict.reachable_tests != 0 && verdict.reachable_tests != verdict.tested;
+  return verdict;
+}
+
+// Every other side of the face tested once, at its middle, for agreement with the verdict. Beside a
+// reachable face the test searches everywhere (it converges at once from the side's hint); beside an
+// unreachable one, near the hint only, which is cheap and finds the reachable side of a gap.
+bool sides_agree(const PlanarAnalysis& state, const std::vector<HalfEdge>& sides,
+                 const std::vector<bool>& primary, bool reachable) {
+  const ReachSearch search = reachable ? ReachSearch::kEverywhere : ReachSearch::kNearHint;
+  for (std::size_t i = 0; i < sides.size(); ++i) {
+    if (primary[i]) continue;
+    const SideTest test = test_side(state, sides[i], 0.5, search);
+    if (test.made && test.reachable != reachable) return false;
+  }
+  return true;
+}
+
+// The sides of a face, longest first.
+std::vector<HalfEdge> longest_first(const std::vector<HalfEdge>& cycle,
+                                    const std::vector<double>& plane_length) {
+  std::vector<HalfEdge> sides = cycle;
+  std::stable_sort(sides.begin(), sides.end(), [&](const HalfEdge& a, const HalfEdge& b) {
+    return plane_length[a.piece] > plane_length[b.piece];
+  });
+  return sides;
+}
+
+FaceVerdict classify_face(PlanarAnalysis& state, const std::vector<HalfEdge>& cycle,
+                          const std::vector<double>& fractions, const std::vector<double>& plane_length) {
+  const std::vector<HalfEdge> sides = longest_first(cycle, plane_length);
+  std::vector<bool> primary(sides.size(), false);
+  FaceVerdict verdict = test_face(state, sides, fractions, primary);
+  if (!verdict.mixed) verdict.mixed = !sides_agree(state, sides, primary, verdict.reachable);
+  const std::string name = "the face on the " + side_name(state, cycle.front()) + " (" +
+                           std::to_string(cycle.size()) + " piece sides)";
+  if (verdict.tested > 0 && verdict.smallest_offset < 1e-3 * state.options.side_offset * state.scale) {
+    state.out.notes.push_back(name + " is tested as close as " + number(verdict.smallest_offset) +
+                              " to its boundary");
+  }
+  if (verdict.mixed) {
+    state.out.notes.push_back(name +
+                              ": its sides disagree on reachability (a gap in its boundary, or a missed "
+                              "test); each side is classified by its own test points");
+  }
+  return verdict;
+}
+
+// A side of a mixed face, by the majority of its own test points.
+bool side_reachable(const PlanarAnalysis& state, const HalfEdge& side, const std::vector<double>& fractions) {
+  int tested = 0, reachable = 0;
+  for (double f : fractions) {
+    const SideTest test = test_side(state, side, f, ReachSearch::kEverywhere);
+    if (!test.made) continue;
+    ++tested;
+    reachable += test.reachable ? 1 : 0;
+  }
+  return 2 * reachable > tested;
+}
+
+// Piece k's kind from the reachability of its two sides.
+void set_kind(PlanarAnalysis& state, int k) {
   PlanarPiece& result = state.out.pieces[k];
-  result.reachable_left = 2 * c.left > c.tested;
-  result.reachable_right = 2 * c.right > c.tested;
-  if ((c.left != 0 && c.left != c.tested) || (c.right != 0 && c.right != c.tested)) {
-    state.out.notes.push_back(name + ": reachability changes along it (left " + std::to_string(c.left) +
-                              " of " + std::to_string(c.tested) + ", right " + std::to_string(c.right) +
-                              " of " + std::to_string(c.tested) + " test points); the majority decides");
-  }
   result.kind = result.reachable_left != result.reachable_right ? PieceKind::kOuter : PieceKind::kInterior;
   if (!result.reachable_left && !result.reachable_right) {
     state.out.notes.push_back(
-        name +
+        "piece " + std::to_string(k) + " of " + state.tracks[state.pieces[k].track].name() +
         " is unreachable on both sides (a curve of zero thickness, or outside the workspace): "
         "treated as interior");
   }
@@ -135,8 +213,21 @@ void classify(PlanarAnalysis& state, int k, const std::vector<double>& fractions
 void classify_pieces(PlanarAnalysis& state) {
   const std::vector<double> fractions = test_fractions(state.options.classification_points);
   const int n = static_cast<int>(state.pieces.size());
-  for (int k = 0; k < n; ++k)
-    if (state.out.pieces[k].duplicate_of < 0) classify(state, k, fractions);
+  std::vector<double> plane_length(n);
+  for (int k = 0; k < n; ++k) plane_length[k] = PlaneLength(state.pieces[k]).total();
+  const FaceCycles faces = trace_faces(state);
+  std::vector<FaceVerdict> verdicts;
+  for (const std::vector<HalfEdge>& cycle : faces.cycles)
+    verdicts.push_back(classify_face(state, cycle, fractions, plane_length));
+  const auto reachable = [&](int cycle, const HalfEdge& side) {
+    return verdicts[cycle].mixed ? side_reachable(state, side, fractions) : verdicts[cycle].reachable;
+  };
+  for (int k = 0; k < n; ++k) {
+    if (state.out.pieces[k].duplicate_of >= 0) continue;
+    state.out.pieces[k].reachable_left = reachable(faces.left[k], HalfEdge{k, true});
+    state.out.pieces[k].reachable_right = reachable(faces.right[k], HalfEdge{k, false});
+    set_kind(state, k);
+  }
   for (int k = 0; k < n; ++k) {
     PlanarPiece& result = state.out.pieces[k];
     if (result.duplicate_of < 0) continue;

@@ -7,6 +7,7 @@
 
 #include "frontier/gauss_legendre.hpp"
 #include "planar/analysis.hpp"
+#include "planar/faces.hpp"
 
 namespace frontier::planar {
 namespace {
@@ -54,29 +55,6 @@ double green_integral(const Track& track, const Vec& centre, double a, double b,
   return total;
 }
 
-// Unit direction in which a piece leaves its end (`at_start`: the end at t0, else the end at t1): the secant
-// to the point of the piece at plane distance rho from that end. All pieces at a vertex are compared at the
-// same distance, so pieces with the same tangent there (a tangential contact, a cusp) are still told apart by
-// how they bend; rho is far below the scale on which curves cross again.
-Vec leaving_direction(const Track& track, const PieceData& piece, bool at_start, double rho) {
-  const std::size_t n = piece.points.size();
-  const Vec origin = at_start ? piece.points.front() : piece.points.back();
-  auto point_at = [&](std::size_t k) { return at_start ? piece.points[k] : piece.points[n - 1 - k]; };
-  auto param_at = [&](std::size_t k) { return at_start ? piece.params[k] : piece.params[n - 1 - k]; };
-  // The first polyline point at least rho away, then bisection on the curve between it and the previous one.
-  std::size_t k = 1;
-  while (k + 1 < n && (point_at(k) - origin).norm() < rho) ++k;
-  double near = param_at(k - 1), far = param_at(k);
-  if ((track.at(far) - origin).norm() > rho) {
-    for (int it = 0; it < 60; ++it) {
-      const double mid = 0.5 * (near + far);
-      ((track.at(mid) - origin).norm() < rho ? near : far) = mid;
-    }
-  }
-  const Vec secant = track.at(far) - origin;
-  return secant.norm() > 0 ? Vec(secant.normalized()) : Vec::Zero();
-}
-
 // The outer pieces that are no duplicates, their integrals, and the state of the chains built from them.
 struct LoopBuilder {
   explicit LoopBuilder(PlanarAnalysis& analysis) : state(analysis) {
@@ -97,7 +75,7 @@ struct LoopBuilder {
   Vec oriented_end(int k) const {
     return state.out.pieces[k].reachable_left ? state.out.pieces[k].end : state.out.pieces[k].begin;
   }
-  double rho(int k) const { return std::min(1e-4 * state.scale, 0.1 * state.pieces[k].box.extent()); }
+  double rho(int k) const { return leaving_distance(state, state.pieces[k]); }
   Vec outgoing(int k) const {
     return leaving_direction(state.tracks[state.pieces[k].track], state.pieces[k],
                              state.out.pieces[k].reachable_left, rho(k));
