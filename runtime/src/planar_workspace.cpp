@@ -40,6 +40,20 @@ void check_options(const PlanarWorkspaceOptions& options) {
   }
 }
 
+// A patch's image under the linear map `plane`: its coefficients, and a Padé form's numerator, mapped.
+Patch projected_patch(const Patch& patch, const Eigen::MatrixXd& plane) {
+  Patch out;
+  out.kind = patch.kind;
+  out.a_max = patch.a_max;
+  out.coefficients = plane * patch.coefficients;
+  if (patch.rational()) {
+    out.numerator = plane * patch.numerator;
+    out.denominator = patch.denominator;
+    out.denominator_floor = patch.denominator_floor;
+  }
+  return out;
+}
+
 }  // namespace
 
 BranchPlanarCurve planar_curve(const Branch& branch, int id, int first_output, int first_input, int inputs) {
@@ -80,17 +94,25 @@ BranchPlanarCurve planar_curve(const Branch& branch, int id, const Eigen::Matrix
     const std::size_t i = it == starts->begin() ? 0 : static_cast<std::size_t>(it - starts->begin()) - 1;
     return std::make_pair(i, std::clamp(x - (*starts)[i], 0.0, b->patches[i].a_max));
   };
+  // The patches projected onto the plane once (the projection is linear, so it commutes with the series and
+  // with a Padé form's numerator): the analysis evaluates the curve some 10^5 times, in two coordinates.
+  auto projected = std::make_shared<std::vector<Patch>>();
+  for (const Patch& patch : branch.patches) projected->push_back(projected_patch(patch, plane));
   BranchPlanarCurve out;
   out.curve.id = id;
   out.curve.length = t;
   out.curve.closed = branch.end == BranchEnd::kClosed;
-  out.curve.point = [b, locate, plane, offset](double x) -> Eigen::Vector2d {
+  out.curve.point = [projected, locate, offset](double x) -> Eigen::Vector2d {
     const auto [i, a] = locate(x);
-    return plane * b->patches[i].at(a) + offset;
+    Eigen::Vector2d p;
+    (*projected)[i].evaluate(a, p.data());
+    return p + offset;
   };
-  out.curve.derivative = [b, locate, plane](double x) -> Eigen::Vector2d {
+  out.curve.derivative = [projected, locate](double x) -> Eigen::Vector2d {
     const auto [i, a] = locate(x);
-    return plane * b->patches[i].derivative(a);
+    Eigen::Vector2d p, d;
+    (*projected)[i].evaluate(a, p.data(), d.data());
+    return d;
   };
   if (inputs > 0) {
     out.curve.inputs = [b, locate, first_input, inputs](double x) -> Eigen::VectorXd {
