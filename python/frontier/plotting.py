@@ -50,8 +50,6 @@ def plot_boundary(boundary, ax=None, points=True, region=True):
         outer = piece.kind == "outer"
         ax.plot(piece.plane[:, 0], piece.plane[:, 1], color=OUTER if outer else INTERIOR,
                 linewidth=1.6 if outer else 0.9, linestyle="-" if outer else "--", zorder=2)
-    if points:
-        _mark_points(ax, boundary)
     x_label, y_label = _axis_labels(boundary)
     ax.set_xlabel(x_label)
     ax.set_ylabel(y_label)
@@ -62,6 +60,8 @@ def plot_boundary(boundary, ax=None, points=True, region=True):
     if boundary.area is not None:
         title += f"  (area {boundary.area:.6f})"
     ax.set_title(title)
+    if points:  # last: the labels are placed in the settled view
+        _mark_points(ax, boundary)
     return ax
 
 
@@ -87,7 +87,69 @@ def _mark_points(ax, boundary):
         placed.append(q)
         colour = DEGENERATE if p.type == "degenerate" else BIFURCATION
         ax.plot(q[0], q[1], "o", color=colour, markersize=4, zorder=3)
-        ax.annotate(str(len(placed)), q, textcoords="offset points", xytext=(3, 3), fontsize=7)
+    _place_labels(ax, placed)
+
+
+_LABEL_SIZE = 7  # points
+# Unit directions of the candidate spots around a marker, the upper right first, as the SVG figures do.
+_DIRECTIONS = [(1, 1), (1, -1), (-1, 1), (-1, -1), (1, 0), (-1, 0), (0, 1), (0, -1)]
+
+
+def _overlaps(a, b):
+    return a.x0 < b.x1 and b.x0 < a.x1 and a.y0 < b.y1 and b.y0 < a.y1
+
+
+def _distance(ring):
+    """How far from its marker, in points, a label of the ring is set: beside the marker, then 5 points out
+    a ring."""
+    return 3.0 + 5.0 * ring
+
+
+def _spot(direction, distance):
+    """The offset in points and the alignment of a label `distance` points from its marker in `direction`."""
+    dx, dy = direction
+    return dict(xytext=(dx * distance, dy * distance),
+                ha="left" if dx > 0 else "right" if dx < 0 else "center",
+                va="bottom" if dy > 0 else "top" if dy < 0 else "center")
+
+
+def _place_labels(ax, points):
+    """Numbers 1, 2, ... beside the markers at `points`, each at the first spot of rings of candidates around
+    its marker, farther out ring by ring, where its text overlaps no marker and no label placed before it; a
+    label set away from its marker gets a thin leader line. The spots are tested on the rendered text in the
+    axes' final pixel coordinates, so the view is settled first."""
+    if not points:
+        return
+    from matplotlib.text import Text
+    from matplotlib.transforms import Bbox
+
+    ax.autoscale_view()
+    ax.apply_aspect()
+    renderer = ax.figure.canvas.get_renderer()
+    radius = 2.5 * ax.figure.dpi / 72.0
+    occupied = [Bbox.from_extents(x - radius, y - radius, x + radius, y + radius)
+                for x, y in ax.transData.transform(np.asarray(points))]
+    spots = [(ring, d) for ring in range(6) for d in _DIRECTIONS]
+    leader = dict(arrowstyle="-", linewidth=0.4, color="#555555", shrinkA=0, shrinkB=2)
+    for number, point in enumerate(points, start=1):
+        trial = ax.annotate(str(number), point, xytext=(0, 0), textcoords="offset points",
+                            fontsize=_LABEL_SIZE)
+        chosen = (0, _DIRECTIONS[0])  # crowded all round: the first spot
+        for ring, direction in spots:
+            spot = _spot(direction, _distance(ring))
+            trial.xyann = spot["xytext"]
+            trial.set_ha(spot["ha"])
+            trial.set_va(spot["va"])
+            trial.update_positions(renderer)
+            if not any(_overlaps(Text.get_window_extent(trial, renderer), other) for other in occupied):
+                chosen = (ring, direction)
+                break
+        trial.remove()
+        ring, direction = chosen
+        label = ax.annotate(str(number), point, textcoords="offset points", fontsize=_LABEL_SIZE, zorder=4,
+                            arrowprops=leader if ring > 0 else None, **_spot(direction, _distance(ring)))
+        label.update_positions(renderer)
+        occupied.append(Text.get_window_extent(label, renderer))
 
 
 def plot_surface(surface, ax=None, interior=True):
