@@ -35,16 +35,17 @@
 //  6. Classification (faces.cpp, classification.cpp): the pieces cut the plane into faces, and reachability
 //     is a property of a face. Each piece run forwards and backwards gives two half-edges; at each vertex the
 //     next half-edge is the next one clockwise, so the half-edges fall into cycles, each with one face on its
-//     left. A face is tested at `classification_points` points offset by `side_offset` to the left of its
-//     longest sides (the middles first); the offset shrinks to a quarter of the distance to the nearest other
-//     curve and a tenth of the distance to the side's ends, so that a test point never lands beyond a curve
-//     that leaves this one tangentially or meets it at an end. The majority decides. Every other side is then
-//     tested once at its middle, searching near its hint only when the face is unreachable (inverse
-//     kinematics that fails from every start is the costly test, and now runs a few times a face rather than
-//     a few times a piece). A face whose tests disagree (a gap in its boundary joins two faces, or a test
-//     missed) is noted, and each side on it is classified by the majority of its own test points. A piece
-//     reachable on exactly one side is outer; both: interior barrier; neither: a piece of zero thickness,
-//     noted and treated as interior.
+//     left. Ends closer than a hundredth of the side offset are one vertex, and a piece shorter than that is
+//     no edge: it is classified by its own test points. A face is tested at `classification_points` points
+//     offset by `side_offset` to the left of its longest sides (the middles first); the offset shrinks to a
+//     quarter of the distance to the nearest other curve and a tenth of the distance to the side's ends, so
+//     that a test point never lands beyond a curve that leaves this one tangentially or meets it at an end.
+//     The majority decides. Every other side is then tested once at its middle, searching near its hint only
+//     when the face is unreachable (inverse kinematics that fails from every start is the costly test, and
+//     runs a few times a face rather than a few times a piece). A face whose tests disagree (a gap in its
+//     boundary joins two faces, or a test missed) is noted, and each side on it is classified by the majority
+//     of its own test points. A piece reachable on exactly one side is outer; both: interior barrier;
+//     neither: a piece of zero thickness, noted and treated as interior.
 //  7. Loops (loops.cpp): outer pieces oriented with the reachable side on the left and chained end to end; at
 //     a vertex with several ways on, the first outgoing piece clockwise from the reverse of the incoming
 //     direction (the next edge of the face on the left), directions compared at the same small distance from

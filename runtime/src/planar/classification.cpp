@@ -219,8 +219,10 @@ void classify_pieces(PlanarAnalysis& state) {
   std::vector<FaceVerdict> verdicts;
   for (const std::vector<HalfEdge>& cycle : faces.cycles)
     verdicts.push_back(classify_face(state, cycle, fractions, plane_length));
+  // A side on no cycle (a piece too short to be an edge) or on a mixed face, by its own test points.
   const auto reachable = [&](int cycle, const HalfEdge& side) {
-    return verdicts[cycle].mixed ? side_reachable(state, side, fractions) : verdicts[cycle].reachable;
+    return cycle < 0 || verdicts[cycle].mixed ? side_reachable(state, side, fractions)
+                                              : verdicts[cycle].reachable;
   };
   for (int k = 0; k < n; ++k) {
     if (state.out.pieces[k].duplicate_of >= 0) continue;

@@ -15,6 +15,7 @@ struct Ends {
   std::vector<Vec> point;
   std::vector<double> angle;  // of the direction in which the piece leaves the end
   std::vector<bool> present;  // false for a duplicate's ends
+  std::vector<bool> edge;     // the piece is an edge of the arrangement (is_edge)
 };
 
 Ends piece_ends(const PlanarAnalysis& state) {
@@ -23,6 +24,7 @@ Ends piece_ends(const PlanarAnalysis& state) {
   ends.point.assign(2 * n, Vec::Zero());
   ends.angle.assign(2 * n, 0.0);
   ends.present.assign(2 * n, false);
+  ends.edge.assign(2 * n, false);
   for (std::size_t k = 0; k < n; ++k) {
     if (state.out.pieces[k].duplicate_of >= 0) continue;
     const PieceData& piece = state.pieces[k];
@@ -34,6 +36,7 @@ Ends piece_ends(const PlanarAnalysis& state) {
       ends.point[e] = at_start ? piece.points.front() : piece.points.back();
       ends.angle[e] = std::atan2(d.y(), d.x());
       ends.present[e] = true;
+      ends.edge[e] = is_edge(state, static_cast<int>(k));
     }
   }
   return ends;
@@ -44,8 +47,21 @@ int find_root(std::vector<int>& parent, int i) {
   return i;
 }
 
-// The vertices: ends within the join tolerance of each other, grouped transitively (so that every end is at
-// exactly one vertex), each vertex's ends in counter-clockwise order of their directions.
+// Groups ends within `distance` of each other: `order` holds the ends sorted by x.
+void join_within(const Ends& ends, const std::vector<int>& order, double distance, std::vector<int>& parent) {
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    for (std::size_t j = i + 1; j < order.size(); ++j) {
+      const Vec& a = ends.point[order[i]];
+      const Vec& b = ends.point[order[j]];
+      if (b.x() - a.x() > distance) break;
+      if ((a - b).norm() <= distance) parent[find_root(parent, order[i])] = find_root(parent, order[j]);
+    }
+  }
+}
+
+// The vertices: ends within the vertex resolution of each other, grouped transitively (so that every end is
+// at exactly one vertex), and the two ends of a piece too short to be an edge; each vertex's edge ends in
+// counter-clockwise order of their directions.
 std::vector<std::vector<int>> vertices(const PlanarAnalysis& state, const Ends& ends) {
   const int n = static_cast<int>(ends.point.size());
   std::vector<int> order;
@@ -56,16 +72,13 @@ std::vector<std::vector<int>> vertices(const PlanarAnalysis& state, const Ends& 
   });
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    for (std::size_t j = i + 1; j < order.size(); ++j) {
-      const Vec& a = ends.point[order[i]];
-      const Vec& b = ends.point[order[j]];
-      if (b.x() - a.x() > state.join) break;
-      if ((a - b).norm() <= state.join) parent[find_root(parent, order[i])] = find_root(parent, order[j]);
-    }
-  }
+  join_within(ends, order, vertex_resolution(state), parent);
+  // A piece too short to be an edge joins the vertices at its ends into one, and has no place in it.
+  for (int e : order)
+    if (!ends.edge[e]) parent[find_root(parent, e)] = find_root(parent, e ^ 1);
   std::vector<std::vector<int>> by_root(n);
-  for (int e : order) by_root[find_root(parent, e)].push_back(e);
+  for (int e : order)
+    if (ends.edge[e]) by_root[find_root(parent, e)].push_back(e);
   std::vector<std::vector<int>> out;
   for (std::vector<int>& v : by_root) {
     if (v.empty()) continue;
@@ -93,6 +106,14 @@ std::vector<int> successors(const std::vector<std::vector<int>>& at_vertex, std:
 }
 
 }  // namespace
+
+double vertex_resolution(const PlanarAnalysis& state) {
+  return std::max(state.join, kVertexResolution * state.options.side_offset * state.scale);
+}
+
+bool is_edge(const PlanarAnalysis& state, int k) {
+  return state.out.pieces[k].duplicate_of < 0 && state.pieces[k].box.extent() > vertex_resolution(state);
+}
 
 double leaving_distance(const PlanarAnalysis& state, const PieceData& piece) {
   return std::min(1e-4 * state.scale, 0.1 * piece.box.extent());
