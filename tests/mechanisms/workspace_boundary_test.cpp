@@ -369,11 +369,15 @@ TEST(WorkspaceBoundary, EverythingWrittenOfASliceSatisfiesItsSystemWithinItsBoun
 // Other link lengths through the parameters, where the declared start (7, 0, ...) solves nothing: starts
 // are found as if none were declared (and a note says so), and the area is that of an exact polar
 // integral of the reachable set (area_oracles.hpp), to the accuracy of the area quadrature on the patches.
+// Every face of the arrangement is classified as a whole: no face has sides that disagree (at l = (4, 2.5,
+// 1) the cuts next to a bifurcation point, a few join tolerances apart, once let the outside leak into the
+// workspace, and every side on it was searched by inverse kinematics).
 TEST(WorkspaceBoundary, RrrAtOtherLinkLengthsHasTheAreaOfItsExactIntegral) {
   const auto& m = frontier::find_mechanism("rrr");
   const Eigen::Vector3d lower = Eigen::Vector3d::Constant(-M_PI / 3), upper = -lower;
-  for (const Eigen::Vector3d& l : {Eigen::Vector3d(3, 2, 1), Eigen::Vector3d(5, 2.5, 1.5),
-                                   Eigen::Vector3d(4.5, 2.2, 1.2), Eigen::Vector3d(5, 2, 1)}) {
+  for (const Eigen::Vector3d& l :
+       {Eigen::Vector3d(3, 2, 1), Eigen::Vector3d(5, 2.5, 1.5), Eigen::Vector3d(4.5, 2.2, 1.2),
+        Eigen::Vector3d(5, 2, 1), Eigen::Vector3d(4, 2.5, 1)}) {
     SCOPED_TRACE(::testing::Message() << "l = " << l.transpose());
     frontier::BoundaryRequest request;
     request.parameters = {{"l1", l[0]}, {"l2", l[1]}, {"l3", l[2]}};
@@ -384,8 +388,10 @@ TEST(WorkspaceBoundary, RrrAtOtherLinkLengthsHasTheAreaOfItsExactIntegral) {
     EXPECT_NEAR(b.planar->area, exact, 1e-9 * exact);
     EXPECT_LE(b.max_residual, b.residual_bound);
     bool noted = false;
-    for (const std::string& n : b.notes)
+    for (const std::string& n : b.notes) {
       noted = noted || n.rfind("the declared start point does not solve", 0) == 0;
+      EXPECT_EQ(n.find("disagree on reachability"), std::string::npos) << n;
+    }
     EXPECT_EQ(noted, l != Eigen::Vector3d(4, 2, 1));
   }
 }
