@@ -114,52 +114,54 @@ TEST(InverseKinematics, IsDeterministic) {
   EXPECT_EQ(*va, *vb);
 }
 
-TEST(InverseKinematics, AHintFromTheNearbyBoundaryPointSavesWork) {
-  // A point just inside the outer arc (q2 at its lower limit, v2 = -pi/2): from that sample's v the solve
-  // takes a few residual evaluations; from the fixed starts it takes more.
+// The RR solver counting its residual evaluations, and the sample of the outer arc (q2 at its lower limit,
+// v2 = -pi/2) at q1 = 0.3, with that sample's v as the hint.
+struct CountedRR {
+  CountedRR() = default;
+  CountedRR(const CountedRR&) = delete;  // the solver's residual counts into this object
+  CountedRR& operator=(const CountedRR&) = delete;
+
   int calls = 0;
-  const LoopResidual counted = [&calls](const double* u, const double* v, double* R) {
-    ++calls;
-    kRR(u, v, R);
-  };
-  const InverseKinematics ik(counted, 2, 2, 2);
+  const InverseKinematics ik{[this](const double* u, const double* v, double* R) {
+                               ++calls;
+                               kRR(u, v, R);
+                             },
+                             2, 2, 2};
   const double q1 = 0.3;
   const Eigen::Vector2d p = rr_point(q1, M_PI / 6);
-  const Eigen::VectorXd u = p - kSideOffset * p.normalized();
   const Eigen::VectorXd hint = Eigen::Vector2d(std::asin((q1 - kC1) / kR1), -M_PI / 2);
-  const auto with_hint = ik.solve(u, &hint);
-  const int calls_with_hint = calls;
-  calls = 0;
-  const auto without = ik.solve(u);
+};
+
+TEST(InverseKinematics, AHintFromTheNearbyBoundaryPointSavesWork) {
+  // A point just inside the outer arc: from the sample's v the solve takes a few residual evaluations; from
+  // the fixed starts it takes more.
+  CountedRR rr;
+  const Eigen::VectorXd u = rr.p - kSideOffset * rr.p.normalized();
+  const auto with_hint = rr.ik.solve(u, &rr.hint);
+  const int calls_with_hint = rr.calls;
+  rr.calls = 0;
+  const auto without = rr.ik.solve(u);
   ASSERT_TRUE(with_hint && without);
   EXPECT_LE(residual_norm(kRR, u, *with_hint, 2), kTolerance);
-  EXPECT_LT(calls_with_hint, calls);
+  EXPECT_LT(calls_with_hint, rr.calls);
   // The answer from the hint is the configuration next to the hint (sin v2 slightly above -1).
-  EXPECT_NEAR(kC1 + kR1 * std::sin((*with_hint)[0]), q1, 1e-2);
+  EXPECT_NEAR(kC1 + kR1 * std::sin((*with_hint)[0]), rr.q1, 1e-2);
 }
 
 TEST(InverseKinematics, ASearchNearTheHintFindsANearbyPointForAFractionOfAFullSearch) {
   // reachable_near() tries the hint and its perturbed copies only: it reaches the point just inside the outer
   // arc beside the hint's sample. A point just outside is unreachable either way, and the search near the
   // hint takes a fraction of the residual evaluations of the full search, which tries every fixed start.
-  int calls = 0;
-  const LoopResidual counted = [&calls](const double* u, const double* v, double* R) {
-    ++calls;
-    kRR(u, v, R);
-  };
-  const InverseKinematics ik(counted, 2, 2, 2);
-  const double q1 = 0.3;
-  const Eigen::Vector2d p = rr_point(q1, M_PI / 6);
-  const Eigen::VectorXd hint = Eigen::Vector2d(std::asin((q1 - kC1) / kR1), -M_PI / 2);
-  EXPECT_TRUE(ik.reachable_near(p - kSideOffset * p.normalized(), hint));
-  const Eigen::VectorXd outside = p + kSideOffset * p.normalized();
-  calls = 0;
-  EXPECT_FALSE(ik.reachable_near(outside, hint));
-  const int near_calls = calls;
-  calls = 0;
-  EXPECT_FALSE(ik.reachable(outside, &hint));
-  EXPECT_LT(5 * near_calls, calls);
-  EXPECT_THROW(ik.reachable_near(Eigen::Vector3d::Zero(), hint), std::invalid_argument);
+  CountedRR rr;
+  EXPECT_TRUE(rr.ik.reachable_near(rr.p - kSideOffset * rr.p.normalized(), rr.hint));
+  const Eigen::VectorXd outside = rr.p + kSideOffset * rr.p.normalized();
+  rr.calls = 0;
+  EXPECT_FALSE(rr.ik.reachable_near(outside, rr.hint));
+  const int near_calls = rr.calls;
+  rr.calls = 0;
+  EXPECT_FALSE(rr.ik.reachable(outside, &rr.hint));
+  EXPECT_LT(5 * near_calls, rr.calls);
+  EXPECT_THROW(rr.ik.reachable_near(Eigen::Vector3d::Zero(), rr.hint), std::invalid_argument);
 }
 
 TEST(InverseKinematics, SolvesARedundantArmWithMoreInputsThanEquations) {
