@@ -93,29 +93,7 @@ double horner(const std::vector<double>& q, double a) {
 }  // namespace
 
 double Branch::arclength_in_patch(std::size_t i, double a) const {
-  const Patch& p = patches[i];
-  double s = 0.0;
-  const double h = a / kQuadraturePieces;
-  if (i < speed2_.size() && !speed2_[i].empty()) {
-    const std::vector<double>& q = speed2_[i];
-    for (int piece = 0; piece < kQuadraturePieces; ++piece) {
-      const double mid = h * (piece + 0.5);
-      for (int g = 0; g < kGaussLegendrePoints; ++g)
-        s += kGaussLegendreWeights[g] * 0.5 * h *
-             std::sqrt(std::max(0.0, horner(q, mid + 0.5 * h * kGaussLegendreNodes[g])));
-    }
-    return s;
-  }
-  // A patch put in `patches` without append(), or whose polynomial overflowed: the derivative itself.
-  Eigen::VectorXd U(p.coefficients.rows()), dU(p.coefficients.rows());
-  for (int piece = 0; piece < kQuadraturePieces; ++piece) {
-    const double mid = h * (piece + 0.5);
-    for (int g = 0; g < kGaussLegendrePoints; ++g) {
-      p.evaluate(mid + 0.5 * h * kGaussLegendreNodes[g], U.data(), dU.data());
-      s += kGaussLegendreWeights[g] * 0.5 * h * dU.norm();
-    }
-  }
-  return s;
+  return arclength_by_pieces(i, 0.0, a, kQuadraturePieces);
 }
 
 void Branch::append(Patch p) {
@@ -151,6 +129,8 @@ Eigen::VectorXd Branch::at(double s) const {
 
 double Branch::speed(std::size_t i, double a) const {
   if (i < speed2_.size() && !speed2_[i].empty()) return std::sqrt(std::max(0.0, horner(speed2_[i], a)));
+  // A patch put in `patches` without append(), or a Padé patch (whose speed is no polynomial): the
+  // derivative itself.
   return patches[i].derivative(a).norm();
 }
 
@@ -159,6 +139,10 @@ double Branch::arclength_between(std::size_t i, double a0, double a1) const {
   const double a_max = patches[i].a_max;
   const int pieces =
       a_max > 0 ? std::max(1, static_cast<int>(std::ceil(kQuadraturePieces * (a1 - a0) / a_max))) : 1;
+  return arclength_by_pieces(i, a0, a1, pieces);
+}
+
+double Branch::arclength_by_pieces(std::size_t i, double a0, double a1, int pieces) const {
   const double h = (a1 - a0) / pieces;
   double s = 0.0;
   for (int piece = 0; piece < pieces; ++piece) {

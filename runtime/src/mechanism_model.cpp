@@ -101,17 +101,15 @@ int MechanismModel::dimension(Singularity kind) const {
   return (kind == Singularity::kSerial ? sizes_.outputs : sizes_.inputs) - 1;
 }
 
-Residual MechanismModel::boundary(const std::vector<double>& parameters, const std::vector<Slice>& slices,
-                                  Singularity kind) const {
+const MechanismModel::System& MechanismModel::checked_system(const std::vector<double>& parameters,
+                                                             const std::vector<Slice>& slices,
+                                                             Singularity kind) const {
   const System& system = this->system(kind);
   if (!system) {
     throw MechanismError("'" + name_ + "' has no " + to_string(kind) + "-singularity system: add it with " +
                          "add_workspace_mechanism(... WRT " + (kind == Singularity::kSerial ? "v" : "u") +
                          ")");
   }
-  const int directions = kind == Singularity::kParallel ? sizes_.outputs : sizes_.inputs;
-  const int base = sizes_.equations + directions + 1;
-  const int n = unknowns();
   if (dimension(kind) != 1 + static_cast<int>(slices.size())) {
     throw MechanismError(
         "the " + std::string(to_string(kind)) + "-singularity system of '" + name_ +
@@ -127,6 +125,15 @@ Residual MechanismModel::boundary(const std::vector<double>& parameters, const s
     if (s.a.size() != sizes_.outputs)
       throw MechanismError("a slice equation must have one coefficient per output");
   }
+  return system;
+}
+
+Residual MechanismModel::boundary(const std::vector<double>& parameters, const std::vector<Slice>& slices,
+                                  Singularity kind) const {
+  const System& system = checked_system(parameters, slices, kind);
+  const int directions = kind == Singularity::kParallel ? sizes_.outputs : sizes_.inputs;
+  const int base = sizes_.equations + directions + 1;
+  const int n = unknowns();
   const int nu = sizes_.outputs;
   // The slice equations a·u - c, appended after the boundary system, on either scalar type.
   auto append_slices = [slices, base, nu](const auto* U, auto* R) {
@@ -165,11 +172,10 @@ Eigen::MatrixXd MechanismModel::boundary_parameter_jacobian(const std::vector<do
                                                             const std::vector<Slice>& slices,
                                                             Singularity kind,
                                                             const Eigen::VectorXd& U) const {
-  const Residual R = boundary(parameters, slices, kind);  // checks the kind, the sizes and the slices
-  const int rows = R.equations(), np = sizes_.parameters;
+  const System& system = checked_system(parameters, slices, kind);
+  const int rows = unknowns() - 1, np = sizes_.parameters;  // the equations of boundary()
   Eigen::MatrixXd Rp = Eigen::MatrixXd::Zero(rows, np);
   if (np == 0) return Rp;
-  const System& system = this->system(kind);
   if (system.parameter_jacobian) {
     system.parameter_jacobian(U.data(), parameters.data(), Rp.data(), rows);
     return Rp;

@@ -115,6 +115,8 @@ class Branch {
   // |dU/da| of patch i at a, and the arclength of patch i between a0 and a1 by one Gauss-Legendre rule.
   double speed(std::size_t i, double a) const;
   double arclength_between(std::size_t i, double a0, double a1) const;
+  // The same in `pieces` equal parts, each by the Gauss-Legendre rule.
+  double arclength_by_pieces(std::size_t i, double a0, double a1, int pieces) const;
   std::vector<double> starts_;   // arclength at each patch start
   std::vector<double> lengths_;  // arclength of each patch, by quadrature once when it is appended
   // |dU/da|² of each appended patch as a polynomial in a (degree 2K - 2, from the Gram matrix of the

@@ -140,6 +140,10 @@ class MechanismModel {
   MechanismSpec spec_;
   Sizes sizes_;
   const System& system(Singularity kind) const { return kind == Singularity::kSerial ? serial_ : parallel_; }
+  // The system of `kind`, once the kind, the parameters and the slices are checked to fit it (a
+  // MechanismError otherwise).
+  const System& checked_system(const std::vector<double>& parameters, const std::vector<Slice>& slices,
+                               Singularity kind) const;
   System serial_, parallel_;
   Loop loop_;
   LoopJacobian loop_jacobian_;

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "planar/analysis.hpp"
 #include "planar/faces.hpp"
@@ -71,11 +73,25 @@ struct SideTest {
   double offset = 0;
 };
 
-SideTest test_side(const PlanarAnalysis& state, const PieceData& piece, double f, bool left,
-                   ReachSearch search) {
+// What every test of the classification reads: the analysis, the fractions of a side's length at which a face
+// is tested, and each piece's length in the plane (built once: a piece is tested several times).
+struct Tests {
+  Tests(PlanarAnalysis& analysis, std::vector<double> at) : state(analysis), fractions(std::move(at)) {
+    for (const PieceData& piece : state.pieces) lengths.emplace_back(piece);
+  }
+
+  PlanarAnalysis& state;
+  const std::vector<double> fractions;
+  std::vector<PlaneLength> lengths;
+};
+
+SideTest test_side(const Tests& tests, const HalfEdge& side, double f, ReachSearch search) {
+  const PlanarAnalysis& state = tests.state;
   const PlanarWorkspaceOptions& options = state.options;
+  const PlaneLength& length = tests.lengths[side.piece];
+  const PieceData& piece = length.piece;
+  const bool left = side.forward;
   const Track& track = state.tracks[piece.track];
-  const PlaneLength length(piece);
   const double t = length.parameter_at(f);
   // The offset stays well below the distance to the piece's ends and to every other curve, so that the test
   // point is beside this piece and not beyond a curve that meets it at an end or runs close beside it (a
@@ -101,10 +117,6 @@ SideTest test_side(const PlanarAnalysis& state, const PieceData& piece, double f
   return test;
 }
 
-SideTest test_side(const PlanarAnalysis& state, const HalfEdge& side, double f, ReachSearch search) {
-  return test_side(state, state.pieces[side.piece], f, side.forward, search);
-}
-
 std::string side_name(const PlanarAnalysis& state, const HalfEdge& side) {
   return std::string(side.forward ? "left" : "right") + " of piece " + std::to_string(side.piece) + " of " +
          state.tracks[state.pieces[side.piece].track].name();
@@ -121,13 +133,13 @@ struct FaceVerdict {
 // The face of `cycle` tested at `fractions.size()` points beside its longest sides, the middles first (a face
 // bounded by one closed curve is tested at several points along it); `primary` gets the sides whose middles
 // were tested.
-FaceVerdict test_face(const PlanarAnalysis& state, const std::vector<HalfEdge>& sides,
-                      const std::vector<double>& fractions, std::vector<bool>& primary) {
+FaceVerdict test_face(const Tests& tests, const std::vector<HalfEdge>& sides, std::vector<bool>& primary) {
+  const std::vector<double>& fractions = tests.fractions;
   FaceVerdict verdict;
   const int wanted = static_cast<int>(fractions.size());
   for (std::size_t j = 0; j < fractions.size() && verdict.tested < wanted; ++j) {
     for (std::size_t i = 0; i < sides.size() && verdict.tested < wanted; ++i) {
-      const SideTest test = test_side(state, sides[i], fractions[j], ReachSearch::kEverywhere);
+      const SideTest test = test_side(tests, sides[i], fractions[j], ReachSearch::kEverywhere);
       if (!test.made) continue;
       if (j == 0) primary[i] = true;
       verdict.smallest_offset = std::min(verdict.smallest_offset, test.offset);
@@ -143,33 +155,32 @@ FaceVerdict test_face(const PlanarAnalysis& state, const std::vector<HalfEdge>& 
 // Every other side of the face tested once, at its middle, for agreement with the verdict. Beside a
 // reachable face the test searches everywhere (it converges at once from the side's hint); beside an
 // unreachable one, near the hint only, which is cheap and finds the reachable side of a gap.
-bool sides_agree(const PlanarAnalysis& state, const std::vector<HalfEdge>& sides,
-                 const std::vector<bool>& primary, bool reachable) {
+bool sides_agree(const Tests& tests, const std::vector<HalfEdge>& sides, const std::vector<bool>& primary,
+                 bool reachable) {
   const ReachSearch search = reachable ? ReachSearch::kEverywhere : ReachSearch::kNearHint;
   for (std::size_t i = 0; i < sides.size(); ++i) {
     if (primary[i]) continue;
-    const SideTest test = test_side(state, sides[i], 0.5, search);
+    const SideTest test = test_side(tests, sides[i], 0.5, search);
     if (test.made && test.reachable != reachable) return false;
   }
   return true;
 }
 
 // The sides of a face, longest first.
-std::vector<HalfEdge> longest_first(const std::vector<HalfEdge>& cycle,
-                                    const std::vector<double>& plane_length) {
+std::vector<HalfEdge> longest_first(const Tests& tests, const std::vector<HalfEdge>& cycle) {
   std::vector<HalfEdge> sides = cycle;
   std::stable_sort(sides.begin(), sides.end(), [&](const HalfEdge& a, const HalfEdge& b) {
-    return plane_length[a.piece] > plane_length[b.piece];
+    return tests.lengths[a.piece].total() > tests.lengths[b.piece].total();
   });
   return sides;
 }
 
-FaceVerdict classify_face(PlanarAnalysis& state, const std::vector<HalfEdge>& cycle,
-                          const std::vector<double>& fractions, const std::vector<double>& plane_length) {
-  const std::vector<HalfEdge> sides = longest_first(cycle, plane_length);
+FaceVerdict classify_face(const Tests& tests, const std::vector<HalfEdge>& cycle) {
+  PlanarAnalysis& state = tests.state;
+  const std::vector<HalfEdge> sides = longest_first(tests, cycle);
   std::vector<bool> primary(sides.size(), false);
-  FaceVerdict verdict = test_face(state, sides, fractions, primary);
-  if (!verdict.mixed) verdict.mixed = !sides_agree(state, sides, primary, verdict.reachable);
+  FaceVerdict verdict = test_face(tests, sides, primary);
+  if (!verdict.mixed) verdict.mixed = !sides_agree(tests, sides, primary, verdict.reachable);
   const std::string name = "the face on the " + side_name(state, cycle.front()) + " (" +
                            std::to_string(cycle.size()) + " piece sides)";
   if (verdict.tested > 0 && verdict.smallest_offset < 1e-3 * state.options.side_offset * state.scale) {
@@ -185,10 +196,10 @@ FaceVerdict classify_face(PlanarAnalysis& state, const std::vector<HalfEdge>& cy
 }
 
 // A side of a mixed face, by the majority of its own test points.
-bool side_reachable(const PlanarAnalysis& state, const HalfEdge& side, const std::vector<double>& fractions) {
+bool side_reachable(const Tests& tests, const HalfEdge& side) {
   int tested = 0, reachable = 0;
-  for (double f : fractions) {
-    const SideTest test = test_side(state, side, f, ReachSearch::kEverywhere);
+  for (double f : tests.fractions) {
+    const SideTest test = test_side(tests, side, f, ReachSearch::kEverywhere);
     if (!test.made) continue;
     ++tested;
     reachable += test.reachable ? 1 : 0;
@@ -211,18 +222,14 @@ void set_kind(PlanarAnalysis& state, int k) {
 }  // namespace
 
 void classify_pieces(PlanarAnalysis& state) {
-  const std::vector<double> fractions = test_fractions(state.options.classification_points);
+  const Tests tests(state, test_fractions(state.options.classification_points));
   const int n = static_cast<int>(state.pieces.size());
-  std::vector<double> plane_length(n);
-  for (int k = 0; k < n; ++k) plane_length[k] = PlaneLength(state.pieces[k]).total();
   const FaceCycles faces = trace_faces(state);
   std::vector<FaceVerdict> verdicts;
-  for (const std::vector<HalfEdge>& cycle : faces.cycles)
-    verdicts.push_back(classify_face(state, cycle, fractions, plane_length));
+  for (const std::vector<HalfEdge>& cycle : faces.cycles) verdicts.push_back(classify_face(tests, cycle));
   // A side on no cycle (a piece too short to be an edge) or on a mixed face, by its own test points.
   const auto reachable = [&](int cycle, const HalfEdge& side) {
-    return cycle < 0 || verdicts[cycle].mixed ? side_reachable(state, side, fractions)
-                                              : verdicts[cycle].reachable;
+    return cycle < 0 || verdicts[cycle].mixed ? side_reachable(tests, side) : verdicts[cycle].reachable;
   };
   for (int k = 0; k < n; ++k) {
     if (state.out.pieces[k].duplicate_of >= 0) continue;
