@@ -11,6 +11,7 @@
 
 #include "frontier/bifurcation.hpp"
 #include "frontier/gauss_legendre.hpp"
+#include "numerics/golden_section.hpp"
 
 namespace frontier {
 
@@ -460,17 +461,9 @@ class CorankMonitor {
       const Patch& p = branch.patches[patch];
       if (p.kind == Patch::Kind::kBridge || hi <= lo) return;
       auto f = [&](double a) { return second_smallest_singular_value(residual_, p.at(a), nullptr); };
-      constexpr double kGolden = 0.6180339887498949;
-      double x1 = hi - kGolden * (hi - lo), x2 = lo + kGolden * (hi - lo);
-      double f1 = f(x1), f2 = f(x2);
-      for (int it = 0; it < 80 && hi - lo > 1e-15 * (1.0 + std::fabs(hi)); ++it) {
-        if (f1 < f2) {
-          hi = x2, x2 = x1, f2 = f1, x1 = hi - kGolden * (hi - lo), f1 = f(x1);
-        } else {
-          lo = x1, x1 = x2, f1 = f2, x2 = lo + kGolden * (hi - lo), f2 = f(x2);
-        }
-      }
-      const double a = 0.5 * (lo + hi), value = f(a);
+      numerics::GoldenSection search;
+      search.max_iterations = 80;
+      const double a = numerics::golden_section_minimum(f, lo, hi, search), value = f(a);
       if (value < best_value) best_value = value, best_a = a, best_patch = patch;
     };
     if (left.patch == mid.patch) {

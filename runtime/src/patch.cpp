@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "frontier/pade.hpp"
+#include "numerics/golden_section.hpp"
 
 namespace frontier {
 
@@ -234,25 +235,9 @@ double Patch::closest_parameter(const Eigen::VectorXd& point, double lo, double 
   }
   // No sign change of the slope: the minimum is at an end of the bracket, or the distance is not unimodal
   // there. Golden-section search, one new evaluation per step.
-  constexpr double kGolden = 0.6180339887498949;
-  double m1 = right - kGolden * (right - left), m2 = left + kGolden * (right - left);
-  double f1 = distance2(m1), f2 = distance2(m2);
-  for (int it = 0; it < 100 && right - left > 1e-16 * (1.0 + std::fabs(right)); ++it) {
-    if (f1 < f2) {
-      right = m2;
-      m2 = m1;
-      f2 = f1;
-      m1 = right - kGolden * (right - left);
-      f1 = distance2(m1);
-    } else {
-      left = m1;
-      m1 = m2;
-      f1 = f2;
-      m2 = left + kGolden * (right - left);
-      f2 = distance2(m2);
-    }
-  }
-  return 0.5 * (left + right);
+  numerics::GoldenSection search;
+  search.width = 1e-16;
+  return numerics::golden_section_minimum(distance2, left, right, search);
 }
 
 std::optional<Eigen::VectorXd> tangent_at(const Eigen::MatrixXd& J, const Eigen::VectorXd& previous) {

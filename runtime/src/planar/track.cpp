@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "numerics/golden_section.hpp"
+
 namespace frontier::planar {
 
 double refine_closest(const Track& track, const Vec& x, double t, double lo, double hi) {
@@ -92,26 +94,14 @@ void find_folds(Track& track, double fold_speed) {
       brackets.emplace_back(track.s[n - 2] - track.L, track.s[1]);
   }
   auto f = [&](double t) { return track.curve->derivative(track.wrap(t)).norm(); };
+  numerics::GoldenSection search;
+  search.max_iterations = 200;
+  search.width = 1e-15;
+  search.reference = track.L;
+  search.relative = false;
+  search.ties_left = true;
   for (auto [a, b] : brackets) {
-    constexpr double kGolden = 0.6180339887498949;
-    double x1 = b - kGolden * (b - a), x2 = a + kGolden * (b - a);
-    double f1 = f(x1), f2 = f(x2);
-    for (int it = 0; it < 200 && b - a > 1e-15 * track.L; ++it) {
-      if (f1 <= f2) {
-        b = x2;
-        x2 = x1;
-        f2 = f1;
-        x1 = b - kGolden * (b - a);
-        f1 = f(x1);
-      } else {
-        a = x1;
-        x1 = x2;
-        f1 = f2;
-        x2 = a + kGolden * (b - a);
-        f2 = f(x2);
-      }
-    }
-    const double t = track.wrap(0.5 * (a + b));
+    const double t = track.wrap(numerics::golden_section_minimum(f, a, b, search));
     if (f(t) > threshold) continue;
     if (!track.closed && (t <= kSameParameter * track.L || t >= (1 - kSameParameter) * track.L)) continue;
     bool seen = false;
