@@ -430,7 +430,8 @@ void print_surface(const CommonArgs& args, const frontier::MechanismModel& mecha
     fmt::print("{:<22} {:.9f} +- {:.1e} (slice areas over z, {} breakpoints, {} slices more, {:.1f} s)\n",
                "volume", surface.volume, surface.volume_error, surface.breakpoints.size(),
                surface.volume_slices, surface.seconds_volume);
-    fmt::print("{:<22} {:.6f}\n", "mesh volume", surface.mesh_volume);
+    fmt::print("{:<22} {:.6f} (the mesh is within {:.2e} of the traced loops, asked {:.2e})\n", "mesh volume",
+               surface.mesh_volume, surface.mesh_error, surface.mesh_tolerance);
     for (std::size_t k = 0; k < d_volume.d_volume.size(); ++k) {
       fmt::print("{:<22} {:.9g} +- {:.1e}\n", "d volume / d " + mechanism.spec().parameters[k].name,
                  d_volume.d_volume[k], d_volume.error[k]);
@@ -440,7 +441,8 @@ void print_surface(const CommonArgs& args, const frontier::MechanismModel& mecha
 }
 
 // frontier surface: the slices at placed levels lofted into a mesh, the volume, and their files.
-int run_surface(const CommonArgs& args, int count, bool parallel) {
+int run_surface(const CommonArgs& args, const frontier::jobs::SurfaceArgs& surface_args) {
+  const bool parallel = surface_args.parallel;
   int code = kOk;
   const std::optional<Prepared> p = prepare(args, code);
   if (!p) return code;
@@ -452,7 +454,7 @@ int run_surface(const CommonArgs& args, int count, bool parallel) {
   }
   if (!args.quiet)
     fmt::print(stderr, "frontier: {} of '{}' from {} z levels\n",
-               parallel ? "parallel-singularity surface" : "surface", args.name, count);
+               parallel ? "parallel-singularity surface" : "surface", args.name, surface_args.levels);
   auto progress = [&](const frontier::WorkspaceBoundary& b, const frontier::SliceSummary& summary) {
     if (args.quiet) return;
     const char* state = summary.too_small    ? "  (below the surface's resolution: taken as beyond its ends)"
@@ -466,7 +468,7 @@ int run_surface(const CommonArgs& args, int count, bool parallel) {
     }
   };
   const frontier::jobs::Surface s =
-      frontier::jobs::surface(mechanism, options_for(args, *p), count, parallel, progress);
+      frontier::jobs::surface(mechanism, options_for(args, *p), surface_args, progress);
   const nlohmann::json doc = frontier::jobs::surface_json(mechanism, s);
   if (!write_all(p->dir, surface_files(p->dir, mechanism, s.surface, parallel, doc))) return kOutput;
   print_surface(args, mechanism, s.surface, parallel, s.d_volume);
@@ -682,7 +684,7 @@ int main(int argc, char** argv) {
   singularities->add_option("--kind", kind, "serial, parallel or both")
       ->check(CLI::IsMember({"serial", "parallel", "both"}));
 
-  int surface_levels = 50;
+  frontier::jobs::SurfaceArgs surface_args;
   std::string surface_kind = "serial";
   SweepArgs sweep_args;
   add_sweep_options(
@@ -700,11 +702,17 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1024));
   surface->add_flag("--sensitivities", args.sensitivities,
                     "Also d volume / d p of every parameter, from the slices' d area / d p");
-  surface->add_option("--levels", surface_levels, "Number of z slices, placed where the surface needs them")
+  surface
+      ->add_option("--levels", surface_args.levels, "Number of z slices, placed where the surface needs them")
       ->check(CLI::Range(3, 2000));
   surface
       ->add_option("--kind", surface_kind, "serial (the workspace boundary) or parallel (its singularities)")
       ->check(CLI::IsMember({"serial", "parallel"}));
+  surface
+      ->add_option("--mesh-tolerance", surface_args.mesh_tolerance,
+                   "Largest distance from the traced loops to the outer mesh; its rings' points are placed "
+                   "by curvature to meet it (default: 1e-3 x the largest slice's size)")
+      ->check(CLI::PositiveNumber);
 
   try {
     app.parse(argc, argv);
@@ -731,7 +739,10 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("optimize")) return run_optimize(optimize_args);
     if (app.got_subcommand("slices")) return run_slices(args, slice_args);
     if (app.got_subcommand("singularities")) return run_singularities(args, slice_args, kind);
-    if (app.got_subcommand("surface")) return run_surface(args, surface_levels, surface_kind == "parallel");
+    if (app.got_subcommand("surface")) {
+      surface_args.parallel = surface_kind == "parallel";
+      return run_surface(args, surface_args);
+    }
     return run_boundary(args);
   } catch (const frontier::jobs::UsageError& e) {
     print_error(e.what());

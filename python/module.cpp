@@ -116,8 +116,8 @@ py::array_t<std::int64_t> triangle_array(const SurfaceMesh& mesh) {
 }
 
 // surface.json as text, and the outer and interior meshes (vertices, triangles) as arrays.
-py::tuple surface(const std::string& name, const jobs::Options& options, int levels,
-                  const std::string& kind) {
+py::tuple surface(const std::string& name, const jobs::Options& options, int levels, const std::string& kind,
+                  double mesh_tolerance) {
   if (kind != "serial" && kind != "parallel")
     throw py::value_error("kind must be 'serial' or 'parallel', not '" + kind + "'");
   const MechanismModel& m = mechanism_with(name, options.parameters);
@@ -125,7 +125,11 @@ py::tuple surface(const std::string& name, const jobs::Options& options, int lev
   std::string doc;
   {
     py::gil_scoped_release unlocked;
-    s = jobs::surface(m, options, levels, kind == "parallel");
+    jobs::SurfaceArgs args;
+    args.levels = levels;
+    args.parallel = kind == "parallel";
+    args.mesh_tolerance = mesh_tolerance;
+    s = jobs::surface(m, options, args);
     doc = jobs::surface_json(m, *s).dump(1) + "\n";
   }
   return py::make_tuple(doc, vertex_array(s->surface.outer), triangle_array(s->surface.outer),
@@ -218,7 +222,8 @@ PYBIND11_MODULE(_frontier, module) {
   module.def("boundary", &fp::boundary, py::arg("name"), py::arg("args"));
   module.def("slices", &fp::slices, py::arg("name"), py::arg("args"), py::arg("z"), py::arg("phi"),
              py::arg("count"));
-  module.def("surface", &fp::surface, py::arg("name"), py::arg("args"), py::arg("levels"), py::arg("kind"));
+  module.def("surface", &fp::surface, py::arg("name"), py::arg("args"), py::arg("levels"), py::arg("kind"),
+             py::arg("mesh_tolerance"));
   module.def("sweep", &fp::sweep, py::arg("name"), py::arg("axes"), py::arg("levels"), py::arg("jobs"),
              py::arg("shard_index"), py::arg("shard_count"));
   module.def("optimize", &fp::optimize, py::arg("name"), py::arg("vary"), py::arg("maximize"), py::arg("sum"),

@@ -27,6 +27,7 @@ add_library(frontier_runtime STATIC
   src/mechanism_model.cpp
   src/workspace_boundary.cpp
   src/workspace_surface.cpp
+  src/loop_polygon.cpp
   src/area_sensitivity.cpp
   src/volume_sensitivity.cpp
   src/slice_volume.cpp)

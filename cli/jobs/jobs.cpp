@@ -121,18 +121,25 @@ nlohmann::json slices_json(const std::vector<nlohmann::json>& slice_docs) {
   return {{"frontier", cli::kVersion}, {"slices", slice_docs}};
 }
 
-Surface surface(const MechanismModel& mechanism, const Options& options, int levels, bool parallel,
+Surface surface(const MechanismModel& mechanism, const Options& options, const SurfaceArgs& args,
                 const std::function<void(const WorkspaceBoundary&, const SliceSummary&)>& progress) {
   require_spatial(mechanism, "a boundary surface needs three outputs");
   BoundaryRequest request = request_for(options);
   request.progress = nullptr;
+  if (!(args.mesh_tolerance >= 0) || !std::isfinite(args.mesh_tolerance))
+    throw UsageError("the mesh tolerance must be a distance >= 0 (0: the default), not " +
+                     std::to_string(args.mesh_tolerance));
+  const bool parallel = args.parallel;
   if (parallel) {
     require_traceable(mechanism, Singularity::kParallel, true);
     request.kind = Singularity::kParallel;
   }
   Surface s;
   s.parallel = parallel;
-  s.surface = compute_surface(mechanism, request, levels, progress, 1e-6, threads(options));
+  SurfaceOptions surface_options;
+  surface_options.jobs = threads(options);
+  surface_options.mesh_tolerance = args.mesh_tolerance;
+  s.surface = compute_surface(mechanism, request, args.levels, progress, surface_options);
   if (options.sensitivities && !parallel && !s.surface.quadrature.panels.empty())
     s.d_volume = volume_sensitivities(mechanism, s.surface);
   s.notes = s.surface.notes;

@@ -80,15 +80,22 @@ std::vector<Slice> slices(const MechanismModel& mechanism, const Options& option
 /// slices.json: the documents of the slices, in order.
 nlohmann::json slices_json(const std::vector<nlohmann::json>& slice_docs);
 
-/// frontier surface: the workspace boundary surface (or the parallel singularities' sheets) from `levels` z
-/// slices, with d volume / d p when asked, and every note.
+/// What `frontier surface` asks beyond the shared options.
+struct SurfaceArgs {
+  int levels = 50;            // z slices placed where the surface needs them
+  bool parallel = false;      // the parallel singularities' sheets instead of the boundary
+  double mesh_tolerance = 0;  // the outer mesh's largest distance from the traced loops; 0: the default
+};
+
+/// frontier surface: the workspace boundary surface (or the parallel singularities' sheets) from
+/// `args.levels` z slices, with d volume / d p when asked, and every note.
 struct Surface {
   WorkspaceSurface surface;
   VolumeSensitivities d_volume;
   std::vector<std::string> notes;  // the surface's and the sensitivities'
   bool parallel = false;
 };
-Surface surface(const MechanismModel& mechanism, const Options& options, int levels, bool parallel,
+Surface surface(const MechanismModel& mechanism, const Options& options, const SurfaceArgs& args,
                 const std::function<void(const WorkspaceBoundary&, const SliceSummary&)>& progress = nullptr);
 
 /// surface.json of `s`.

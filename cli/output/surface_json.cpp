@@ -38,6 +38,8 @@ void add_volume(json& doc, const WorkspaceSurface& surface) {
   doc["volume_slices"] = surface.volume_slices;
   doc["seconds_volume"] = surface.seconds_volume;
   doc["mesh_volume"] = surface.mesh_volume;
+  doc["mesh_error"] = surface.mesh_error;
+  doc["mesh_tolerance"] = surface.mesh_tolerance;
   doc["outer"] = mesh_json(surface.check);
   doc["interior"] = {{"vertices", surface.interior.vertices.size()},
                      {"triangles", surface.interior.triangles.size()}};

@@ -18,6 +18,8 @@ in part returns its result with ``.complete == False`` and the reason in ``.reas
 lock is released while the engine computes, so other Python threads run meanwhile.
 """
 
+import math
+
 from . import _frontier
 from ._frontier import MechanismError, UsageError
 from .results import Boundary, Branch, Loop, Optimum, Patch, Piece, Point, Surface, Sweep
@@ -83,14 +85,19 @@ def slices(name, z=None, phi=None, count=None, params=None, order=None, tol=None
 
 
 def surface(name, levels=50, kind="serial", params=None, order=None, tol=None, sensitivities=False,
-            seeds=24, jobs=None):
+            seeds=24, jobs=None, mesh_tolerance=None):
     """The boundary surface of a spatial workspace from `levels` z slices (``frontier surface NAME``), or
-    with kind="parallel" its parallel singularities as open sheets; sensitivities: also d volume / d p."""
+    with kind="parallel" its parallel singularities as open sheets; sensitivities: also d volume / d p;
+    mesh_tolerance: the outer mesh's largest distance from the traced loops (default: 1e-3 x the largest
+    slice's size)."""
     levels = _whole(levels, "levels", 50)
     if not 3 <= levels <= 2000:
         raise ValueError(f"levels must be in [3, 2000], not {levels}")
+    tolerance = 0.0 if mesh_tolerance is None else float(mesh_tolerance)
+    if not (tolerance > 0 or mesh_tolerance is None) or not math.isfinite(tolerance):
+        raise ValueError(f"mesh_tolerance must be a positive distance, not {mesh_tolerance}")
     return Surface(*_frontier.surface(name, _job_args(params, order, tol, seeds, jobs, sensitivities),
-                                      levels, kind))
+                                      levels, kind, tolerance))
 
 
 def sweep(name, params, levels=12, jobs=None, shard=(1, 1)):

@@ -177,6 +177,8 @@ class Surface:
         self.volume = d.get("volume")
         self.volume_error = d.get("volume_error")
         self.mesh_volume = d.get("mesh_volume")
+        self.mesh_error = d.get("mesh_error")
+        self.mesh_tolerance = d.get("mesh_tolerance")
         self.sensitivities = d.get("volume_sensitivities")
         self.notes = list(d.get("notes", []))
         self.reason = "\n".join(d.get("failures", []))

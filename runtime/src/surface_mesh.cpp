@@ -127,6 +127,11 @@ bool regions_overlap(const Ring& a, const Ring& b) {
   if (a.apex && b.apex) return false;
   if (a.apex) return inside_polygon(a.pts[0], b.pts);
   if (b.apex) return inside_polygon(b.pts[0], a.pts);
+  // Disjoint boxes: nothing below is quadratic in the loops' sizes for loops far apart.
+  Eigen::AlignedBox2d box_a, box_b;
+  for (const Vec2& p : a.pts) box_a.extend(p);
+  for (const Vec2& p : b.pts) box_b.extend(p);
+  if (!box_a.intersects(box_b)) return false;
   for (const Vec2& p : a.pts)
     if (inside_polygon(p, b.pts)) return true;
   for (const Vec2& p : b.pts)
@@ -497,7 +502,7 @@ SurfaceMesh loft_outer(const std::vector<SliceContours>& slices, const LoftOptio
         r.hole = false;
         r.pts = {r.centroid};
       } else {
-        r.pts = resample(p, samples, true);
+        r.pts = s.placed ? p : resample(p, samples, true);
         Vec2 rc = Vec2::Zero();
         for (const Vec2& v : r.pts) rc += v;
         r.centroid = rc / static_cast<double>(r.pts.size());

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "frontier/loop_polygon.hpp"
 #include "frontier/parallel_for.hpp"
 #include "frontier/seconds_since.hpp"
 #include "frontier/slice_volume.hpp"
@@ -311,15 +312,19 @@ SliceContours singularity_contours(const WorkspaceBoundary& slice) {
   return c;
 }
 
-SliceContours slice_contours(const WorkspaceBoundary& slice) {
+SliceContours slice_contours(const WorkspaceBoundary& slice, double mesh_tolerance) {
   SliceContours c;
   if (!slice.slice) throw std::invalid_argument("slice_contours: the boundary is not a slice");
   c.level = slice.slice->level;
+  c.placed = true;
   if (!slice.planar) return c;
-  for (const RegionLoop& loop : slice.planar->loops) {
-    if (is_sliver(slice, loop)) continue;
+  std::vector<const RegionLoop*> loops;
+  for (const RegionLoop& loop : slice.planar->loops)
+    if (!is_sliver(slice, loop)) loops.push_back(&loop);
+  for (const LoopPolygon& polygon : region_polygons(slice, loops, mesh_tolerance)) {
+    c.loop_error = std::max(c.loop_error, polygon.error);
     c.loops.emplace_back();
-    for (const Eigen::Vector2d& q : loop.outline) c.loops.back().push_back(slice.slice->point(q));
+    for (const Eigen::Vector2d& q : polygon.points) c.loops.back().push_back(slice.slice->point(q));
   }
   for (const PlanarPiece& piece : slice.planar->pieces) {
     if (piece.kind != PieceKind::kInterior || piece.duplicate_of >= 0) continue;
@@ -500,12 +505,27 @@ void note_cap(SurfaceJob& job, std::size_t i, bool up) {
 
 // The slices of the levels lofted: the closed outer mesh and its volume for the boundary, open sheets for
 // the interior barriers (or the singularity surface).
-void loft(SurfaceJob& job) {
+void loft(SurfaceJob& job, double mesh_tolerance) {
   WorkspaceSurface& surface = job.surface;
+  if (job.boundary) {
+    surface.mesh_tolerance = mesh_tolerance;
+    if (!(mesh_tolerance > 0)) {
+      double scale = 0;
+      for (double level : surface.placement.levels) scale = std::max(scale, surface.slices.at(level).scale);
+      surface.mesh_tolerance = kMeshTolerance * scale;
+    }
+  }
   std::vector<SliceContours> stack;
   for (double level : surface.placement.levels) {
     const WorkspaceBoundary& b = surface.slices.at(level);
-    stack.push_back(job.boundary ? slice_contours(b) : job.sheets.at(level));
+    stack.push_back(job.boundary ? slice_contours(b, surface.mesh_tolerance) : job.sheets.at(level));
+    surface.mesh_error = std::max(surface.mesh_error, stack.back().loop_error);
+  }
+  if (surface.mesh_error > surface.mesh_tolerance) {
+    surface.notes.push_back(fmt::format(
+        "the outer mesh is up to {:.3g} from the traced loops, more than the tolerance {:.3g}: some loops' "
+        "pieces do not meet that closely, or bend too sharply for the bisection",
+        surface.mesh_error, surface.mesh_tolerance));
   }
   if (job.boundary) {
     surface.outer = loft_outer(stack);
@@ -521,21 +541,23 @@ void loft(SurfaceJob& job) {
 WorkspaceSurface compute_surface(
     const MechanismModel& mechanism, const BoundaryRequest& request, int count,
     const std::function<void(const WorkspaceBoundary&, const SliceSummary&)>& progress,
-    double extent_tolerance, int jobs) {
+    const SurfaceOptions& options) {
   if (mechanism.sizes().outputs != 3) {
     throw MechanismError("a boundary surface needs three outputs; '" + mechanism.name() + "' has " +
                          std::to_string(mechanism.sizes().outputs));
   }
+  if (!(options.mesh_tolerance >= 0) || !std::isfinite(options.mesh_tolerance))
+    throw std::invalid_argument("compute_surface: the mesh tolerance must be >= 0 and finite");
   const auto t0 = std::chrono::steady_clock::now();
-  SurfaceJob job(mechanism, request, progress, jobs);
-  place(job, count, extent_tolerance);
+  SurfaceJob job(mechanism, request, progress, options.jobs);
+  place(job, count, options.extent_tolerance);
   collect_failures(job);
   drop_too_small(job);
   if (job.surface.placement.levels.size() >= 2) {
     note_cap(job, 0, false);
     note_cap(job, job.surface.placement.levels.size() - 1, true);
   }
-  loft(job);
+  loft(job, options.mesh_tolerance);
   WorkspaceSurface& surface = job.surface;
   if (job.boundary) {
     measure_volume(

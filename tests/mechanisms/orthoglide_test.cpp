@@ -549,7 +549,7 @@ TEST(OrthoglideParallelSliceOnTheSphereAlone, IsCompleteAndEverySampleHasItsLegs
 TEST(OrthoglideParallelSurface, EveryVertexOfItsSheetsLiesOnItsSlicesCurves) {
   frontier::BoundaryRequest request;
   request.kind = frontier::Singularity::kParallel;
-  const frontier::WorkspaceSurface s = frontier::compute_surface(orthoglide(), request, 8, nullptr, 1e-3);
+  const frontier::WorkspaceSurface s = frontier::compute_surface(orthoglide(), request, 8, nullptr, {1e-3});
   EXPECT_TRUE(s.outer.vertices.empty());
   EXPECT_GT(s.check.triangles, 500);
   EXPECT_EQ(s.check.bad_indices, 0);
@@ -576,7 +576,7 @@ constexpr double kAreaError = 2e-9;
 // some twenty slices more and changes nothing below).
 const frontier::WorkspaceSurface& surface() {
   static const frontier::WorkspaceSurface s =
-      frontier::compute_surface(orthoglide(), frontier::BoundaryRequest{}, 12, nullptr, 1e-4);
+      frontier::compute_surface(orthoglide(), frontier::BoundaryRequest{}, 12, nullptr, {1e-4});
   return s;
 }
 
@@ -635,6 +635,8 @@ TEST(OrthoglideSurface, SpansTheWorkspaceHasTheExactSlicesIsAClosedManifoldAndHa
     EXPECT_EQ(c.inconsistent_edges, 0);
     EXPECT_EQ(c.degenerate_triangles, 0);
     EXPECT_GT(surface().mesh_volume, 0.0);  // outward orientation
+    EXPECT_GT(surface().mesh_tolerance, 0.0);
+    EXPECT_LE(surface().mesh_error, surface().mesh_tolerance);
   }
   {
     SCOPED_TRACE("the volume is the capsule intersection's, to its error estimate");
@@ -655,7 +657,8 @@ TEST(OrthoglideSurface, SpansTheWorkspaceHasTheExactSlicesIsAClosedManifoldAndHa
     EXPECT_LE(surface().breakpoints[0][0], 2e-3);
     EXPECT_LE(surface().breakpoints[1][0], 1 / std::sqrt(2.0));
     EXPECT_GE(surface().breakpoints[1][1], 1 / std::sqrt(2.0) - 2e-3);
-    // The mesh: 64 chords per loop (1.6e-3 of a circle's area) and ruled strips between levels, which cut
+    // The mesh: rings within the default mesh tolerance of the loops (1e-3 of the scale: chords that lose
+    // about 1e-3 of a circle's area) and ruled strips between levels, which cut
     // off the profile's sagitta, second order in the spacing: 2.5 % below the volume at 12 levels, 0.8 %
     // at 24 (docs/BENCHMARKS.md has 50). Never above it: the chords lose area, and between two similar
     // loops the strips enclose a frustum, h (A0 + A1 + sqrt(A0 A1)) / 3 <= the trapezoid's h (A0 + A1) / 2.

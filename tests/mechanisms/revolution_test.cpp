@@ -28,7 +28,10 @@ void expect_volume(const frontier::WorkspaceSurface& s, double exact) {
   for (const std::string& f : s.failures) ADD_FAILURE() << f;
   EXPECT_NEAR(s.volume, exact, kVolumeTolerance * exact);
   EXPECT_LE(std::abs(s.volume - exact), s.volume_error + kAreaError);
+  // Closed, its rings within the mesh tolerance of the loops, also where an annulus is thinner than that
+  // tolerance (the torus at its rims).
   EXPECT_TRUE(s.check.closed_manifold());
+  EXPECT_LE(s.mesh_error, s.mesh_tolerance);
 }
 
 // The volume's sensitivities to 1e-6 relative (the design loop's gradient), the error within the
@@ -67,7 +70,7 @@ TEST(TorusSurface, IsTheSameOnTwoThreadsAsOnOne) {
   const frontier::MechanismModel& torus = frontier::find_mechanism("torus");
   const frontier::WorkspaceSurface one = frontier::compute_surface(torus, frontier::BoundaryRequest{}, 6);
   const frontier::WorkspaceSurface two =
-      frontier::compute_surface(torus, frontier::BoundaryRequest{}, 6, nullptr, 1e-6, 2);
+      frontier::compute_surface(torus, frontier::BoundaryRequest{}, 6, nullptr, {1e-6, 2});
   EXPECT_EQ(one.volume, two.volume);
   EXPECT_EQ(one.volume_error, two.volume_error);
   EXPECT_EQ(one.notes, two.notes);

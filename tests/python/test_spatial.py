@@ -55,3 +55,23 @@ def test_a_surface_gives_its_meshes_as_arrays_and_the_ball_volume():
     assert mesh_volume(m.vertices, m.triangles) == pytest.approx(m.mesh_volume, rel=1e-9)
     # Every vertex of the lofted mesh lies on the ball's sphere or inside it.
     assert np.max(np.linalg.norm(m.vertices, axis=1)) <= l * (1 + 1e-9)
+
+
+def test_a_surface_mesh_is_within_the_tolerance_asked_of_the_traced_circles():
+    l, tolerance = 1.5, 2e-4
+    m = frontier.surface("ball", levels=4, mesh_tolerance=tolerance)
+    assert m.complete, m.reason
+    assert m.mesh_tolerance == tolerance and 0 < m.mesh_error <= tolerance
+    # The rings' vertices lie on the slice circles; an edge spanning the angle d is r (1 - cos(d / 2)) from
+    # its circle, and that is what the document reports at most.
+    for z in np.unique(m.vertices[:, 2]):
+        ring = m.vertices[m.vertices[:, 2] == z]
+        if len(ring) < 3:
+            continue
+        r = math.sqrt(l * l - z * z)
+        assert np.allclose(np.linalg.norm(ring[:, :2], axis=1), r, atol=1e-9)
+        angles = np.sort(np.arctan2(ring[:, 1], ring[:, 0]))
+        widest = max(np.max(np.diff(angles)), angles[0] + 2 * math.pi - angles[-1])
+        assert r * (1 - math.cos(widest / 2)) <= m.mesh_error + 1e-9
+    with pytest.raises(ValueError, match="mesh_tolerance"):
+        frontier.surface("ball", levels=4, mesh_tolerance=-1)

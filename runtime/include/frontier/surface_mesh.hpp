@@ -7,10 +7,11 @@
 //
 // Lofting (loft_outer), step by step:
 //  1. Every loop is resampled once, to `LoftOptions::samples` points equally spaced in arclength, starting at
-//     its first point, at z = level (the input z is ignored, so that caps are planar). A loop with fewer than
-//     three points, or whose extent is below `apex_fraction` x the slices' scale, is one vertex, its
-//     centroid (an apex); a small loop above that is capped flat like any other. The vertices of a loop
-//     are shared by the strips below and above it, so the mesh has no duplicate vertices.
+//     its first point, at z = level (the input z is ignored, so that caps are planar); the loops of a slice
+//     whose points were placed on its curves already (SliceContours::placed, loop_polygon.hpp) are kept. A
+//     loop with fewer than three points, or whose extent is below `apex_fraction` x the slices' scale, is one
+//     vertex, its centroid (an apex); a small loop above that is capped flat like any other. The vertices of
+//     a loop are shared by the strips below and above it, so the mesh has no duplicate vertices.
 //  2. Loops of consecutive levels are matched when their regions overlap (a vertex of one inside the other,
 //     or crossing edges), outer loops (counter-clockwise, positive shoelace area) with outer loops and holes
 //     with holes; a single point counts as outer. The matches form connected components:
@@ -61,6 +62,10 @@ struct SliceContours {
   // an outer loop, clockwise for a hole (the region on the left).
   std::vector<std::vector<Eigen::Vector3d>> loops;
   std::vector<std::vector<Eigen::Vector3d>> open_pieces;  // polylines of interior barriers
+  // The loops' points lie on the slice's traced curves, placed where they bend (loop_polygon.hpp): the loft
+  // takes them as they are, and `loop_error` is their edges' largest distance from those curves.
+  bool placed = false;
+  double loop_error = 0;
 };
 
 struct SurfaceMesh {

@@ -17,8 +17,10 @@
 
 namespace frontier {
 
-/// A slice's region as 3-D contours on its plane z = level: the outer loops and the interior pieces.
-SliceContours slice_contours(const WorkspaceBoundary& slice);
+/// A slice's region as 3-D contours on its plane z = level: the outer loops, as polygons on the traced
+/// curves with every edge within `mesh_tolerance` (> 0) of its arc (loop_polygon.hpp; `placed` is set and
+/// `loop_error` is their largest distance), and the interior pieces.
+SliceContours slice_contours(const WorkspaceBoundary& slice, double mesh_tolerance);
 /// A slice of a singularity surface (request.kind parallel) as 3-D open pieces: every traced curve, with the
 /// stretches that retrace one already taken (the same points in another assembly, or in the mirror of a
 /// joint's values beyond its limit) left out.
@@ -37,12 +39,26 @@ struct WorkspaceSurface {
   SliceVolume quadrature;  // the rule behind `volume`: its final panels (integrate_like)
   std::vector<std::array<double, 2>> breakpoints;
   int volume_slices = 0;
-  double seconds_volume = 0;          // of those slices and the integration, within `seconds`
-  double mesh_volume = 0;             // enclosed by `outer`
+  double seconds_volume = 0;  // of those slices and the integration, within `seconds`
+  double mesh_volume = 0;     // enclosed by `outer`
+  // The outer mesh's largest distance from the traced loops of its levels (each loop point against the mesh
+  // edge that stands for it), and the tolerance its rings were placed to.
+  double mesh_error = 0, mesh_tolerance = 0;
   std::vector<std::string> failures;  // slices that did not complete, with their reason
   std::vector<std::string> notes;     // from the placement and the lofts
   double seconds = 0;                 // wall time of the whole computation
 };
+
+struct SurfaceOptions {
+  double extent_tolerance = 1e-6;  // x the extent's length: how far its ends are bisected
+  int jobs = 1;                    // slices traced at once
+  // The largest distance from a traced loop of a level to the outer mesh, in the outputs' unit: the rings'
+  // vertices are placed on the loops by curvature to meet it (loop_polygon.hpp). 0: kMeshTolerance times
+  // the largest slice's scale.
+  double mesh_tolerance = 0;
+};
+/// The default mesh tolerance, times the largest slice's scale: about what 64 points a loop gave before.
+constexpr double kMeshTolerance = 1e-3;
 
 /// The boundary surface of `mechanism` (three outputs, else MechanismError) from `count` z levels, each
 /// slice computed with `request` (its `slice` is set per level). The sampled range of z from random joint
@@ -70,9 +86,10 @@ struct WorkspaceSurface {
 /// the middle.
 /// A slice at a node that does not complete is a failure. The nodes of a panel are traced together on `jobs`
 /// threads (request.progress is then not called for them); the result is the same whatever `jobs` is.
+/// Throws std::invalid_argument for a negative or non-finite mesh tolerance.
 WorkspaceSurface compute_surface(
     const MechanismModel& mechanism, const BoundaryRequest& request, int count,
     const std::function<void(const WorkspaceBoundary&, const SliceSummary&)>& progress = nullptr,
-    double extent_tolerance = 1e-6, int jobs = 1);
+    const SurfaceOptions& options = {});
 
 }  // namespace frontier
