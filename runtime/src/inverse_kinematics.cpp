@@ -44,9 +44,12 @@ constexpr double kDifferenceStep = 6e-6;
 constexpr double kInitialDamping = 1e-3;
 constexpr double kMinDamping = 1e-14;
 constexpr double kMaxDamping = 1e12;
-// A start is abandoned when an iteration lowers |R|^2 by less than this fraction: it sits at a least-squares
-// minimum that is not a zero (a point outside the workspace, or a local minimum).
-constexpr double kStagnation = 1e-10;
+// A start is abandoned when an iteration lowers |R|^2 by less than this fraction: it is creeping towards a
+// least-squares minimum that is not a zero (a point outside the workspace, or a local minimum), and at that
+// rate the tolerance is out of reach within max_iterations. Beside a fold the minimum is a singular
+// configuration, where Gauss-Newton converges slowly: a smaller fraction let those starts run to the
+// iteration cap, most of the classification's cost.
+constexpr double kStagnation = 1e-6;
 
 }  // namespace
 
