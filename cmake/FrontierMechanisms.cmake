@@ -195,3 +195,16 @@ function(frontier_mechanism_library)
   target_link_libraries(${ARG_TARGET} PUBLIC frontier::runtime PRIVATE frontier::compile_options)
   set(FRONTIER_MECHANISMS ${names} PARENT_SCOPE)
 endfunction()
+
+# The file names of the headers generated for every mechanism added so far, '|'-separated, into `out`: the
+# NAMES of SyncGenerated.cmake.
+function(frontier_generated_header_names out)
+  get_property(headers GLOBAL PROPERTY FRONTIER_MECHANISM_HEADERS_BUILT)
+  set(names)
+  foreach(header IN LISTS headers)
+    get_filename_component(name ${header} NAME)
+    list(APPEND names ${name})
+  endforeach()
+  list(JOIN names "|" names)
+  set(${out} "${names}" PARENT_SCOPE)
+endfunction()

@@ -1,9 +1,15 @@
 cmake_policy(VERSION 3.20)
-# cmake -DFROM=build/generated -DTO=generated -DMODE=copy|check -P SyncGenerated.cmake
+# cmake -DFROM=build/generated -DTO=generated -DMODE=copy|check [-DNAMES=a.hpp|b.hpp] -P SyncGenerated.cmake
 #
 # copy: makes TO hold exactly the headers of FROM (the `regenerate` target).
 # check: fails, naming each file, when TO differs from FROM (the `generated_up_to_date` test).
-file(GLOB fresh RELATIVE ${FROM} ${FROM}/*.hpp)
+# NAMES ('|'-separated): the headers the build generates now; without it, every header in FROM. A build
+# folder keeps the headers of a mechanism file that has since been removed: NAMES leaves them out.
+if(DEFINED NAMES)
+  string(REPLACE "|" ";" fresh "${NAMES}")
+else()
+  file(GLOB fresh RELATIVE ${FROM} ${FROM}/*.hpp)
+endif()
 file(GLOB committed RELATIVE ${TO} ${TO}/*.hpp)
 set(problems)
 foreach(f IN LISTS fresh)

@@ -32,8 +32,9 @@ set(FRONTIER_MECHANISMS ${FRONTIER_MECHANISMS} PARENT_SCOPE)
 # cmake --build build --target regenerate: copy the fresh generation into the source tree's generated/.
 set(FRONTIER_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 get_property(generated_headers GLOBAL PROPERTY FRONTIER_MECHANISM_HEADERS_BUILT)
+frontier_generated_header_names(generated_names)
 add_custom_target(regenerate
   COMMAND ${CMAKE_COMMAND} -DFROM=${FRONTIER_GENERATED_DIR} -DTO=${PROJECT_SOURCE_DIR}/generated
-          -DMODE=copy -P ${PROJECT_SOURCE_DIR}/cmake/SyncGenerated.cmake
+          -DNAMES=${generated_names} -DMODE=copy -P ${PROJECT_SOURCE_DIR}/cmake/SyncGenerated.cmake
   DEPENDS ${generated_headers}
   COMMENT "Refreshing generated/ from a fresh frontier-ad run")

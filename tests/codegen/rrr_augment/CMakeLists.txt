@@ -2,10 +2,11 @@
 frontier_add_test(rrr_augment_test SOURCES rrr_augment_test.cpp LIBRARIES frontier::mechanisms)
 target_include_directories(rrr_augment_test PRIVATE ${PROJECT_SOURCE_DIR}/mechanisms)
 
-# generated/ must be exactly what frontier-ad writes now.
+# generated/ must be exactly what frontier-ad writes now, for the mechanisms the build has now.
+frontier_generated_header_names(generated_names)
 add_test(NAME generated_up_to_date
          COMMAND ${CMAKE_COMMAND} -DFROM=${CMAKE_BINARY_DIR}/generated -DTO=${PROJECT_SOURCE_DIR}/generated
-                 -DMODE=check -P ${PROJECT_SOURCE_DIR}/cmake/SyncGenerated.cmake)
+                 -DNAMES=${generated_names} -DMODE=check -P ${PROJECT_SOURCE_DIR}/cmake/SyncGenerated.cmake)
 
 # --augment --wrt u: the parallel-singularity variant, differentiated with respect to the outputs.
 frontier_ad_generate(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/rrr_wrt_u.hpp SOURCE ${PROJECT_SOURCE_DIR}/mechanisms/rrr.cpp
