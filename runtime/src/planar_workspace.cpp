@@ -85,7 +85,7 @@ BranchPlanarCurve planar_curve(const Branch& branch, int id, const Eigen::Matrix
     starts->push_back(t);
     lengths->push_back(s);
     t += branch.patches[i].a_max;
-    s += branch.arclength_in_patch(i, branch.patches[i].a_max);
+    s += branch.patch_length(i);  // computed once, when the patch was appended
   }
   const Branch* b = &branch;
   // The patch holding t and the parameter inside it.
