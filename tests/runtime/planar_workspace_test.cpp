@@ -309,6 +309,35 @@ TEST(PlanarWorkspace, AnUnreachableFaceIsSearchedEverywhereOnlyAFewTimes) {
   EXPECT_NEAR(w.area, M_PI, kArea);
 }
 
+TEST(PlanarWorkspace, APieceShorterThanTheVertexResolutionTakesItsCurvesSidesWithoutTestsOfItsOwn) {
+  // Two barriers, a diameter and a chord to (0, 1), end on the unit circle 1e-6 apart: the arc between them
+  // is shorter than the vertex resolution (1e-6 of the scale) and longer than the join tolerance, a piece
+  // with no place among the faces. The circle's pieces before and after it are outer with the disk on their
+  // left, so it is too, and it is not tested at points of its own, which would lie within 1e-7 of the circle.
+  constexpr double kGap = 1e-6;
+  const std::vector<PlanarCurve> curves{circle({0, 0}, 1, 0), segment({1, 0}, {-1, 0}, 1),
+                                        segment({std::cos(kGap), std::sin(kGap)}, {0, 1}, 2)};
+  int beside_the_arc = 0;
+  const auto reachable = [&](const Vec& p) {
+    beside_the_arc += (p - Vec(1, 0)).norm() < 1e-5;
+    return p.norm() < 1;
+  };
+  const PlanarWorkspace w = analyse_planar_workspace(curves, reachable);
+  int short_arcs = 0;
+  for (const auto& piece : w.pieces) {
+    if (piece.curve != 0 || (piece.end - piece.begin).norm() > 1e-5) continue;
+    ++short_arcs;
+    EXPECT_EQ(piece.kind, PieceKind::kOuter);
+    EXPECT_TRUE(piece.reachable_left && !piece.reachable_right);
+  }
+  EXPECT_EQ(short_arcs, 1);
+  EXPECT_EQ(beside_the_arc, 0);
+  EXPECT_EQ(count(w, PieceKind::kOuter), 4);
+  EXPECT_EQ(count(w, PieceKind::kInterior), 2);
+  ASSERT_EQ(w.loops.size(), 1u);
+  EXPECT_NEAR(w.area, M_PI, kArea);
+}
+
 TEST(PlanarWorkspace, ATracedBranchIsACurveOnItsPatches) {
   // The unit circle traced by continuation: the curve evaluates the patches directly, its breaks are the
   // patch junctions, and its parameter converts to the branch's arclength. The area is pi to the

@@ -219,6 +219,45 @@ void set_kind(PlanarAnalysis& state, int k) {
   }
 }
 
+// The pieces before and after piece k along its curve (pieces of one curve are consecutive, in order; a
+// closed curve wraps), -1 where there is none.
+std::pair<int, int> curve_neighbours(const PlanarAnalysis& state, int k) {
+  const int n = static_cast<int>(state.pieces.size());
+  const int track = state.pieces[k].track;
+  int first = k, last = k;
+  while (first > 0 && state.pieces[first - 1].track == track) --first;
+  while (last + 1 < n && state.pieces[last + 1].track == track) ++last;
+  const bool closed = state.tracks[track].closed;
+  int before = k > first ? k - 1 : (closed ? last : -1);
+  int after = k < last ? k + 1 : (closed ? first : -1);
+  if (before == k) before = -1;
+  if (after == k) after = -1;
+  return {before, after};
+}
+
+// A piece too short to be an edge lies inside one vertex of the arrangement, where its sides cannot be told
+// from its curve's through that vertex: when the edges before and after it along its curve agree on both
+// sides, it takes theirs. Its own test points would sit within a fraction of its length of a curve, where
+// the inverse kinematics of the unreachable side creeps for every start.
+bool takes_curves_sides(PlanarAnalysis& state, int k) {
+  const auto [before, after] = curve_neighbours(state, k);
+  if (before < 0 || after < 0) return false;
+  std::pair<bool, bool> sides[2];
+  for (int i = 0; i < 2; ++i) {
+    const int j = i == 0 ? before : after;
+    // A duplicate is classified with its original, later: its sides are the original's, flipped with it.
+    const int edge = state.out.pieces[j].duplicate_of >= 0 ? state.out.pieces[j].duplicate_of : j;
+    if (!is_edge(state, edge)) return false;
+    const PlanarPiece& p = state.out.pieces[edge];
+    sides[i] = edge != j && state.flipped[j] ? std::make_pair(p.reachable_right, p.reachable_left)
+                                             : std::make_pair(p.reachable_left, p.reachable_right);
+  }
+  if (sides[0] != sides[1]) return false;
+  state.out.pieces[k].reachable_left = sides[0].first;
+  state.out.pieces[k].reachable_right = sides[0].second;
+  return true;
+}
+
 }  // namespace
 
 void classify_pieces(PlanarAnalysis& state) {
@@ -227,14 +266,22 @@ void classify_pieces(PlanarAnalysis& state) {
   const FaceCycles faces = trace_faces(state);
   std::vector<FaceVerdict> verdicts;
   for (const std::vector<HalfEdge>& cycle : faces.cycles) verdicts.push_back(classify_face(tests, cycle));
-  // A side on no cycle (a piece too short to be an edge) or on a mixed face, by its own test points.
+  // A side on a mixed face (or on none), by its own test points.
   const auto reachable = [&](int cycle, const HalfEdge& side) {
     return cycle < 0 || verdicts[cycle].mixed ? side_reachable(tests, side) : verdicts[cycle].reachable;
   };
   for (int k = 0; k < n; ++k) {
-    if (state.out.pieces[k].duplicate_of >= 0) continue;
+    if (state.out.pieces[k].duplicate_of >= 0 || !is_edge(state, k)) continue;
     state.out.pieces[k].reachable_left = reachable(faces.left[k], HalfEdge{k, true});
     state.out.pieces[k].reachable_right = reachable(faces.right[k], HalfEdge{k, false});
+    set_kind(state, k);
+  }
+  for (int k = 0; k < n; ++k) {
+    if (state.out.pieces[k].duplicate_of >= 0 || is_edge(state, k)) continue;
+    if (!takes_curves_sides(state, k)) {
+      state.out.pieces[k].reachable_left = side_reachable(tests, HalfEdge{k, true});
+      state.out.pieces[k].reachable_right = side_reachable(tests, HalfEdge{k, false});
+    }
     set_kind(state, k);
   }
   for (int k = 0; k < n; ++k) {
