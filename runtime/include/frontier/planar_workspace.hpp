@@ -36,7 +36,8 @@
 //     is a property of a face. Each piece run forwards and backwards gives two half-edges; at each vertex the
 //     next half-edge is the next one clockwise, so the half-edges fall into cycles, each with one face on its
 //     left. Ends closer than a hundredth of the side offset are one vertex, and a piece shorter than that is
-//     no edge: it is classified by its own test points. A face is tested at `classification_points` points
+//     no edge: it lies inside a vertex and takes the sides of the pieces before and after it along its curve
+//     when they agree, else it is classified by its own test points. A face is tested at `classification_points` points
 //     offset by `side_offset` to the left of its longest sides (the middles first); the offset shrinks to a
 //     quarter of the distance to the nearest other curve and a tenth of the distance to the side's ends, so
 //     that a test point never lands beyond a curve that leaves this one tangentially or meets it at an end.
