@@ -93,8 +93,8 @@ def surface(name, levels=50, kind="serial", params=None, order=None, tol=None, s
     levels = _whole(levels, "levels", 50)
     if not 3 <= levels <= 2000:
         raise ValueError(f"levels must be in [3, 2000], not {levels}")
-    tolerance = 0.0 if mesh_tolerance is None else float(mesh_tolerance)
-    if not (tolerance > 0 or mesh_tolerance is None) or not math.isfinite(tolerance):
+    tolerance = 0.0 if mesh_tolerance is None else float(mesh_tolerance)  # 0: the engine's default
+    if mesh_tolerance is not None and not (math.isfinite(tolerance) and tolerance > 0):
         raise ValueError(f"mesh_tolerance must be a positive distance, not {mesh_tolerance}")
     return Surface(*_frontier.surface(name, _job_args(params, order, tol, seeds, jobs, sensitivities),
                                       levels, kind, tolerance))

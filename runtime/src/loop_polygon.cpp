@@ -10,12 +10,12 @@
 #include <stdexcept>
 
 #include "numerics/golden_section.hpp"
+#include "planar/plane.hpp"
 
 namespace frontier {
 
 namespace {
 
-constexpr int kInitialParts = 1;
 constexpr int kArcChecks = 7;
 constexpr int kMaxBisections = 24;
 // Vertices closer than this (times the scale) are one: check_mesh would count them as duplicates.
@@ -28,10 +28,7 @@ constexpr double kFinestSeparation = 1.0 / 16;
 using Vec = Eigen::Vector2d;
 
 double segment_distance(const Vec& q, const Vec& a, const Vec& b) {
-  const Vec ab = b - a;
-  const double length2 = ab.squaredNorm();
-  const double t = length2 > 0 ? std::clamp((q - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return (q - (a + t * ab)).norm();
+  return planar::segment_distance(q, a, b).first;
 }
 
 // One piece of the loop as the loft walks it: its curve, and its parameter from `from` by `span` (negative
@@ -145,9 +142,7 @@ LoopPolygon loop_polygon(const WorkspaceBoundary& boundary, const RegionLoop& lo
   placement.tolerance = tolerance;
   placement.same_vertex = kSameVertex * boundary.scale;
   for (std::size_t k = 0; k < walks.size(); ++k) {
-    for (int part = 0; part < kInitialParts; ++part)
-      placement.place(walks[k], static_cast<double>(part) / kInitialParts,
-                      static_cast<double>(part + 1) / kInitialParts, 0);
+    placement.place(walks[k], 0, 1, 0);
     // The last edge of this piece ends at the next piece's start, which meets this piece's end only to the
     // tolerance of the loop's joins: that edge is measured against its arc as it is.
     const Vec next = walks[(k + 1) % walks.size()].at(0);

@@ -21,11 +21,11 @@ struct LoopPolygon {
 };
 
 /// The polygon of `loop` (of boundary.planar) whose every edge lies within `tolerance` (> 0) of its arc.
-/// Each piece's parameter range is cut into kInitialParts equal parts, and each part is bisected until the
-/// farthest point of its arc from its chord (the best of kArcChecks evenly spaced points, refined by
-/// golden-section search around it) is at most `tolerance`, kMaxBisections deep at most. The chord of an arc
-/// of curvature kappa and length h is about kappa h^2 / 8 from it, so the vertices crowd where the loop
-/// bends and the count grows as tolerance^-1/2. Every piece end is a vertex: corners are kept.
+/// Each piece's parameter range is bisected until the farthest point of each part's arc from its chord (the
+/// best of kArcChecks evenly spaced points, refined by golden-section search around it) is at most
+/// `tolerance`, kMaxBisections deep at most. The chord of an arc of curvature kappa and length h is about
+/// kappa h^2 / 8 from it, so the vertices crowd where the loop bends and the count grows as tolerance^-1/2.
+/// Every piece end is a vertex: corners are kept.
 LoopPolygon loop_polygon(const WorkspaceBoundary& boundary, const RegionLoop& loop, double tolerance);
 
 /// The polygons of `loops` (of one region: they do not cross), each within `tolerance` of its loop and
