@@ -37,4 +37,5 @@ add_custom_target(regenerate
   COMMAND ${CMAKE_COMMAND} -DFROM=${FRONTIER_GENERATED_DIR} -DTO=${PROJECT_SOURCE_DIR}/generated
           -DNAMES=${generated_names} -DMODE=copy -P ${PROJECT_SOURCE_DIR}/cmake/SyncGenerated.cmake
   DEPENDS ${generated_headers}
-  COMMENT "Refreshing generated/ from a fresh frontier-ad run")
+  COMMENT "Refreshing generated/ from a fresh frontier-ad run"
+  VERBATIM)

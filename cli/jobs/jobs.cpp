@@ -40,10 +40,7 @@ void require_spatial(const MechanismModel& mechanism, const std::string& need) {
 }
 
 void require_traceable(const MechanismModel& mechanism, Singularity kind, bool sliced) {
-  if (!mechanism.has(kind)) {
-    throw MechanismError(fmt::format("'{}' was built without its {} system (add_workspace_mechanism WRT)",
-                                     mechanism.name(), to_string(kind)));
-  }
+  mechanism.require(kind);
   const bool surfaces = mechanism.dimension(kind) == 2;
   if (surfaces == sliced) return;
   throw UsageError(fmt::format("the {} singularities of '{}' are {}", to_string(kind), mechanism.name(),

@@ -97,6 +97,25 @@ std::vector<double> MechanismModel::parameters(const std::map<std::string, doubl
   return values;
 }
 
+bool MechanismModel::has(Singularity kind) const {
+  const bool degenerate = kind == Singularity::kParallel && sizes_.equations > sizes_.outputs;
+  return static_cast<bool>(system(kind)) && !degenerate;
+}
+
+void MechanismModel::require(Singularity kind) const {
+  if (!system(kind)) {
+    throw MechanismError("'" + name_ + "' has no " + to_string(kind) + "-singularity system: add it with " +
+                         "add_workspace_mechanism(... WRT " + (kind == Singularity::kSerial ? "v" : "u") +
+                         ")");
+  }
+  if (!has(kind)) {
+    throw MechanismError("'" + name_ + "' has more loop equations (" + std::to_string(sizes_.equations) +
+                         ") than outputs (" + std::to_string(sizes_.outputs) +
+                         "): R_u^T xi = 0 holds at every configuration, so its parallel singularities are "
+                         "not the solutions of that system");
+  }
+}
+
 int MechanismModel::dimension(Singularity kind) const {
   return (kind == Singularity::kSerial ? sizes_.outputs : sizes_.inputs) - 1;
 }
@@ -104,12 +123,8 @@ int MechanismModel::dimension(Singularity kind) const {
 const MechanismModel::System& MechanismModel::checked_system(const std::vector<double>& parameters,
                                                              const std::vector<Slice>& slices,
                                                              Singularity kind) const {
+  require(kind);
   const System& system = this->system(kind);
-  if (!system) {
-    throw MechanismError("'" + name_ + "' has no " + to_string(kind) + "-singularity system: add it with " +
-                         "add_workspace_mechanism(... WRT " + (kind == Singularity::kSerial ? "v" : "u") +
-                         ")");
-  }
   if (dimension(kind) != 1 + static_cast<int>(slices.size())) {
     throw MechanismError(
         "the " + std::string(to_string(kind)) + "-singularity system of '" + name_ +

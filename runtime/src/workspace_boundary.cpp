@@ -112,14 +112,30 @@ std::optional<std::pair<Eigen::VectorXd, Eigen::VectorXd>> project_onto_loops(
   return std::nullopt;
 }
 
+// Restarts of a failed projection onto the loop equations (sample_configuration).
+constexpr int kLoopProjectionRestarts = 3;
+
 // A configuration from the sampled inputs v: where the loop equations are as many as the outputs, the
 // outputs solved for at v (none where v cannot be assembled: the samples stay uniform in the joint
-// space); else the nearest point of the loop equations in (u, v).
+// space); else the nearest point of the loop equations in (u, v). There the outputs' start matters: from
+// a point of symmetry of the equations (u = 0, for legs that see the height only through its square)
+// Gauss-Newton never leaves the plane of symmetry and stops at a least-squares point off the equations, so a
+// failed projection is tried again from outputs moved at random (`restarts`, a stream of its own, so that
+// the joint samples stay the same) by up to the guess's size, at least 1.
 std::optional<std::pair<Eigen::VectorXd, Eigen::VectorXd>> sample_configuration(
     const std::function<void(const double*, const double*, double*)>& loop, const Eigen::VectorXd& v,
-    const Eigen::VectorXd& guess, int equations) {
-  if (equations != guess.size()) return project_onto_loops(loop, guess, v, equations);
-  if (const auto u = solve_outputs(loop, v, guess, equations)) return std::pair(*u, v);
+    const Eigen::VectorXd& guess, int equations, Samples& restarts) {
+  if (equations == guess.size()) {
+    if (const auto u = solve_outputs(loop, v, guess, equations)) return std::pair(*u, v);
+    return std::nullopt;
+  }
+  if (auto c = project_onto_loops(loop, guess, v, equations)) return c;
+  const double size = std::max(1.0, guess.lpNorm<Eigen::Infinity>());
+  for (int k = 0; k < kLoopProjectionRestarts; ++k) {
+    Eigen::VectorXd u = guess;
+    for (Eigen::Index i = 0; i < u.size(); ++i) u[i] += restarts.uniform(-size, size);
+    if (auto c = project_onto_loops(loop, u, v, equations)) return c;
+  }
   return std::nullopt;
 }
 
@@ -207,13 +223,21 @@ double largest_residual(const Residual& residual, const BranchGraph& graph) {
   return worst;
 }
 
-// A slice on which no start was found. The sampled configurations say what was searched: where some lie
-// on either side of the plane, the plane cuts the workspace (the image of a connected configuration space
-// is connected), and the slice is reported incomplete; where all lie on one side, it is taken as empty,
-// with the distances that say how far the samples stayed from it. Nothing here proves a slice empty.
+// A slice on which no start was found. The sampled configurations say what was searched: without any,
+// nothing is known and the slice is incomplete; where some lie on either side of the plane, the plane cuts
+// the workspace (the image of a connected configuration space is connected), and the slice is reported
+// incomplete; where all lie on one side, it is taken as empty, with the distances that say how far the
+// samples stayed from it. Nothing here proves a slice empty.
 void report_no_start_on_slice(
     WorkspaceBoundary& out, const SlicePlane& plane,
     const std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>>& configurations) {
+  if (configurations.empty()) {
+    out.failure = fmt::format(
+        "no start on the slice {}: no sampled configuration of the mechanism could be assembled, so "
+        "nothing is known of the slice, and it is incomplete. Try more samples (--seeds)",
+        plane.label());
+    return;
+  }
   double below = std::numeric_limits<double>::infinity(), above = -below;
   for (const auto& [u, v] : configurations) {
     const double d = plane.normal.dot(u.head<3>() - plane.origin);
@@ -289,14 +313,19 @@ OutputRange sampled_output_range(const MechanismModel& mechanism, const std::vec
   const int nu = mechanism.sizes().outputs, ne = mechanism.sizes().equations;
   OutputRange range{Eigen::VectorXd::Constant(nu, std::numeric_limits<double>::infinity()),
                     Eigen::VectorXd::Constant(nu, -std::numeric_limits<double>::infinity())};
-  Samples rng(seed);
+  Samples rng(seed), restarts(~seed);
   Eigen::VectorXd guess = Eigen::VectorXd::Zero(nu);
   for (int k = 0; k < samples; ++k) {
-    if (const auto c = sample_configuration(loop, sample_inputs(mechanism, rng), guess, ne)) {
+    if (const auto c = sample_configuration(loop, sample_inputs(mechanism, rng), guess, ne, restarts)) {
       range.lower = range.lower.cwiseMin(c->first);
       range.upper = range.upper.cwiseMax(c->first);
       guess = c->first;
     }
+  }
+  if (!(range.lower.array() <= range.upper.array()).all()) {
+    throw MechanismError(fmt::format(
+        "none of {} joint-space samples of '{}' could be assembled: the outputs have no sampled range",
+        samples, mechanism.name()));
   }
   return range;
 }
@@ -381,7 +410,8 @@ struct BoundaryJob {
         nu(model.sizes().outputs),
         nv(model.sizes().inputs),
         ne(model.sizes().equations),
-        rng(given.seed) {}
+        rng(given.seed),
+        restarts(~given.seed) {}
 
   void say(const std::string& line) const {
     if (request.progress) request.progress(line);
@@ -397,6 +427,7 @@ struct BoundaryJob {
   const LoopJacobianFunction loop_rv;
   const int nu, nv, ne;
   Samples rng;
+  Samples restarts;  // outputs for a failed projection onto the loop equations (sample_configuration)
   std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> configurations;  // sampled (u, v)
   double eps = 0;                                                           // the ANM's tolerance, absolute
   std::vector<Seed> seeds;
@@ -411,7 +442,7 @@ void sample_joint_space(BoundaryJob& job) {
     const Eigen::VectorXd v = sample_inputs(job.mechanism, job.rng);
     const Eigen::VectorXd guess = job.configurations.empty() ? Eigen::VectorXd(Eigen::VectorXd::Zero(job.nu))
                                                              : job.configurations.back().first;
-    if (auto c = sample_configuration(job.loop, v, guess, job.ne)) {
+    if (auto c = sample_configuration(job.loop, v, guess, job.ne, job.restarts)) {
       extent = std::max(extent, c->first.lpNorm<Eigen::Infinity>());
       job.configurations.push_back(*std::move(c));
     }
@@ -498,7 +529,7 @@ void seed_from_samples(BoundaryJob& job) {
         const Eigen::VectorXd guess = job.configurations.empty()
                                           ? Eigen::VectorXd(Eigen::VectorXd::Zero(job.nu))
                                           : job.configurations.front().first;
-        if (const auto c = sample_configuration(job.loop, v, guess, job.ne))
+        if (const auto c = sample_configuration(job.loop, v, guess, job.ne, job.restarts))
           job.projected += project_configuration(job, c->first, c->second) ? 1 : 0;
       }
     }

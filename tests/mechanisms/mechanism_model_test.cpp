@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace {
 
@@ -227,6 +228,25 @@ TEST(Mechanisms, SpatialCutWithoutSlicesIsAClearError) {
   const MechanismModel& spatial = frontier::find_mechanism("orthoglide");
   EXPECT_THROW(spatial.boundary(spatial.parameters()), MechanismError);  // surfaces need one
   EXPECT_EQ(spatial.boundary(spatial.parameters(), {{Eigen::Vector3d(0, 0, 1), 0.4}}).equations(), 8);
+}
+
+// With more loop equations than outputs, R_u^T ξ = 0 has solutions ξ at every configuration: such a
+// mechanism has no parallel system, and asking for it says why, whatever the slices.
+TEST(Mechanisms, MoreLoopEquationsThanOutputsHaveNoParallelSystem) {
+  for (const char* name : {"rpr3", "stewart"}) {
+    const MechanismModel& m = frontier::find_mechanism(name);
+    ASSERT_GT(m.sizes().equations, m.sizes().outputs) << name;
+    EXPECT_TRUE(m.has(frontier::Singularity::kSerial)) << name;
+    EXPECT_FALSE(m.has(frontier::Singularity::kParallel)) << name;
+    try {
+      m.boundary(m.parameters(), {}, frontier::Singularity::kParallel);
+      ADD_FAILURE() << name << ": no error";
+    } catch (const MechanismError& e) {
+      EXPECT_NE(std::string(e.what()).find("more loop equations"), std::string::npos) << e.what();
+    }
+  }
+  const MechanismModel& square = frontier::find_mechanism("orthoglide");
+  EXPECT_TRUE(square.has(frontier::Singularity::kParallel));
 }
 
 }  // namespace

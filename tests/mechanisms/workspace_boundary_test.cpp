@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -415,6 +416,59 @@ TEST(WorkspaceBoundary, ThreeRprWithoutAStartHasTheAreaOfItsAnnuli) {
   EXPECT_NEAR(b.planar->area, exact, b.residual_bound / 1.6 * perimeter);
   EXPECT_NEAR(b.planar->area, exact, 1e-9 * exact);
   expect_written_within_bound(m, b);
+}
+
+// The Gough-Stewart platform of mechanisms/stewart.cpp at height z: leg i closes in the annulus about
+// A_i - b_i between sqrt(ρmin² - z²) and sqrt(ρmax² - z²), from the geometry written out again here.
+std::vector<frontier::testing::Annulus> stewart_legs_at(double z) {
+  const double base[6] = {-12, 12, 108, 132, 228, 252}, platform[6] = {-48, 48, 72, 168, 192, 288};
+  std::vector<frontier::testing::Annulus> legs;
+  for (int i = 0; i < 6; ++i) {
+    const double a = base[i] * M_PI / 180, b = platform[i] * M_PI / 180;
+    const Eigen::Vector2d centre(2 * std::cos(a) - std::cos(b), 2 * std::sin(a) - std::sin(b));
+    legs.push_back({centre, std::sqrt(std::max(0.0, 4 - z * z)), std::sqrt(9 - z * z)});
+  }
+  return legs;
+}
+
+// Six loop equations for three outputs and no declared start: the samples of the joint space are projected
+// onto the loop equations in (u, v), from outputs at the platform's plane of symmetry z = 0 first. Each
+// slice has the area of its six annuli, the thin ones near the bottom of the workspace (some 0.02) and
+// the other half of the workspace below the base (z < 0) included; a slice between the halves is empty.
+TEST(WorkspaceBoundary, GoughStewartSlicesHaveTheAreaOfTheirSixAnnuli) {
+  const auto& m = frontier::find_mechanism("stewart");
+  ASSERT_TRUE(m.spec().start.empty());
+  for (double z : {-2.3, 1.56, 1.8, 2.0, 2.5}) {
+    SCOPED_TRACE(::testing::Message() << "z = " << z);
+    frontier::BoundaryRequest request;
+    request.slice = frontier::z_slice(z);
+    const WorkspaceBoundary b = frontier::compute_boundary(m, request);
+    EXPECT_TRUE(b.failure.empty()) << b.failure;
+    ASSERT_TRUE(b.planar.has_value());
+    const double exact = frontier::testing::annuli_intersection_area(stewart_legs_at(z));
+    ASSERT_GT(exact, 0.01);
+    EXPECT_NEAR(b.planar->area, exact, 1e-9 * exact);
+    EXPECT_LE(b.max_residual, b.residual_bound);
+  }
+  frontier::BoundaryRequest between;
+  between.slice = frontier::z_slice(0.5);
+  ASSERT_EQ(frontier::testing::annuli_intersection_area(stewart_legs_at(0.5)), 0.0);
+  const WorkspaceBoundary empty = frontier::compute_boundary(m, between);
+  EXPECT_TRUE(empty.failure.empty()) << empty.failure;
+  EXPECT_TRUE(empty.graph.branches.empty());
+}
+
+// The outputs' range, from which the CLI and the surface place their levels, is sampled from the same
+// projections: it covers both halves of the platform's workspace.
+TEST(WorkspaceBoundary, TheSampledRangeOfAGoughStewartPlatformCoversBothHalvesOfItsWorkspace) {
+  const auto& m = frontier::find_mechanism("stewart");
+  const frontier::OutputRange range = frontier::sampled_output_range(m, m.parameters({}));
+  ASSERT_TRUE(range.lower.allFinite() && range.upper.allFinite());
+  EXPECT_LT(range.lower[2], -2.0);
+  EXPECT_GT(range.upper[2], 2.0);
+  // Reachable heights are below ρmax = 3.
+  EXPECT_GT(range.lower[2], -3.0);
+  EXPECT_LT(range.upper[2], 3.0);
 }
 
 // A slice without a start is never guessed empty: where sampled configurations lie on both sides of its

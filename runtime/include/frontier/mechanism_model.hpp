@@ -77,8 +77,12 @@ class MechanismModel {
   const std::string& source() const { return source_; }
   const MechanismSpec& spec() const { return spec_; }
   const Sizes& sizes() const { return sizes_; }
-  /// Whether this kind of system was generated for the mechanism.
-  bool has(Singularity kind) const { return static_cast<bool>(system(kind)); }
+  /// Whether this kind of system was generated for the mechanism and describes its singularities. With more
+  /// loop equations than outputs (a platform with more legs than outputs) R_u^T ξ = 0 holds at every
+  /// configuration, since R_u^T has a null space there, so such a mechanism has no parallel system.
+  bool has(Singularity kind) const;
+  /// Throws MechanismError saying why where !has(kind).
+  void require(Singularity kind) const;
   /// The dimension of the solution set of that system: n_u - 1 (serial) or n_v - 1 (parallel).
   int dimension(Singularity kind) const;
   /// n_u + n_v + n_e: the size of U = (u, v, ξ).

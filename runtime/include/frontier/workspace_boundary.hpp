@@ -95,7 +95,7 @@ struct WorkspaceBoundary {
 
 /// The range of every output over joint-space samples (the same deterministic samples as compute_boundary):
 /// where slices of a spatial workspace are worth taking. An estimate from inside: the true extent is at
-/// least this.
+/// least this. Throws MechanismError when no sample can be assembled.
 struct OutputRange {
   Eigen::VectorXd lower, upper;
 };
