@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <iterator>
 
 #include "version.hpp"
 
@@ -261,8 +262,8 @@ std::string branches_csv(const MechanismModel& mechanism, const WorkspaceBoundar
   for (std::size_t i = 0; i < boundary.graph.branches.size(); ++i) {
     const Branch& b = boundary.graph.branches[i];
     for (const auto& [s, U] : samples_between(b, 0.0, b.length(), kSampleSpacing * boundary.scale)) {
-      out += fmt::format("{},{:.17g}", i, s);
-      for (Eigen::Index k = 0; k < U.size(); ++k) out += fmt::format(",{:.17g}", U[k]);
+      fmt::format_to(std::back_inserter(out), "{},{:.17g}", i, s);
+      for (Eigen::Index k = 0; k < U.size(); ++k) fmt::format_to(std::back_inserter(out), ",{:.17g}", U[k]);
       out += "\n";
     }
   }

@@ -491,7 +491,7 @@ class CorankMonitor {
     std::optional<Eigen::VectorXd> refined;
     for (int corank = std::max(2, suggested); !refined && corank >= 2; --corank)
       refined = refine_singular_point(residual_, c.U, corank, kRefinedResidual * options_.anm.scale);
-    if (refined && (*refined - c.U).norm() <= kRefinedDistance * options_.anm.scale) {
+    if (refined && (*refined - c.U).norm() <= kRefinementReach * options_.anm.scale) {
       c.U = *refined;
     } else if (relative(best_value) > options_.corank_zero) {
       return std::nullopt;
@@ -513,7 +513,7 @@ class CorankMonitor {
   // A co-rank point is refined to this residual (times the scale), and accepted only this close to the
   // minimum along the patch that started the refinement: farther, Gauss-Newton went to another point.
   static constexpr double kRefinedResidual = 1e-12;
-  static constexpr double kRefinedDistance = 1e-2;
+  static constexpr double kRefinementReach = 1e-2;
   static constexpr int kSamplesPerPatch = 4;
   static constexpr double kDip = 0.75;
 
