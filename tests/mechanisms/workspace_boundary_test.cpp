@@ -431,23 +431,35 @@ std::vector<frontier::testing::Annulus> stewart_legs_at(double z) {
   return legs;
 }
 
+// The smallest radius of a circle bounding the annuli (a disc's inner radius 0 bounds nothing).
+double smallest_circle(const std::vector<frontier::testing::Annulus>& annuli) {
+  double r = std::numeric_limits<double>::infinity();
+  for (const auto& a : annuli) r = std::min({r, a.outer, a.inner > 0 ? a.inner : r});
+  return r;
+}
+
 // Six loop equations for three outputs and no declared start: the samples of the joint space are projected
 // onto the loop equations in (u, v), from outputs at the platform's plane of symmetry z = 0 first. Each
-// slice has the area of its six annuli, the thin ones near the bottom of the workspace (some 0.02) and
-// the other half of the workspace below the base (z < 0) included; a slice between the halves is empty.
+// slice has the area of its six annuli, thin ones near the bottom of the workspace included (areas 0.02 and
+// 0.04, curved hexagons 0.1 across whose corners are points where two legs are at a limit), and the other
+// half of the workspace below the base (z < 0); a slice between the halves is empty. The curves are off
+// the circles by at most the residual bound over |grad RW_i| = 2 r_i, and the area by that times the
+// perimeter.
 TEST(WorkspaceBoundary, GoughStewartSlicesHaveTheAreaOfTheirSixAnnuli) {
   const auto& m = frontier::find_mechanism("stewart");
   ASSERT_TRUE(m.spec().start.empty());
-  for (double z : {-2.3, 1.56, 1.8, 2.0, 2.5}) {
+  for (double z : {-2.3, 1.56, 1.58, 1.8, 2.0, 2.5}) {
     SCOPED_TRACE(::testing::Message() << "z = " << z);
     frontier::BoundaryRequest request;
     request.slice = frontier::z_slice(z);
     const WorkspaceBoundary b = frontier::compute_boundary(m, request);
     EXPECT_TRUE(b.failure.empty()) << b.failure;
     ASSERT_TRUE(b.planar.has_value());
-    const double exact = frontier::testing::annuli_intersection_area(stewart_legs_at(z));
+    const std::vector<frontier::testing::Annulus> legs = stewart_legs_at(z);
+    const double exact = frontier::testing::annuli_intersection_area(legs);
     ASSERT_GT(exact, 0.01);
-    EXPECT_NEAR(b.planar->area, exact, 1e-9 * exact);
+    const double perimeter = frontier::testing::annuli_intersection_perimeter(legs);
+    EXPECT_NEAR(b.planar->area, exact, b.residual_bound / (2 * smallest_circle(legs)) * perimeter);
     EXPECT_LE(b.max_residual, b.residual_bound);
   }
   frontier::BoundaryRequest between;
