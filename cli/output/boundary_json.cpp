@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <iterator>
+#include <utility>
 
 #include "version.hpp"
 
@@ -14,10 +15,12 @@ namespace {
 
 using nlohmann::json;
 
+// The numbers are most of the document: each array is built at its size, not grown number by number.
 json vector_json(const Eigen::VectorXd& x) {
-  json a = json::array();
-  for (Eigen::Index i = 0; i < x.size(); ++i) a.push_back(x[i]);
-  return a;
+  json::array_t a;
+  a.reserve(static_cast<std::size_t>(x.size()));
+  for (Eigen::Index i = 0; i < x.size(); ++i) a.emplace_back(x[i]);
+  return json(std::move(a));
 }
 
 // Samples of a branch between two arclengths, at most `spacing` apart, both ends included; a range with
@@ -122,10 +125,13 @@ json points_json(const BranchGraph& graph, std::vector<std::vector<int>>& branch
 }
 
 json patch_json(const Patch& p) {
-  json columns = json::array();
+  json::array_t columns;
+  columns.reserve(static_cast<std::size_t>(p.coefficients.cols()));
   for (Eigen::Index k = 0; k < p.coefficients.cols(); ++k)
     columns.push_back(vector_json(p.coefficients.col(k)));
-  json patch = {{"kind", patch_kind(p.kind)}, {"a_max", p.a_max}, {"coefficients", columns}};
+  // (An initializer list copies what it holds: the big arrays are moved in after it.)
+  json patch = {{"kind", patch_kind(p.kind)}, {"a_max", p.a_max}};
+  patch["coefficients"] = json(std::move(columns));
   // A Padé patch is the rational function, not its Taylor polynomial, on [0, a_max]: both parts are written,
   // or a reader would rebuild a curve that leaves the tolerance inside the range.
   if (p.rational()) {
@@ -144,8 +150,9 @@ json piece_json(const WorkspaceBoundary& boundary, const Branch& b, const char* 
     samples.push_back(vector_json(U));
     if (boundary.slice) plane.push_back(vector_json(boundary.plane_point(U)));
   }
-  json piece = {{"kind", kind}, {"s_begin", s0}, {"s_end", s1}, {"samples", samples}};
-  if (boundary.slice) piece["plane"] = plane;
+  json piece = {{"kind", kind}, {"s_begin", s0}, {"s_end", s1}};
+  piece["samples"] = std::move(samples);
+  if (boundary.slice) piece["plane"] = std::move(plane);
   return piece;
 }
 
@@ -177,15 +184,17 @@ json pieces_json(const WorkspaceBoundary& boundary, std::size_t i) {
 
 json branch_json(const WorkspaceBoundary& boundary, std::size_t i, const std::vector<int>& points) {
   const Branch& b = boundary.graph.branches[i];
-  json patches = json::array();
+  json::array_t patches;
+  patches.reserve(b.patches.size());
   for (const Patch& p : b.patches) patches.push_back(patch_json(p));
-  return {{"id", i},
-          {"end", to_string(b.end)},
-          {"message", b.message},
-          {"points", points},
-          {"length", b.length()},
-          {"patches", patches},
-          {"pieces", pieces_json(boundary, i)}};
+  json branch = {{"id", i},
+                 {"end", to_string(b.end)},
+                 {"message", b.message},
+                 {"points", points},
+                 {"length", b.length()}};
+  branch["patches"] = json(std::move(patches));
+  branch["pieces"] = pieces_json(boundary, i);
+  return branch;
 }
 
 // The region: its loops and area, and the area's sensitivities where they were asked for.
@@ -247,7 +256,7 @@ json boundary_json(const MechanismModel& mechanism, const WorkspaceBoundary& bou
   json branches = json::array();
   for (std::size_t i = 0; i < boundary.graph.branches.size(); ++i)
     branches.push_back(branch_json(boundary, i, branch_points[i]));
-  doc["branches"] = branches;
+  doc["branches"] = std::move(branches);
   if (boundary.planar) doc["workspace"] = workspace_json(spec, boundary);
   doc["stats"] = stats_json(boundary);
   doc["notes"] = boundary.notes;
