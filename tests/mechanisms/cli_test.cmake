@@ -315,6 +315,11 @@ if(csv AND (NOT csv MATCHES "\nserial,none," OR NOT csv MATCHES "\nparallel,none
   fail("singularities.csv lacks the rows of one of the systems")
 endif()
 
+# A platform with more legs than outputs has no parallel system to trace (R_u^T xi = 0 everywhere): refused
+# with the reason, and nothing written.
+expect_refused(parallel_of_more_legs_than_outputs 3 "'stewart' has more loop equations \\(6\\) than outputs \\(3\\)"
+               singularities stewart --kind parallel --z 2)
+
 # The 2R arm's outputs are its joint-driven end-effector: R_u is the identity, never singular. Asking for
 # its parallel singularities finds none, is complete, and says why the set is empty.
 expect(no_parallel_singularities 0 "no joint-space sample projects onto the parallel system.*none at all"
