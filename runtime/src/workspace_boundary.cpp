@@ -213,10 +213,14 @@ constexpr double kDeclaredStartTolerance = 1e-8;
 constexpr int kResidualPoints = 32;
 double largest_residual(const Residual& residual, const BranchGraph& graph) {
   double worst = 0;
+  Eigen::VectorXd U(residual.unknowns()), R(residual.equations());
   for (const Branch& b : graph.branches) {
     for (const Patch& p : b.patches) {
-      for (int k = 0; k <= kResidualPoints; ++k)
-        worst = std::max(worst, residual(p.at(p.a_max * k / kResidualPoints)).lpNorm<Eigen::Infinity>());
+      for (int k = 0; k <= kResidualPoints; ++k) {
+        p.evaluate(p.a_max * k / kResidualPoints, U.data());
+        residual.evaluate(U.data(), R.data());
+        worst = std::max(worst, R.lpNorm<Eigen::Infinity>());
+      }
     }
   }
   for (const GraphNode& n : graph.nodes) worst = std::max(worst, residual(n.U).lpNorm<Eigen::Infinity>());

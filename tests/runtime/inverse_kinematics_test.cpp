@@ -183,6 +183,47 @@ TEST(InverseKinematics, SolvesARedundantArmWithMoreInputsThanEquations) {
   EXPECT_FALSE(ik.reachable(Eigen::Vector2d(7.0 + 1e-3, 0.0)));
 }
 
+TEST(InverseKinematics, SolvesALoopWithMoreEquationsThanInputs) {
+  // The RR arm with a third, consistent equation (the squared distance from the base): three equations, two
+  // inputs, solved by the normal equations. Reachability is that of the RR arm.
+  const LoopResidual closed = [](const double* u, const double* v, double* R) {
+    kRR(u, v, R);
+    const double q2 = kC2 + kR2 * std::sin(v[1]);
+    R[2] = u[0] * u[0] + u[1] * u[1] - (kL1 * kL1 + kL2 * kL2 + 2 * kL1 * kL2 * std::cos(q2));
+  };
+  const InverseKinematics ik(closed, 2, 2, 3);
+  const Eigen::VectorXd inside = rr_point(0.3, 1.2);
+  const auto v = ik.solve(inside);
+  ASSERT_TRUE(v.has_value());
+  EXPECT_LE(residual_norm(closed, inside, *v, 3), kTolerance);
+  // The arm reaches farthest with its elbow least bent (q2 = pi/6): beyond that distance nothing is reached.
+  const double reach = rr_point(0.0, M_PI / 6).norm();
+  EXPECT_TRUE(ik.reachable(Eigen::Vector2d(reach - 1e-3, 0.0)));
+  EXPECT_FALSE(ik.reachable(Eigen::Vector2d(reach + 1e-3, 0.0)));
+}
+
+TEST(InverseKinematics, SolvesAnArmWithMoreInputsThanTheSmallSizesItSpecialises) {
+  // A planar 4R arm, every link 1, joints free: four inputs, past the sizes solved with fixed-size matrices.
+  const LoopResidual arm = [](const double* u, const double* v, double* R) {
+    double angle = 0.0, x = 0.0, y = 0.0;
+    for (int i = 0; i < 4; ++i) {
+      angle += v[i];
+      x += std::cos(angle);
+      y += std::sin(angle);
+    }
+    R[0] = u[0] - x;
+    R[1] = u[1] - y;
+  };
+  const InverseKinematics ik(arm, 2, 4, 2);
+  for (const Eigen::Vector2d& point :
+       {Eigen::Vector2d(3.9, 0.0), Eigen::Vector2d(-1.0, 2.5), Eigen::Vector2d(0.1, -0.2)}) {
+    const auto v = ik.solve(point);
+    ASSERT_TRUE(v.has_value()) << point.transpose();
+    EXPECT_LE(residual_norm(arm, point, *v, 2), kTolerance);
+  }
+  EXPECT_FALSE(ik.reachable(Eigen::Vector2d(4.0 + 1e-3, 0.0)));
+}
+
 TEST(InverseKinematics, RejectsBadInputWithAMessage) {
   EXPECT_THROW(InverseKinematics(LoopResidual(), 2, 2, 2), std::invalid_argument);
   EXPECT_THROW(InverseKinematics(kRR, 2, 0, 2), std::invalid_argument);

@@ -83,15 +83,9 @@ class InverseKinematics {
   const InverseKinematicsOptions& options() const { return options_; }
 
  private:
-  struct Workspace;
   // solve(), with the fixed starts tried after the hint only when `all_starts`.
   std::optional<Eigen::VectorXd> search(const Eigen::VectorXd& u, const Eigen::VectorXd* hint,
                                         bool all_starts) const;
-  // Levenberg-Marquardt from v (updated in place); true when it reaches the tolerance. `w` holds the
-  // vectors and matrices of the iteration, allocated once per solve.
-  bool iterate(const Eigen::VectorXd& u, Eigen::VectorXd& v, Workspace& w) const;
-  // R(u, v) into R (NaN where the residual writes nothing).
-  void evaluate(const Eigen::VectorXd& u, const Eigen::VectorXd& v, Eigen::VectorXd& R) const;
 
   LoopResidual residual_;
   LoopJacobian jacobian_;  // may be empty
