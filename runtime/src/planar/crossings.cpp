@@ -2,7 +2,6 @@
 // cuts that open ends and vertices make on the curves through them.
 #include <algorithm>
 #include <cmath>
-#include <set>
 #include <utility>
 
 #include "planar/analysis.hpp"
@@ -110,7 +109,10 @@ struct CrossingSearch {
 
   PlanarAnalysis& state;
   std::vector<int> first_segment;  // index in `segments` of each track's first segment
-  std::set<std::pair<int, int>> excused;
+  // Every pair of segments whose boxes overlap, (lower, higher index), sorted; `excused` is parallel to it.
+  // Only candidates are ever looked up, so a flag per candidate holds all that a set of pairs would.
+  std::vector<std::pair<int, int>> candidates;
+  std::vector<char> excused;
 };
 
 // The segments of every curve that is not a point, each box inflated by the segment's deviation from its
@@ -169,7 +171,9 @@ void excuse_around(CrossingSearch& search, const Track& A, double sa, const Trac
     for (int db = -3; db <= 3; ++db) {
       const int a = ga + da, b = gb + db;
       if (a < 0 || b < 0 || a >= n || b >= n) continue;
-      search.excused.emplace(std::min(a, b), std::max(a, b));
+      const std::pair<int, int> pair(std::min(a, b), std::max(a, b));
+      const auto it = std::lower_bound(search.candidates.begin(), search.candidates.end(), pair);
+      if (it != search.candidates.end() && *it == pair) search.excused[it - search.candidates.begin()] = 1;
     }
   }
 }
@@ -287,11 +291,12 @@ void find_crossings(PlanarAnalysis& state) {
   for (int k = static_cast<int>(state.segments.size()) - 1; k >= 0; --k)
     search.first_segment[state.segments[k].track] = k;
   // Candidate pairs in order along the curves, for excuse_around().
-  std::vector<std::pair<int, int>> candidates;
-  state.grid->for_each_pair([&](int ia, int ib) { candidates.emplace_back(ia, ib); });
-  std::sort(candidates.begin(), candidates.end());
-  for (const auto& [ia, ib] : candidates)
-    if (search.excused.count(std::make_pair(ia, ib)) == 0) examine_pair(search, ia, ib);
+  state.grid->for_each_pair([&](int ia, int ib) { search.candidates.emplace_back(ia, ib); });
+  std::sort(search.candidates.begin(), search.candidates.end());
+  search.excused.assign(search.candidates.size(), 0);
+  for (std::size_t k = 0; k < search.candidates.size(); ++k) {
+    if (!search.excused[k]) examine_pair(search, search.candidates[k].first, search.candidates[k].second);
+  }
 }
 
 void cut_at_ends_and_vertices(PlanarAnalysis& state) {
