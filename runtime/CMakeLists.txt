@@ -3,16 +3,22 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 
 add_library(frontier_runtime STATIC
-  src/patch.cpp
-  src/pade.cpp
-  src/branch.cpp
-  src/bridge.cpp
-  src/bifurcation.cpp
-  src/inverse_kinematics.cpp
-  src/surface_mesh.cpp
-  src/mesh_check.cpp
-  src/level_placement.cpp
-  src/planar_workspace.cpp
+  # continuation/: ANM patches and their Padé forms, branches, bridges, bifurcation points
+  src/continuation/patch.cpp
+  src/continuation/pade.cpp
+  src/continuation/branch.cpp
+  src/continuation/bridge.cpp
+  src/continuation/bifurcation.cpp
+  # graph/: the work queue that traces every branch once, and its parts
+  src/graph/branch_graph.cpp
+  src/graph/branch_identity.cpp
+  src/graph/branch_switching.cpp
+  src/graph/singular_sets.cpp
+  # mechanism/: a mechanism's systems, and reachability by its loop equations
+  src/mechanism/mechanism_model.cpp
+  src/mechanism/inverse_kinematics.cpp
+  # planar/: the planar analysis, one stage per file
+  src/planar/planar_workspace.cpp
   src/planar/sampling.cpp
   src/planar/track.cpp
   src/planar/crossings.cpp
@@ -20,17 +26,19 @@ add_library(frontier_runtime STATIC
   src/planar/faces.cpp
   src/planar/classification.cpp
   src/planar/loops.cpp
-  src/branch_graph.cpp
-  src/graph/branch_identity.cpp
-  src/graph/branch_switching.cpp
-  src/graph/singular_sets.cpp
-  src/mechanism_model.cpp
+  # the boundary job: seeds, the graph, the classification
   src/workspace_boundary.cpp
-  src/workspace_surface.cpp
-  src/loop_polygon.cpp
-  src/area_sensitivity.cpp
-  src/volume_sensitivity.cpp
-  src/slice_volume.cpp)
+  src/boundary_plane.cpp
+  # surface/: levels, slices lofted into a mesh, the volume
+  src/surface/level_placement.cpp
+  src/surface/workspace_surface.cpp
+  src/surface/loop_polygon.cpp
+  src/surface/surface_mesh.cpp
+  src/surface/mesh_check.cpp
+  src/surface/slice_volume.cpp
+  # design/: sensitivities of the area and the volume to the parameters
+  src/design/area_sensitivity.cpp
+  src/design/volume_sensitivity.cpp)
 add_library(frontier::runtime ALIAS frontier_runtime)
 target_include_directories(frontier_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

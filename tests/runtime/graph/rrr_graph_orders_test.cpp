@@ -13,7 +13,7 @@
 #include <cmath>
 #include <vector>
 
-#include "../../generated/rrr.hpp"
+#include "../../../generated/rrr.hpp"
 #include "frontier/branch_graph.hpp"
 
 namespace {
