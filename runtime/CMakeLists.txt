@@ -26,6 +26,7 @@ add_library(frontier_runtime STATIC
   src/planar/faces.cpp
   src/planar/classification.cpp
   src/planar/loops.cpp
+  src/planar/region_test.cpp
   # the boundary job: seeds, the graph, the classification
   src/workspace_boundary.cpp
   src/boundary_plane.cpp

@@ -227,6 +227,8 @@ json stats_json(const WorkspaceBoundary& boundary) {
                 {"patches", boundary.patches},
                 {"max_residual", boundary.max_residual},
                 {"duplicates_dropped", graph.duplicates_dropped},
+                {"witnesses", boundary.witnesses},
+                {"witnesses_outside", boundary.witnesses_outside},
                 {"seconds_graph", boundary.seconds_graph},
                 {"seconds_classification", boundary.seconds_classification}};
   if (!boundary.sensitivities.empty()) stats["seconds_sensitivities"] = boundary.seconds_sensitivities;

@@ -18,6 +18,7 @@
 
 #include "frontier/inverse_kinematics.hpp"
 #include "frontier/seconds_since.hpp"
+#include "planar/region_test.hpp"
 
 namespace frontier {
 
@@ -207,6 +208,18 @@ constexpr double kSameAssembly = 0.5;
 // How close to the boundary system (times the scale) a declared start must be to be taken as it is.
 constexpr double kDeclaredStartTolerance = 1e-8;
 
+// Witnesses (sample_witnesses): configurations sampled in a slice plane, the stream they are drawn from, the
+// distance (times the scale) within which a witness counts as on the region's outline (twice the planar
+// analysis's flatness, the most its outlines stray from the curves), the witnesses outside the region that
+// rays are shot from, and the rounds of new starts before the region is reported incomplete.
+constexpr int kSliceWitnesses = 64;
+constexpr std::uint64_t kWitnessStream = 0x5851F42D4C957F2Dull;
+constexpr double kWitnessMargin = 2e-3;
+constexpr int kWitnessCentres = 4;
+constexpr int kWitnessRounds = 2;
+// The arclength spacing (times the scale) of the traced curves' polylines that a witness is measured against.
+constexpr double kSampleSpacing = 0.01;
+
 // |R|∞ over everything the graph holds, as a reader of its patches would evaluate it: every patch at
 // kResidualPoints + 1 evenly spaced parameters of [0, a_max] (the written samples and cut points are
 // points of the patches), and every node.
@@ -327,7 +340,8 @@ struct BoundaryJob {
         nv(model.sizes().inputs),
         ne(model.sizes().equations),
         rng(given.seed),
-        restarts(~given.seed) {}
+        restarts(~given.seed),
+        witness_rng(given.seed ^ kWitnessStream) {}
 
   void say(const std::string& line) const {
     if (request.progress) request.progress(line);
@@ -343,8 +357,10 @@ struct BoundaryJob {
   const LoopJacobianFunction loop_rv;
   const int nu, nv, ne;
   Samples rng;
-  Samples restarts;  // outputs for a failed projection onto the loop equations (sample_configuration)
+  Samples restarts;     // outputs for a failed projection onto the loop equations (sample_configuration)
+  Samples witness_rng;  // the witnesses' own stream, so that the other samples stay as they are
   std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> configurations;  // sampled (u, v)
+  std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> witnesses;       // (u, v) with u in the plane
   double eps = 0;                                                           // the ANM's tolerance, absolute
   std::vector<Seed> seeds;
   int projected = 0, shot = 0;  // seeds from joint-space samples and from rays
@@ -368,6 +384,34 @@ void sample_joint_space(BoundaryJob& job) {
   out.anm.tolerance = job.request.tolerance > 0 ? job.request.tolerance : job.mechanism.spec().tolerance;
   out.anm.scale = out.scale;
   job.eps = out.anm.tolerance * out.scale;
+}
+
+// Witnesses: reachable points of the plane found without the continuation, every one of which must lie in
+// the region the classification finds; one outside it shows a component that no start reached. For two
+// outputs they are the sampled configurations. For a slice, configurations sampled on it: outputs spread
+// over the plane and inputs over the joints, projected together onto the loop equations and the slice's.
+// The projection lands on whichever part of the slice is nearest, so small components far from the others
+// are reached from the outputs around them.
+void sample_witnesses(BoundaryJob& job) {
+  if (!job.request.slice) {
+    job.witnesses = job.configurations;
+    return;
+  }
+  const SlicePlane& plane = *job.request.slice;
+  const MechanismModel::Slice equation = plane.equation();
+  const LoopFunction& loop = job.loop;
+  const int ne = job.ne;
+  const LoopFunction on_plane = [&loop, &equation, ne](const double* u, const double* v, double* R) {
+    loop(u, v, R);
+    R[ne] = equation.a.dot(Eigen::Map<const Eigen::VectorXd>(u, equation.a.size())) - equation.c;
+  };
+  const double reach = job.out.scale;
+  for (int k = 0; k < kSliceWitnesses; ++k) {
+    const Eigen::Vector2d st(job.witness_rng.uniform(-reach, reach), job.witness_rng.uniform(-reach, reach));
+    const Eigen::VectorXd v = sample_inputs(job.mechanism, job.witness_rng);
+    if (auto c = project_onto_loops(on_plane, plane.point(st), v, ne + 1))
+      job.witnesses.push_back(*std::move(c));
+  }
 }
 
 // A seed at U, a point of the system: its tangent, or at a singular point of the curve (a bifurcation) a
@@ -471,34 +515,45 @@ InverseKinematicsOptions ray_options(InverseKinematicsOptions options) {
 // spaced directions finds points where reachability changes, which are on the boundary. Joint-space samples
 // project onto whichever singular curve is nearest in (u, v, ξ), and may all miss a component (whole circles
 // of a closed chain, from a few dozen samples); every ray ends on the boundary of the region it starts in, so
-// the outer boundary is always seeded.
-void seed_from_rays(BoundaryJob& job, const InverseKinematicsOptions& ik_options) {
+// the outer boundary is always seeded. These are the rays from one reachable point p (inputs v there).
+void shoot_rays(BoundaryJob& job, const InverseKinematics& ray_ik, const Eigen::Vector2d& p,
+                const Eigen::VectorXd& v) {
   const WorkspaceBoundary& out = job.out;
-  const InverseKinematics ray_ik(job.loop, job.nu, job.nv, job.ne, ray_options(ik_options), job.loop_rv);
-  auto to_u = [&out](const Eigen::Vector2d& p) { return out.output_point(p); };
-  std::optional<std::pair<Eigen::Vector2d, Eigen::VectorXd>> centre;  // a reachable point and its v
-  for (std::size_t k = 0; k < job.configurations.size() && !centre; ++k) {
-    const Eigen::Vector2d p = out.plane_point(job.configurations[k].first);
-    if (auto v = ray_ik.solve(to_u(p), &job.configurations[k].second)) centre.emplace(p, *v);
-  }
-  const double reach = 4 * out.scale + (centre ? centre->first.norm() : 0.0);
-  for (int r = 0; centre && r < job.request.ray_seeds; ++r) {
+  auto to_u = [&out](const Eigen::Vector2d& q) { return out.output_point(q); };
+  const double reach = 4 * out.scale + p.norm();
+  for (int r = 0; r < job.request.ray_seeds; ++r) {
     const double angle = 2 * M_PI * (r + 0.5) / job.request.ray_seeds;
     const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
     double lo = 0, hi = reach;
-    Eigen::VectorXd v_lo = centre->second;
-    if (ray_ik.reachable(to_u(centre->first + hi * d), &v_lo)) continue;  // the region does not end on it
+    Eigen::VectorXd v_lo = v;
+    if (ray_ik.reachable(to_u(p + hi * d), &v_lo)) continue;  // the region does not end on it
     while (hi - lo > 1e-2 * out.scale) {
       const double mid = 0.5 * (lo + hi);
-      if (auto v = ray_ik.solve(to_u(centre->first + mid * d), &v_lo)) {
+      if (auto w = ray_ik.solve(to_u(p + mid * d), &v_lo)) {
         lo = mid;
-        v_lo = *v;
+        v_lo = *w;
       } else {
         hi = mid;
       }
     }
-    job.shot += project_configuration(job, to_u(centre->first + lo * d), v_lo) ? 1 : 0;
+    job.shot += project_configuration(job, to_u(p + lo * d), v_lo) ? 1 : 0;
   }
+}
+
+// The rays from the first sampled configuration whose point of the plane is reachable, or else from the
+// first witness.
+void seed_from_rays(BoundaryJob& job, const InverseKinematicsOptions& ik_options) {
+  const WorkspaceBoundary& out = job.out;
+  const InverseKinematics ray_ik(job.loop, job.nu, job.nv, job.ne, ray_options(ik_options), job.loop_rv);
+  for (const auto& [u, v] : job.configurations) {
+    const Eigen::Vector2d p = out.plane_point(u);
+    if (auto w = ray_ik.solve(out.output_point(p), &v)) {
+      shoot_rays(job, ray_ik, p, *w);
+      return;
+    }
+  }
+  if (!job.witnesses.empty())
+    shoot_rays(job, ray_ik, out.plane_point(job.witnesses.front().first), job.witnesses.front().second);
 }
 
 // Along one ray of the plane from p0 (a configuration v0 there), Newton from step to step keeps to one
@@ -690,11 +745,81 @@ void classify(BoundaryJob& job, const InverseKinematics& ik) {
   out.seconds_classification = seconds_since(t1);
 }
 
+// Whether p lies within `margin` of a traced curve, seen in the plane: a reachable point on a curve of
+// zero thickness (a slice through the rim of a workspace) is accounted for, though no loop holds it.
+bool on_a_traced_curve(const WorkspaceBoundary& out, const Eigen::Vector2d& p, double margin) {
+  for (const Branch& branch : out.graph.branches) {
+    const std::vector<Eigen::VectorXd> samples = branch.samples(kSampleSpacing * out.scale);
+    for (std::size_t i = 0; i + 1 < samples.size(); ++i) {
+      const Eigen::Vector2d a = out.plane_point(samples[i]), d = out.plane_point(samples[i + 1]) - a;
+      const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+      if ((a + t * d - p).norm() <= margin) return true;
+    }
+  }
+  return false;
+}
+
+// The witnesses that neither the region nor a traced curve holds.
+std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> witnesses_outside(const BoundaryJob& job) {
+  std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> outside;
+  if (!job.out.planar) return outside;
+  const double margin = kWitnessMargin * job.out.scale;
+  for (const auto& w : job.witnesses) {
+    const Eigen::Vector2d p = job.out.plane_point(w.first);
+    if (!planar::in_region(*job.out.planar, p, margin) && !on_a_traced_curve(job.out, p, margin))
+      outside.push_back(w);
+  }
+  return outside;
+}
+
+// Every witness in the region: where some are not, rays from them seed the components they lie in, and the
+// graph and its classification are made again from all the starts (the first ones first, so that nothing
+// found before changes). What is still outside after kWitnessRounds makes the region incomplete.
+void reach_every_witness(BoundaryJob& job, const InverseKinematicsOptions& ik_options,
+                         const InverseKinematics& ik, const WorkspaceBoundary& before_graph) {
+  const InverseKinematics ray_ik(job.loop, job.nu, job.nv, job.ne, ray_options(ik_options), job.loop_rv);
+  auto outside = witnesses_outside(job);
+  int added = 0;
+  for (int round = 0; round < kWitnessRounds && !outside.empty(); ++round) {
+    const std::size_t seeds = job.seeds.size();
+    for (std::size_t k = 0; k < outside.size() && k < static_cast<std::size_t>(kWitnessCentres); ++k)
+      shoot_rays(job, ray_ik, job.out.plane_point(outside[k].first), outside[k].second);
+    if (job.seeds.size() == seeds) break;
+    added += static_cast<int>(job.seeds.size() - seeds);
+    job.say(
+        fmt::format("{} of {} reachable points sampled in the plane lie outside the region: {} starts "
+                    "added from rays around them",
+                    outside.size(), job.witnesses.size(), job.seeds.size() - seeds));
+    job.out = before_graph;
+    trace_graph(job);
+    classify(job, ik);
+    outside = witnesses_outside(job);
+  }
+  WorkspaceBoundary& out = job.out;
+  if (added > 0) {
+    out.notes.push_back(
+        fmt::format("{} starts were added from rays around reachable points sampled in the "
+                    "plane that the first region did not hold",
+                    added));
+  }
+  if (!outside.empty()) {
+    out.failure += (out.failure.empty() ? "" : "\n") +
+                   fmt::format(
+                       "{} of the {} reachable points sampled in the plane lie outside the region, "
+                       "e.g. ({:.6g}, {:.6g}): it misses a part of the workspace",
+                       outside.size(), job.witnesses.size(), out.plane_point(outside[0].first).x(),
+                       out.plane_point(outside[0].first).y());
+  }
+  out.witnesses = static_cast<int>(job.witnesses.size());
+  out.witnesses_outside = static_cast<int>(outside.size());
+}
+
 }  // namespace
 
 WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const BoundaryRequest& request) {
   BoundaryJob job(mechanism, request);
   sample_joint_space(job);
+  if (job.serial && job.planar) sample_witnesses(job);
   seed_from_declared_start(job);
   seed_from_samples(job);
   InverseKinematicsOptions ik_options;
@@ -709,8 +834,12 @@ WorkspaceBoundary compute_boundary(const MechanismModel& mechanism, const Bounda
   }
   job.say(fmt::format("scale {:g}, {} starts ({} projected from joint-space samples, {} from rays)",
                       job.out.scale, job.seeds.size(), job.projected, job.shot));
+  const WorkspaceBoundary before_graph = job.out;
   trace_graph(job);
-  if (job.serial && job.planar && request.classify) classify(job, ik);
+  if (job.serial && job.planar && request.classify) {
+    classify(job, ik);
+    reach_every_witness(job, ik_options, ik, before_graph);
+  }
   return std::move(job.out);
 }
 

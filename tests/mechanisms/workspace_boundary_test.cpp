@@ -470,6 +470,88 @@ TEST(WorkspaceBoundary, GoughStewartSlicesHaveTheAreaOfTheirSixAnnuli) {
   EXPECT_TRUE(empty.graph.branches.empty());
 }
 
+// Whether the Delta robot of mechanisms/delta.cpp reaches P = (x, y, z), from its geometry written out again
+// (base radius 1, platform radius 0.3, arms 1 and 2, arm angles in [-π/6, π/2]). Arm i closes when its
+// elbow (1 + cos θ) e_i - sin θ ẑ is 2 from P + 0.3 e_i: with ρ and τ that point's coordinates along and
+// across e_i, -2 (ρ - 1) cos θ + 2 z sin θ = 4 - 1 - (ρ - 1)² - τ² - z², a sinusoid in θ whose roots are
+// tested against the limits.
+bool delta_reaches(double x, double y, double z) {
+  const double lo = -M_PI / 6, hi = M_PI / 2;
+  for (int i = 0; i < 3; ++i) {
+    const double a = 2 * M_PI * i / 3;
+    const double rho = x * std::cos(a) + y * std::sin(a) + 0.3, tau = -x * std::sin(a) + y * std::cos(a);
+    const double A = -2 * (rho - 1), B = 2 * z, C = 3 - (rho - 1) * (rho - 1) - tau * tau - z * z;
+    const double M = std::hypot(A, B);
+    if (!(M > 0) || std::fabs(C) > M) return false;
+    bool within = false;
+    for (const double sign : {-1.0, 1.0}) {
+      const double theta = std::atan2(B, A) + sign * std::acos(C / M);
+      const double t = lo + std::fmod(std::fmod(theta - lo, 2 * M_PI) + 2 * M_PI, 2 * M_PI);
+      within = within || t <= hi;
+    }
+    if (!within) return false;
+  }
+  return true;
+}
+
+// The winding number of a region's loops around p (outer loops counter-clockwise, holes clockwise).
+int loops_winding(const frontier::PlanarWorkspace& region, const Eigen::Vector2d& p) {
+  int winding = 0;
+  for (const frontier::RegionLoop& loop : region.loops) {
+    const auto& q = loop.outline;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const Eigen::Vector2d& a = q[i];
+      const Eigen::Vector2d& b = q[(i + 1) % q.size()];
+      const double side = (b - a).x() * (p - a).y() - (p - a).x() * (b - a).y();
+      if (a.y() <= p.y() && b.y() > p.y() && side > 0) ++winding;
+      if (a.y() > p.y() && b.y() <= p.y() && side < 0) --winding;
+    }
+  }
+  return winding;
+}
+
+// A Delta robot's slice z = -0.9 is a region of area 0.111 around the axis and three lobes of 0.0015 each
+// near the arms' base joints, apart from it. Joint-space samples and rays from inside the middle region
+// find only that one; the configurations sampled on the slice reach the lobes, and rays from them seed
+// their curves. Every point of a grid that the closed-form test reaches, but for those within two grid
+// steps of an unreachable one (where the traced curves and the grid may disagree), lies in the region.
+TEST(WorkspaceBoundary, ADeltaSliceHoldsEveryReachablePointOfAGridItsSmallLobesIncluded) {
+  const auto& m = frontier::find_mechanism("delta");
+  ASSERT_TRUE(m.spec().start.empty());
+  frontier::BoundaryRequest request;
+  request.slice = frontier::z_slice(-0.9);
+  const WorkspaceBoundary b = frontier::compute_boundary(m, request);
+  EXPECT_TRUE(b.failure.empty()) << b.failure;
+  ASSERT_TRUE(b.planar.has_value());
+  EXPECT_EQ(b.planar->loops.size(), 4u);
+  EXPECT_EQ(b.witnesses_outside, 0);
+  // The grid covers the slice (|x|, |y| < 1.3) at a step of 0.002; the lobes are 0.066 by 0.047.
+  constexpr int kGrid = 1300;
+  constexpr double kHalf = 1.3;
+  const double h = 2 * kHalf / kGrid;
+  std::vector<char> reach((kGrid + 1) * (kGrid + 1));
+  auto at = [&](int i, int j) -> char& { return reach[static_cast<std::size_t>(i * (kGrid + 1) + j)]; };
+  for (int i = 0; i <= kGrid; ++i)
+    for (int j = 0; j <= kGrid; ++j) at(i, j) = delta_reaches(-kHalf + i * h, -kHalf + j * h, -0.9);
+  int tested = 0, lobes = 0, outside = 0;
+  Eigen::Vector2d example = Eigen::Vector2d::Zero();
+  for (int i = 2; i <= kGrid - 2; ++i) {
+    for (int j = 2; j <= kGrid - 2; ++j) {
+      bool deep = true;
+      for (int di = -2; di <= 2; ++di)
+        for (int dj = -2; dj <= 2; ++dj) deep = deep && at(i + di, j + dj);
+      if (!deep) continue;
+      const Eigen::Vector2d p(-kHalf + i * h, -kHalf + j * h);
+      ++tested;
+      lobes += p.norm() > 1.0 ? 1 : 0;
+      if (loops_winding(*b.planar, p) == 0) example = p, ++outside;
+    }
+  }
+  EXPECT_EQ(outside, 0) << "e.g. (" << example.transpose() << ") is reachable and outside the region";
+  EXPECT_GT(lobes, 500);  // the lobes hold grid points of their own
+  EXPECT_GT(tested, 20000);
+}
+
 // The outputs' range, from which the CLI and the surface place their levels, is sampled from the same
 // projections: it covers both halves of the platform's workspace.
 TEST(WorkspaceBoundary, TheSampledRangeOfAGoughStewartPlatformCoversBothHalvesOfItsWorkspace) {

@@ -8,7 +8,7 @@ import frontier
 
 def test_every_bundled_mechanism_is_listed():
     names = frontier.mechanisms()
-    for name in ["ball", "elbow", "fivebar", "orthoglide", "rpr3", "rr", "rrr", "stewart", "torus"]:
+    for name in ["ball", "delta", "elbow", "fivebar", "orthoglide", "rpr3", "rr", "rrr", "stewart", "torus"]:
         assert name in names
     assert names == sorted(names)
 

@@ -78,6 +78,10 @@ struct WorkspaceBoundary {
   /// times that where branches were traced on pinned systems (a note then says so).
   double residual_bound = 0;
   int patches = 0;
+  /// Reachable points of the plane sampled without the continuation (configurations that close the loop
+  /// equations), and how many of them the region does not hold: 0 for a region that is complete as far
+  /// as they tell. Only for a classified region.
+  int witnesses = 0, witnesses_outside = 0;
   /// d area / d p for every parameter, in declaration order, when they were asked for
   /// (area_sensitivities, area_sensitivity.hpp); empty otherwise.
   std::vector<double> sensitivities;
