@@ -440,7 +440,7 @@ double smallest_circle(const std::vector<frontier::testing::Annulus>& annuli) {
 
 // Six loop equations for three outputs and no declared start: the samples of the joint space are projected
 // onto the loop equations in (u, v), from outputs at the platform's plane of symmetry z = 0 first. Each
-// slice has the area of its six annuli, thin ones near the bottom of the workspace included (areas 0.02 and
+// slice has the area of its six annuli, thin ones near the bottom of the workspace included (areas 0.003 to
 // 0.04, curved hexagons 0.1 across whose corners are points where two legs are at a limit), and the other
 // half of the workspace below the base (z < 0); a slice between the halves is empty. The curves are off
 // the circles by at most the residual bound over |grad RW_i| = 2 r_i, and the area by that times the
@@ -448,7 +448,11 @@ double smallest_circle(const std::vector<frontier::testing::Annulus>& annuli) {
 TEST(WorkspaceBoundary, GoughStewartSlicesHaveTheAreaOfTheirSixAnnuli) {
   const auto& m = frontier::find_mechanism("stewart");
   ASSERT_TRUE(m.spec().start.empty());
-  for (double z : {-2.3, 1.56, 1.58, 1.8, 2.0, 2.5}) {
+  // -1.52: every seed projected from the joint samples has a leg pushed periods past its limit (outside the
+  // joints' box); the witnesses sampled on the slice give the rays a centre. 1.54: a seed's reverse branch
+  // reaches a corner (two legs at a limit) from a point within the identity distance of it, then retraces
+  // kept branches; its stretch up to the corner is kept, or the loop would not close.
+  for (double z : {-2.3, -1.52, 1.54, 1.56, 1.58, 1.8, 2.0, 2.5}) {
     SCOPED_TRACE(::testing::Message() << "z = " << z);
     frontier::BoundaryRequest request;
     request.slice = frontier::z_slice(z);
@@ -457,7 +461,7 @@ TEST(WorkspaceBoundary, GoughStewartSlicesHaveTheAreaOfTheirSixAnnuli) {
     ASSERT_TRUE(b.planar.has_value());
     const std::vector<frontier::testing::Annulus> legs = stewart_legs_at(z);
     const double exact = frontier::testing::annuli_intersection_area(legs);
-    ASSERT_GT(exact, 0.01);
+    ASSERT_GT(exact, 0.003);
     const double perimeter = frontier::testing::annuli_intersection_perimeter(legs);
     EXPECT_NEAR(b.planar->area, exact, b.residual_bound / (2 * smallest_circle(legs)) * perimeter);
     EXPECT_LE(b.max_residual, b.residual_bound);

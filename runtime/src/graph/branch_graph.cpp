@@ -328,6 +328,7 @@ struct Trace {
   bool auxiliary_only = false;    // ... from a seed, or on a sheet (leave_node): it ends at its first node
   std::size_t visit = 0;
   std::vector<std::pair<int, double>> met;  // node ids and arclengths of the crossings
+  int nodes_before = 0;                     // the graph's nodes when it began
   double s_offset = 0.0;      // arclength of the branch before the part being traced (go_on_pinned)
   std::string failed_before;  // why the branch failed, where it went on on a pinned system
   Branch branch;
@@ -561,21 +562,53 @@ void end_at_singular_point(Exploration& ex, Trace& tr) {
   }
 }
 
-// With options.identity: false (counted) when the branch has the physical identity of one kept already,
-// else its identity is kept.
-bool keep_unless_duplicate(Exploration& ex, const Branch& branch) {
+// Whether a kept branch has an edge at node k, or at the node k mirrors.
+bool met_by_a_kept_branch(const Exploration& ex, int k) {
+  const int m = ex.graph.nodes[static_cast<std::size_t>(k)].mirror_of;
+  return std::any_of(ex.graph.edges.begin(), ex.graph.edges.end(), [k, m](const GraphEdge& e) {
+    return e.from == k || e.to == k || (m >= 0 && (e.from == m || e.to == m));
+  });
+}
+
+// A branch whose probes all lie on kept branches may still join its start to a node that none of them
+// meets: they end short of the node by less than the identity distance (where a curve comes back on itself
+// in identity space, past a joint's limit, what follows the node retraces what came before it). Then the
+// stretch from its start to the first node it met is kept, as a branch that ends at that node (the ways
+// there along it were marked traced when it crossed it); false when a kept branch meets that node.
+bool cut_to_first_node(Exploration& ex, Trace& tr) {
+  if (tr.met.empty() || tr.start.node >= 0) return false;
+  const auto [k, cut] = tr.met.front();
+  if (k < tr.nodes_before || met_by_a_kept_branch(ex, k)) return false;
+  Branch& branch = tr.branch;
+  Branch kept;
+  for (std::size_t i = 0; i < branch.patches.size() && kept.length() < cut; ++i)
+    kept.append(branch.patches[i]);
+  kept.end = BranchEnd::kReachedTraced;
+  kept.message = "reached a node past which it retraces branches kept already";
+  for (const Crossing& c : branch.crossings) {
+    if (c.s <= cut) kept.crossings.push_back(c);
+  }
+  tr.met.resize(1);
+  branch = std::move(kept);
+  return true;
+}
+
+// With options.identity: false (counted) when the branch has the physical identity of one kept already
+// (but for a stretch of it that none covers, which is kept instead), else its identity is kept.
+bool keep_unless_duplicate(Exploration& ex, Trace& tr) {
   if (!ex.options.identity) return true;
   std::vector<Eigen::VectorXd> candidate;
-  for (const Eigen::VectorXd& sample : branch.samples(kIdentityProbeSpacing * ex.scale)) {
+  for (const Eigen::VectorXd& sample : tr.branch.samples(kIdentityProbeSpacing * ex.scale)) {
     candidate.push_back(ex.options.identity(sample));
   }
   for (const IdentityPolyline& kept : ex.identities) {
     if (same_identity(candidate, kept, kIdentityDistance * ex.scale)) {
+      if (cut_to_first_node(ex, tr)) break;
       ++ex.graph.duplicates_dropped;
       return false;
     }
   }
-  ex.identities.emplace_back(branch, kIdentitySpacing * ex.scale, ex.options.identity);
+  ex.identities.emplace_back(tr.branch, kIdentitySpacing * ex.scale, ex.options.identity);
   return true;
 }
 
@@ -621,13 +654,14 @@ void add_branch(Exploration& ex, Trace& tr) {
 // One start of the queue: the branch from it traced, recovered where it fails on a singular set, and kept
 // unless it repeats one.
 void follow(Exploration& ex, Trace& tr) {
+  tr.nodes_before = static_cast<int>(ex.graph.nodes.size());
   if (!worth_starting(ex, tr.start) || !prepare(ex, tr)) return;
   const BranchOptions options = branch_options(ex, tr);
   tr.branch = trace_branch(tr.system(ex), tr.U, tr.t, options, tr.from_node ? &tr.lead_in : nullptr);
   go_on_pinned(ex, tr, options);
   if (tr.sheet && !cut_to_where_R_holds(ex, tr)) return;
   end_at_singular_point(ex, tr);
-  if (keep_unless_duplicate(ex, tr.branch)) add_branch(ex, tr);
+  if (keep_unless_duplicate(ex, tr)) add_branch(ex, tr);
 }
 
 }  // namespace
