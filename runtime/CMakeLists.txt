@@ -30,6 +30,7 @@ add_library(frontier_runtime STATIC
   # the boundary job: seeds, the graph, the classification
   src/workspace_boundary.cpp
   src/boundary_plane.cpp
+  src/boundary_checks.cpp
   # surface/: levels, slices lofted into a mesh, the volume
   src/surface/level_placement.cpp
   src/surface/workspace_surface.cpp

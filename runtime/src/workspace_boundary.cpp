@@ -16,9 +16,9 @@
 #include <utility>
 #include <vector>
 
+#include "boundary_checks.hpp"
 #include "frontier/inverse_kinematics.hpp"
 #include "frontier/seconds_since.hpp"
-#include "planar/region_test.hpp"
 
 namespace frontier {
 
@@ -217,28 +217,6 @@ constexpr std::uint64_t kWitnessStream = 0x5851F42D4C957F2Dull;
 constexpr double kWitnessMargin = 2e-3;
 constexpr int kWitnessCentres = 4;
 constexpr int kWitnessRounds = 2;
-// The arclength spacing (times the scale) of the traced curves' polylines that a witness is measured against.
-constexpr double kSampleSpacing = 0.01;
-
-// |R|∞ over everything the graph holds, as a reader of its patches would evaluate it: every patch at
-// kResidualPoints + 1 evenly spaced parameters of [0, a_max] (the written samples and cut points are
-// points of the patches), and every node.
-constexpr int kResidualPoints = 32;
-double largest_residual(const Residual& residual, const BranchGraph& graph) {
-  double worst = 0;
-  Eigen::VectorXd U(residual.unknowns()), R(residual.equations());
-  for (const Branch& b : graph.branches) {
-    for (const Patch& p : b.patches) {
-      for (int k = 0; k <= kResidualPoints; ++k) {
-        p.evaluate(p.a_max * k / kResidualPoints, U.data());
-        residual.evaluate(U.data(), R.data());
-        worst = std::max(worst, R.lpNorm<Eigen::Infinity>());
-      }
-    }
-  }
-  for (const GraphNode& n : graph.nodes) worst = std::max(worst, residual(n.U).lpNorm<Eigen::Infinity>());
-  return worst;
-}
 
 // A slice on which no start was found. The sampled configurations say what was searched: without any,
 // nothing is known and the slice is incomplete; where some lie on either side of the plane, the plane cuts
@@ -641,36 +619,6 @@ void report_no_seeds(BoundaryJob& job) {
                        "declare one in describe()");
 }
 
-// The residual along the graph against the engine's bound: noted a little above it (between the points
-// where each patch is checked), a failure far above it.
-void check_residual(WorkspaceBoundary& out) {
-  // The engine promises |R| <= bound along every patch; points between its checks may exceed it a little,
-  // and the first-order method only puts the ends of its steps on the curve.
-  out.residual_bound = out.anm.tolerance * out.scale;
-  if (out.graph.pinned_branches > 0) {
-    out.residual_bound *= kPinnedResidualSlack;
-    out.notes.push_back(fmt::format(
-        "{} branches lie on surfaces of solutions or curves of singular points, traced on pinned systems "
-        "that hold R to {:g} times the tolerance: the residual bound is {:.2e}",
-        out.graph.pinned_branches, kPinnedResidualSlack, out.residual_bound));
-  }
-  const double bound = out.residual_bound;
-  if (!(out.max_residual > bound)) return;
-  char what_text[160];
-  std::snprintf(what_text, sizeof what_text,
-                "the largest residual at samples of the branches is %.2e, above the bound %.2e",
-                out.max_residual, bound);
-  const std::string what = what_text;
-  if (out.max_residual > 100 * bound) {
-    out.failure += (out.failure.empty() ? "" : "\n") + what +
-                   (out.anm.order == 1
-                        ? ": with order 1 only the ends of the steps are on the curve; use order 2 or more"
-                        : ": try a smaller tolerance or a lower order");
-  } else {
-    out.notes.push_back(what + " (between the points where each patch is checked)");
-  }
-}
-
 // The graph from the seeds, with what it says of itself: early ends, its residual, a stop at a limit.
 void trace_graph(BoundaryJob& job) {
   WorkspaceBoundary& out = job.out;
@@ -745,20 +693,6 @@ void classify(BoundaryJob& job, const InverseKinematics& ik) {
   out.seconds_classification = seconds_since(t1);
 }
 
-// Whether p lies within `margin` of a traced curve, seen in the plane: a reachable point on a curve of
-// zero thickness (a slice through the rim of a workspace) is accounted for, though no loop holds it.
-bool on_a_traced_curve(const WorkspaceBoundary& out, const Eigen::Vector2d& p, double margin) {
-  for (const Branch& branch : out.graph.branches) {
-    const std::vector<Eigen::VectorXd> samples = branch.samples(kSampleSpacing * out.scale);
-    for (std::size_t i = 0; i + 1 < samples.size(); ++i) {
-      const Eigen::Vector2d a = out.plane_point(samples[i]), d = out.plane_point(samples[i + 1]) - a;
-      const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-      if ((a + t * d - p).norm() <= margin) return true;
-    }
-  }
-  return false;
-}
-
 // The witnesses that neither the region nor a traced curve holds.
 std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> witnesses_outside(const BoundaryJob& job) {
   std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> outside;
@@ -766,8 +700,7 @@ std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> witnesses_outside(const
   const double margin = kWitnessMargin * job.out.scale;
   for (const auto& w : job.witnesses) {
     const Eigen::Vector2d p = job.out.plane_point(w.first);
-    if (!planar::in_region(*job.out.planar, p, margin) && !on_a_traced_curve(job.out, p, margin))
-      outside.push_back(w);
+    if (!holds(job.out, p, margin)) outside.push_back(w);
   }
   return outside;
 }
