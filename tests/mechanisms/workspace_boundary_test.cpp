@@ -451,8 +451,10 @@ TEST(WorkspaceBoundary, GoughStewartSlicesHaveTheAreaOfTheirSixAnnuli) {
   // -1.52: every seed projected from the joint samples has a leg pushed periods past its limit (outside the
   // joints' box); the witnesses sampled on the slice give the rays a centre. 1.54: a seed's reverse branch
   // reaches a corner (two legs at a limit) from a point within the identity distance of it, then retraces
-  // kept branches; its stretch up to the corner is kept, or the loop would not close.
-  for (double z : {-2.3, -1.52, 1.54, 1.56, 1.58, 1.8, 2.0, 2.5}) {
+  // kept branches; its stretch up to the corner is kept, or the loop would not close. 1.76349378: a seed
+  // 8.8e-4 short of a corner, where a kept branch ends too; the stretch between them is kept because no
+  // kept branch covers it, though one meets the corner.
+  for (double z : {-2.3, -1.52, 1.54, 1.56, 1.58, 1.76349378, 1.8, 2.0, 2.5}) {
     SCOPED_TRACE(::testing::Message() << "z = " << z);
     frontier::BoundaryRequest request;
     request.slice = frontier::z_slice(z);

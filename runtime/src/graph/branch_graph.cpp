@@ -570,19 +570,42 @@ bool met_by_a_kept_branch(const Exploration& ex, int k) {
   });
 }
 
-// A branch whose probes all lie on kept branches may still join its start to a node that none of them
-// meets: they end short of the node by less than the identity distance (where a curve comes back on itself
-// in identity space, past a joint's limit, what follows the node retraces what came before it). Then the
-// stretch from its start to the first node it met is kept, as a branch that ends at that node (the ways
-// there along it were marked traced when it crossed it); false when a kept branch meets that node.
+// A branch whose probes all lie on kept branches may still join its start to a node along a stretch that
+// none of them covers: they end short of the node by less than the identity distance, or the stretch is
+// shorter than the probes' spacing (a seed a little short of a corner, whose way towards it ends there;
+// where a curve comes back on itself in identity space, past a joint's limit, what follows the node
+// retraces what came before it). Then the stretch from its start to the first node it met is kept, as a
+// branch that ends at that node (the ways there along it were marked traced when it crossed it); false
+// when a kept branch covers that stretch.
 bool cut_to_first_node(Exploration& ex, Trace& tr) {
   if (tr.met.empty() || tr.start.node >= 0) return false;
   const auto [k, cut] = tr.met.front();
-  if (k < tr.nodes_before || met_by_a_kept_branch(ex, k)) return false;
   Branch& branch = tr.branch;
   Branch kept;
   for (std::size_t i = 0; i < branch.patches.size() && kept.length() < cut; ++i)
     kept.append(branch.patches[i]);
+  // A node that no kept branch meets (nor the node it mirrors), found by this branch, is not on the kept
+  // branches' stretches. Any other node may be, and then the stretch is dropped only when its identity lies
+  // on them all along: the node being known says nothing of the arc that leads to it (a seed a little short
+  // of a corner, whose way there is shorter than the probes' spacing). The stretch is probed at evenly
+  // spaced arclengths up to the node, and within a tenth of its own extent at most: a stretch not much
+  // longer than the identity distance lies within it of whatever meets the node (a curve on which only ξ
+  // moves there, the branch that leaves the seed the other way), covered or not.
+  if (k < tr.nodes_before || met_by_a_kept_branch(ex, k)) {
+    constexpr int kStretchProbes = 32;
+    const double end = std::min(cut, branch.length());
+    std::vector<double> at;
+    for (int i = 0; i <= kStretchProbes; ++i) at.push_back(end * i / kStretchProbes);
+    std::vector<Eigen::VectorXd> probes;
+    for (const Eigen::VectorXd& U : branch.at_each(at)) probes.push_back(ex.options.identity(U));
+    const double distance =
+        std::min(kIdentityDistance * ex.scale, 0.1 * (probes.back() - probes.front()).norm());
+    const bool covered = std::all_of(probes.begin(), probes.end(), [&](const Eigen::VectorXd& x) {
+      return std::any_of(ex.identities.begin(), ex.identities.end(),
+                         [&](const IdentityPolyline& p) { return p.near(x, distance); });
+    });
+    if (covered) return false;
+  }
   kept.end = BranchEnd::kReachedTraced;
   kept.message = "reached a node past which it retraces branches kept already";
   for (const Crossing& c : branch.crossings) {
